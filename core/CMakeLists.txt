@@ -1,0 +1,25 @@
+# The hublab core: scenario, model, belief, policies, experiment. No threads,
+# files, clocks or processes in here: it builds for WebAssembly unchanged.
+add_library(hublab_core STATIC
+  random/rng.cpp
+  scenario/scenario.cpp
+  scenario/grid.cpp
+  scenario/validate.cpp
+  scenario/scenario_json.cpp
+  scenario/presets.cpp
+  scenario/task_select.cpp
+  model/hub_model.cpp
+  model/environment.cpp
+  belief/product_belief.cpp
+  policy/policy.cpp
+  policy/policy_options.cpp
+  policy/baselines.cpp
+  policy/naive.cpp
+  policy/registry.cpp
+  experiment/episode.cpp
+  experiment/summary.cpp
+  experiment/plan.cpp
+)
+target_include_directories(hublab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hublab_core PUBLIC Eigen3::Eigen hublab_vendor)
+target_compile_features(hublab_core PUBLIC cxx_std_20)

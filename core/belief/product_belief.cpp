@@ -1,0 +1,158 @@
+#include "belief/product_belief.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hublab {
+namespace {
+
+// Normalises `w` in place; false (and `w` untouched) if its sum is not positive.
+bool normalise(Eigen::VectorXd& w) {
+  const double total = w.sum();
+  if (!(total > 0.0) || !std::isfinite(total)) return false;
+  w /= total;
+  return true;
+}
+
+double entropy_of(const Eigen::VectorXd& w) {
+  double h = 0.0;
+  for (Eigen::Index i = 0; i < w.size(); ++i)
+    if (w[i] > 0.0) h -= w[i] * std::log(w[i]);
+  return h;
+}
+
+Eigen::Index argmax(const Eigen::VectorXd& w) {
+  Eigen::Index best = 0;
+  for (Eigen::Index i = 1; i < w.size(); ++i)
+    if (w[i] > w[best]) best = i;
+  return best;
+}
+
+Eigen::VectorXd prior_factor(const std::vector<double>& weights, Eigen::Index size) {
+  Eigen::VectorXd w = weights.empty() ? Eigen::VectorXd::Ones(size)
+                                      : Eigen::Map<const Eigen::VectorXd>(weights.data(), size).eval();
+  return w / w.sum();
+}
+
+}  // namespace
+
+ProductBelief::ProductBelief(const HubModel& model) : model_(&model) {
+  const auto& grid = model.grid();
+  const auto& prior = model.scenario().prior;
+  const auto nu = static_cast<Eigen::Index>(grid.num_utility_vectors());
+  utility_ = Eigen::VectorXd::Ones(nu);
+  if (!prior.utility.empty())
+    for (Eigen::Index v = 0; v < nu; ++v)
+      for (int i = 0; i < grid.num_items(); ++i)
+        utility_[v] *= prior.utility[static_cast<std::size_t>(i)][static_cast<std::size_t>(grid.level_of(static_cast<std::size_t>(v), i))];
+  utility_ /= utility_.sum();
+  const auto nd = static_cast<Eigen::Index>(grid.num_distributions());
+  for (int k = 0; k < grid.num_arms(); ++k)
+    arms_.push_back(prior_factor(prior.arms.empty() ? std::vector<double>{} : prior.arms[static_cast<std::size_t>(k)], nd));
+  scratch_.resize(nu);
+}
+
+void ProductBelief::update(int action, const Observation& obs) {
+  if (model_->is_arm(action)) update_arm(action, obs.item);
+  else update_preference(obs.teacher, obs.pair, obs.label);
+}
+
+void ProductBelief::update_arm(int arm, int item) {
+  const auto& grid = model_->grid();
+  if (arm < 0 || arm >= grid.num_arms() || item < 0 || item >= grid.num_items())
+    throw std::out_of_range("ProductBelief::update_arm: arm or item out of range");
+  Eigen::VectorXd next = arms_[static_cast<std::size_t>(arm)].cwiseProduct(grid.distributions().col(item));
+  if (!normalise(next)) throw std::domain_error("observation has probability zero under the belief");
+  arms_[static_cast<std::size_t>(arm)] = std::move(next);
+}
+
+void ProductBelief::update_preference(int teacher, int pair, int label) {
+  const auto& sc = model_->scenario();
+  if (teacher < 0 || teacher >= sc.num_teachers() || pair < 0 || pair >= static_cast<int>(sc.query_profile.size()) ||
+      (label != 0 && label != 1))
+    throw std::out_of_range("ProductBelief::update_preference: teacher, pair or label out of range");
+  const auto& q = sc.query_profile[static_cast<std::size_t>(pair)];
+  const double beta = sc.teachers[static_cast<std::size_t>(teacher)].beta;
+  const auto& u = model_->grid().utilities();
+  // The preferred item's utility minus the other's, times beta.
+  const int winner = label == 1 ? q.second : q.first;
+  const int loser = label == 1 ? q.first : q.second;
+  for (Eigen::Index v = 0; v < utility_.size(); ++v)
+    scratch_[v] = utility_[v] * sigmoid(beta * (u(v, winner) - u(v, loser)));
+  if (!normalise(scratch_)) throw std::domain_error("observation has probability zero under the belief");
+  utility_.swap(scratch_);
+}
+
+Eigen::VectorXd ProductBelief::item_marginal(int item) const {
+  const auto& grid = model_->grid();
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(grid.levels(item).size()));
+  for (Eigen::Index v = 0; v < utility_.size(); ++v) m[grid.level_of(static_cast<std::size_t>(v), item)] += utility_[v];
+  return m;
+}
+
+Eigen::VectorXd ProductBelief::mean_utility() const { return model_->grid().utilities().transpose() * utility_; }
+
+Eigen::VectorXd ProductBelief::mean_distribution(int arm) const {
+  return model_->grid().distributions().transpose() * arms_[static_cast<std::size_t>(arm)];
+}
+
+double ProductBelief::arm_value_mean(int arm) const { return mean_utility().dot(mean_distribution(arm)); }
+
+Eigen::VectorXd ProductBelief::arm_value_means() const {
+  const Eigen::VectorXd mu = mean_utility();
+  Eigen::VectorXd out(model_->grid().num_arms());
+  for (int k = 0; k < model_->grid().num_arms(); ++k) out[k] = mu.dot(mean_distribution(k));
+  return out;
+}
+
+int ProductBelief::best_arm() const {
+  const Eigen::VectorXd v = arm_value_means();
+  return static_cast<int>(argmax(v));
+}
+
+Eigen::MatrixXd ProductBelief::utility_second_moment() const {
+  const auto& u = model_->grid().utilities();
+  return u.transpose() * utility_.asDiagonal() * u;
+}
+
+double ProductBelief::arm_value_sd(int arm) const {
+  const auto& d = model_->grid().distributions();
+  const Eigen::MatrixXd md = d.transpose() * arms_[static_cast<std::size_t>(arm)].asDiagonal() * d;
+  const double second = utility_second_moment().cwiseProduct(md).sum();
+  const double mean = arm_value_mean(arm);
+  return std::sqrt(std::max(0.0, second - mean * mean));
+}
+
+double ProductBelief::probability(const HubState& s) const {
+  double p = utility_[s.utility];
+  for (std::size_t k = 0; k < arms_.size(); ++k) p *= arms_[k][s.arms[k]];
+  return p;
+}
+
+HubState ProductBelief::map_state() const {
+  HubState s;
+  s.utility = static_cast<std::uint32_t>(argmax(utility_));
+  for (const auto& w : arms_) s.arms.push_back(static_cast<std::uint32_t>(argmax(w)));
+  return s;
+}
+
+HubState ProductBelief::sample(Rng& rng) const {
+  HubState s;
+  s.utility = static_cast<std::uint32_t>(rng.categorical(std::span<const double>(utility_.data(), static_cast<std::size_t>(utility_.size()))));
+  for (const auto& w : arms_) {
+    const auto d = rng.categorical(std::span<const double>(w.data(), static_cast<std::size_t>(w.size())));
+    s.arms.push_back(static_cast<std::uint32_t>(d));
+  }
+  return s;
+}
+
+double ProductBelief::utility_entropy() const { return entropy_of(utility_); }
+double ProductBelief::arm_entropy(int arm) const { return entropy_of(arms_[static_cast<std::size_t>(arm)]); }
+
+double ProductBelief::entropy() const {
+  double h = utility_entropy();
+  for (int k = 0; k < static_cast<int>(arms_.size()); ++k) h += arm_entropy(k);
+  return h;
+}
+
+}  // namespace hublab

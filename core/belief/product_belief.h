@@ -1,0 +1,76 @@
+// The exact Bayesian belief over the hypothesis grid, kept as a product.
+//
+// The prior is a product of a factor over utility vectors and one factor per
+// arm over its candidate distributions. An arm pull's likelihood d_k(item)
+// depends only on arm k's distribution, and a teacher's answer's likelihood
+// sigmoid(beta * (u_j - u_i)) only on the utility vector (the pair's and the
+// teacher's probabilities do not depend on the state and cancel). So Bayes'
+// rule multiplies a single factor each step, and the posterior stays an exact
+// product: memory and time scale with |U| + K * D instead of |U| * D^K, and a
+// grid of 6 items at 5 levels with 8 arms at resolution 4 (about 10^21 joint
+// states) costs a few hundred kilobytes.
+//
+// Because u and every d_k are independent under the posterior,
+//   E[u . d_k] = E[u] . E[d_k]   and   E[(u . d_k)^2] = <E[u u^T], E[d_k d_k^T]>,
+// which gives each arm's expected value and standard deviation exactly.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/hub_model.h"
+#include "random/rng.h"
+
+namespace hublab {
+
+class ProductBelief {
+ public:
+  // The prior of the model's scenario. Keeps a pointer to `model`, which must outlive the belief.
+  explicit ProductBelief(const HubModel& model);
+
+  // Bayes' rule for one step's observation. Throws std::domain_error, leaving
+  // the belief unchanged, if the observation has probability zero under it.
+  void update(int action, const Observation& obs);
+  void update_arm(int arm, int item);
+  void update_preference(int teacher, int pair, int label);
+
+  const HubModel& model() const { return *model_; }
+  // Posterior probability of each utility vector (sums to 1).
+  const Eigen::VectorXd& utility_weights() const { return utility_; }
+  // Posterior probability of each candidate distribution of `arm` (sums to 1).
+  const Eigen::VectorXd& arm_weights(int arm) const { return arms_[static_cast<std::size_t>(arm)]; }
+
+  // Posterior probability of each utility level of `item`.
+  Eigen::VectorXd item_marginal(int item) const;
+  // Posterior mean utility of every item.
+  Eigen::VectorXd mean_utility() const;
+  // Posterior mean distribution of `arm`.
+  Eigen::VectorXd mean_distribution(int arm) const;
+  // Posterior mean and standard deviation of the arm's expected utility dot(u, d_k).
+  double arm_value_mean(int arm) const;
+  double arm_value_sd(int arm) const;
+  Eigen::VectorXd arm_value_means() const;
+  // The arm with the highest posterior mean value (lowest index on ties).
+  int best_arm() const;
+
+  // Joint probability of one grid state.
+  double probability(const HubState& s) const;
+  // The most probable state (the product of each factor's mode; lowest index on ties).
+  HubState map_state() const;
+  // A state drawn from the posterior: one draw for the utility, then one per arm.
+  HubState sample(Rng& rng) const;
+  // Shannon entropy of the joint posterior in nats (the sum of the factors').
+  double entropy() const;
+  double utility_entropy() const;
+  double arm_entropy(int arm) const;
+
+ private:
+  Eigen::MatrixXd utility_second_moment() const;
+
+  const HubModel* model_;  // a pointer, so that beliefs can be copied and assigned
+  Eigen::VectorXd utility_;
+  std::vector<Eigen::VectorXd> arms_;
+  Eigen::VectorXd scratch_;
+};
+
+}  // namespace hublab

@@ -1,0 +1,102 @@
+#include "model/hub_model.h"
+
+#include <cmath>
+
+#include "scenario/scenario_error.h"
+
+namespace hublab {
+
+double sigmoid(double x) {
+  if (x >= 0.0) return 1.0 / (1.0 + std::exp(-x));
+  const double e = std::exp(x);
+  return e / (1.0 + e);
+}
+
+HubModel::HubModel(const Scenario& scenario, Selection selection)
+    : scenario_(scenario), grid_(scenario), selection_(selection) {
+  double total = 0.0;
+  for (const auto& q : scenario.query_profile) total += q.weight;
+  for (const auto& q : scenario.query_profile) pair_probabilities_.push_back(q.weight / total);
+}
+
+int HubModel::num_actions() const {
+  return num_arms() + (selection_ == Selection::Specific ? num_teachers() : 1);
+}
+
+int HubModel::teacher_of(int action) const {
+  if (is_arm(action) || selection_ == Selection::General) return -1;
+  return action - num_arms();
+}
+
+int HubModel::query_action(int teacher) const {
+  return num_arms() + (selection_ == Selection::Specific ? teacher : 0);
+}
+
+std::string HubModel::action_name(int action) const {
+  if (is_arm(action)) return "pull " + scenario_.arms[static_cast<std::size_t>(action)];
+  if (selection_ == Selection::General) return "query";
+  return "ask " + scenario_.teachers[static_cast<std::size_t>(teacher_of(action))].name;
+}
+
+void HubModel::check_action(int action, const std::string& field) const {
+  if (action < 0 || action >= num_actions())
+    throw ScenarioError(field, "action " + std::to_string(action) + " out of range [0, " + std::to_string(num_actions()) + ")");
+}
+
+double HubModel::expected_reward(const HubState& s, int action) const {
+  if (is_arm(action)) return grid_.arm_value(s, action);
+  if (selection_ == Selection::Specific) return 0.0 - scenario_.teachers[static_cast<std::size_t>(teacher_of(action))].cost;
+  double total = 0.0;
+  for (const auto& t : scenario_.teachers) total += t.cost;
+  return 0.0 - total / num_teachers();
+}
+
+double HubModel::step_reward(const HubState& s, int action, const Observation& obs) const {
+  if (is_arm(action)) return grid_.arm_value(s, action);
+  return 0.0 - scenario_.teachers[static_cast<std::size_t>(obs.teacher)].cost;
+}
+
+Observation HubModel::sample_observation(const HubState& s, int action, Rng& rng) const {
+  Observation obs;
+  if (is_arm(action)) {
+    const auto& d = grid_.distributions().row(s.arms[static_cast<std::size_t>(action)]);
+    obs.item = static_cast<int>(rng.categorical(std::span<const double>(d.data(), static_cast<std::size_t>(d.size()))));
+    return obs;
+  }
+  obs.teacher = selection_ == Selection::General ? static_cast<int>(rng.below(static_cast<std::uint64_t>(num_teachers())))
+                                                 : teacher_of(action);
+  obs.pair = static_cast<int>(rng.categorical(pair_probabilities_));
+  const auto& q = scenario_.query_profile[static_cast<std::size_t>(obs.pair)];
+  const auto& u = grid_.utilities();
+  const double p = prefer_second_probability(scenario_.teachers[static_cast<std::size_t>(obs.teacher)].beta,
+                                             u(s.utility, q.first), u(s.utility, q.second));
+  obs.label = rng.bernoulli(p) ? 1 : 0;
+  return obs;
+}
+
+double HubModel::observation_probability(const HubState& s, int action, const Observation& obs) const {
+  if (is_arm(action)) {
+    if (obs.item < 0 || obs.item >= grid_.num_items()) return 0.0;
+    return grid_.distributions()(s.arms[static_cast<std::size_t>(action)], obs.item);
+  }
+  if (obs.pair < 0 || obs.pair >= static_cast<int>(pair_probabilities_.size()) || obs.teacher < 0 ||
+      obs.teacher >= num_teachers() || (obs.label != 0 && obs.label != 1))
+    return 0.0;
+  double p_teacher = 1.0;
+  if (selection_ == Selection::General) p_teacher = 1.0 / num_teachers();
+  else if (obs.teacher != teacher_of(action)) return 0.0;
+  const auto& q = scenario_.query_profile[static_cast<std::size_t>(obs.pair)];
+  const auto& u = grid_.utilities();
+  const double beta = scenario_.teachers[static_cast<std::size_t>(obs.teacher)].beta;
+  const double u_first = u(s.utility, q.first), u_second = u(s.utility, q.second);
+  // Label 0 as sigmoid of the negated gap, not 1 - p: exact for large beta.
+  const double p_label = obs.label == 1 ? prefer_second_probability(beta, u_first, u_second)
+                                        : prefer_second_probability(beta, u_second, u_first);
+  return p_teacher * pair_probabilities_[static_cast<std::size_t>(obs.pair)] * p_label;
+}
+
+double HubModel::prefer_second_probability(double beta, double u_first, double u_second) {
+  return sigmoid(beta * (u_second - u_first));
+}
+
+}  // namespace hublab

@@ -1,0 +1,83 @@
+// The HUB-POMDP of Definition 4.1 as a generative model with explicit
+// observation likelihoods.
+//
+// State: a grid state (HubState); it never changes (T(s, a) = s).
+// Actions: 0..K-1 pull arm k. Then, under specific selection, K + m queries
+// teacher m (one action per teacher); under general selection, action K is the
+// single query action and the answering teacher is drawn uniformly at random,
+// the observation saying who answered.
+// Reward R(s, a): the arm's expected utility dot(u, d_k), or minus the query
+// cost of the teacher who answered.
+// Observation of an arm pull: an item i ~ d_k. Of a query: an ordered pair q
+// from the query profile Q, and a label, 1 when the second item is preferred:
+//   P(label = 1 | s, teacher m, q = (i, j)) = sigmoid(beta_m * (u_j - u_i)).
+#pragma once
+
+#include <string>
+
+#include "random/rng.h"
+#include "scenario/grid.h"
+#include "scenario/scenario.h"
+
+namespace hublab {
+
+enum class Selection { Specific, General };
+
+struct Observation {
+  int item = -1;     // arm pulls: the item drawn; -1 for queries
+  int pair = -1;     // queries: index into the query profile
+  int label = -1;    // queries: 1 when the pair's second item is preferred, else 0
+  int teacher = -1;  // queries: the teacher who answered
+  bool is_query() const { return pair >= 0; }
+  bool operator==(const Observation&) const = default;
+};
+
+class HubModel {
+ public:
+  // Keeps a reference to `scenario`, which must outlive the model and be valid.
+  HubModel(const Scenario& scenario, Selection selection);
+
+  const Scenario& scenario() const { return scenario_; }
+  const HypothesisGrid& grid() const { return grid_; }
+  Selection selection() const { return selection_; }
+  double discount() const { return scenario_.discount; }
+
+  int num_arms() const { return scenario_.num_arms(); }
+  int num_teachers() const { return scenario_.num_teachers(); }
+  int num_actions() const;
+  bool is_arm(int action) const { return action < num_arms(); }
+  // The teacher a query action asks; -1 for arms and for the general query.
+  int teacher_of(int action) const;
+  // The action that asks teacher m (specific selection) or the general query.
+  int query_action(int teacher) const;
+  std::string action_name(int action) const;
+  // Throws ScenarioError(field) unless 0 <= action < num_actions().
+  void check_action(int action, const std::string& field) const;
+
+  // Expected immediate reward R(s, a); for the general query, minus the mean cost.
+  double expected_reward(const HubState& s, int action) const;
+  // The reward of a step that produced `obs`: arm value, or minus the answering teacher's cost.
+  double step_reward(const HubState& s, int action, const Observation& obs) const;
+
+  // Draws an observation from O(. | s, a). Draw order: (general: teacher,) item
+  // or pair, then label; one draw each.
+  Observation sample_observation(const HubState& s, int action, Rng& rng) const;
+  // O(obs | s, a), including the query profile's and teacher choice's probability.
+  double observation_probability(const HubState& s, int action, const Observation& obs) const;
+
+  // P(label = 1): the teacher prefers the second item, sigmoid(beta * (u_second - u_first)).
+  static double prefer_second_probability(double beta, double u_first, double u_second);
+
+  double query_pair_probability(int pair) const { return pair_probabilities_[static_cast<std::size_t>(pair)]; }
+
+ private:
+  const Scenario& scenario_;
+  HypothesisGrid grid_;
+  Selection selection_;
+  std::vector<double> pair_probabilities_;
+};
+
+// Numerically stable logistic function 1 / (1 + exp(-x)).
+double sigmoid(double x);
+
+}  // namespace hublab

@@ -1,0 +1,39 @@
+// Reference policies of the paper's section 5.1 that need no estimation:
+//   random       uniform over every action (arms and teachers);
+//   random-arms  uniform over the arms;
+//   oracle       always pulls the true best arm (it reads the true state: a
+//                reference line, not an agent).
+#pragma once
+
+#include "policy/policy.h"
+#include "random/rng.h"
+
+namespace hublab {
+
+class RandomPolicy : public Policy {
+ public:
+  // arms_only: draw among the arms only.
+  RandomPolicy(const PolicyContext& ctx, bool arms_only)
+      : num_choices_(arms_only ? ctx.model.num_arms() : ctx.model.num_actions()), rng_(ctx.seed) {}
+  int act(const ProductBelief&) override { return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_choices_))); }
+
+ private:
+  int num_choices_;
+  Rng rng_;
+};
+
+class OraclePolicy : public Policy {
+ public:
+  // Requires ctx.truth.
+  explicit OraclePolicy(const PolicyContext& ctx);
+  int act(const ProductBelief&) override { return best_arm_; }
+  // The truth itself: the oracle's estimates are exact.
+  Estimates estimates(const ProductBelief& belief) const override;
+
+ private:
+  const HubModel& model_;
+  HubState truth_;
+  int best_arm_;
+};
+
+}  // namespace hublab

@@ -1,0 +1,50 @@
+// The one random number generator of hublab, and the seed scheme.
+//
+// Reproducibility rule: the same seed gives the same trace natively and in
+// WebAssembly. std::mt19937_64 produces identical raw output on every platform,
+// but the standard distributions (uniform_int_distribution, ...) differ between
+// libstdc++ and libc++, so every draw here is computed from raw 64-bit outputs.
+// Callers must make at most one draw per statement: C++ leaves the evaluation
+// order of function arguments unspecified, and compilers do differ.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <span>
+
+namespace hublab {
+
+class Rng {
+ public:
+  explicit Rng(std::uint64_t seed) : gen_(seed) {}
+
+  // The next raw 64-bit output of the generator.
+  std::uint64_t next() { return gen_(); }
+
+  // A double uniform on [0, 1), from the top 53 bits of one raw output.
+  double uniform();
+
+  // An integer uniform on [0, n), n >= 1, exactly unbiased (rejection sampling).
+  std::uint64_t below(std::uint64_t n);
+
+  // True with probability p (p outside [0, 1] is clamped).
+  bool bernoulli(double p);
+
+  // An index drawn with probability weights[i] / sum(weights). Weights must be
+  // non-negative with a positive sum; one uniform draw.
+  std::size_t categorical(std::span<const double> weights);
+
+ private:
+  std::mt19937_64 gen_;
+};
+
+// SplitMix64 finaliser: a bijective 64-bit mix with good avalanche.
+std::uint64_t mix64(std::uint64_t x);
+
+// The seed of one independent stream, derived from a master seed and a path of
+// indices (for example task, run, stream). Equal paths give equal seeds; the
+// order of derivation elsewhere in the program never matters.
+std::uint64_t derive_seed(std::uint64_t master, std::span<const std::uint64_t> path);
+std::uint64_t derive_seed(std::uint64_t master, std::initializer_list<std::uint64_t> path);
+
+}  // namespace hublab

@@ -1,0 +1,83 @@
+// A HUB as plain data: what a scenario file says, after parsing and before any
+// model is built. Field meanings follow Definition 3.1 of the paper; the file
+// format is documented in docs/SCENARIO_FORMAT.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hublab {
+
+// A Boltzmann-rational teacher: prefers item i over j with probability
+// sigmoid(beta * (u_i - u_j)); each query costs `cost` (subtracted from reward).
+struct Teacher {
+  std::string name;
+  double beta = 0.0;  // rationality, >= 0 (0: answers uniformly at random)
+  double cost = 0.0;  // query cost, >= 0
+};
+
+// One ordered comparison the query profile can pose. The answer (label) is 1
+// when the second item is preferred, 0 when the first is (PROTOCOL.md section 1).
+struct QueryPair {
+  int first = 0;
+  int second = 1;
+  double weight = 1.0;  // relative probability of posing this pair
+};
+
+// A simulated world: the true utilities and arm distributions. Must lie on the
+// hypothesis grid (the exact belief is defined over the grid).
+struct Task {
+  std::string name;
+  std::vector<double> utility;            // one value per item
+  std::vector<std::vector<double>> arms;  // one distribution over items per arm
+};
+
+// Prior weights. The prior is a product: over utility vectors (itself a product
+// of per-item weights over that item's levels) and over each arm's distribution.
+// An empty vector means uniform.
+struct Prior {
+  std::vector<std::vector<double>> utility;  // [item][level]
+  std::vector<std::vector<double>> arms;     // [arm][grid distribution]
+};
+
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::vector<std::string> items;
+  std::vector<std::string> arms;
+  std::vector<Teacher> teachers;
+  double discount = 0.99;  // gamma in (0, 1]
+  int steps = 1000;        // default episode length
+  // Ordered pairs with weights. Empty in a file means the default: uniform over
+  // all ordered pairs of distinct items; parsing fills it in.
+  std::vector<QueryPair> query_profile;
+  // Hypothesis grid: the utility levels of each item (strictly increasing), and
+  // the candidate distributions shared by every arm (all points of the simplex
+  // whose entries are multiples of 1 / arm_resolution, in lexicographic order,
+  // unless given explicitly).
+  std::vector<std::vector<double>> utility_levels;
+  int arm_resolution = 0;  // 0 when arm_distributions were given explicitly
+  std::vector<std::vector<double>> arm_distributions;
+  Prior prior;
+  std::vector<Task> tasks;  // named simulated worlds; may be empty
+
+  int num_items() const { return static_cast<int>(items.size()); }
+  int num_arms() const { return static_cast<int>(arms.size()); }
+  int num_teachers() const { return static_cast<int>(teachers.size()); }
+};
+
+// The query profile every scenario gets by default: each ordered pair (i, j),
+// i != j, with weight 1, in the order (0,1), (0,2), ..., (1,0), (1,2), ...
+std::vector<QueryPair> uniform_query_profile(int num_items);
+
+// Every distribution over `num_items` items whose entries are multiples of
+// 1 / resolution, in ascending lexicographic order (for 3 items at resolution 2:
+// [0,0,1], [0,.5,.5], [0,1,0], [.5,0,.5], [.5,.5,0], [1,0,0], the paper's order).
+std::vector<std::vector<double>> simplex_grid(int num_items, int resolution);
+
+// The number of such distributions, C(resolution + num_items - 1, num_items - 1),
+// as a double so that sizing never overflows.
+double simplex_grid_size(int num_items, int resolution);
+
+}  // namespace hublab

@@ -1,0 +1,194 @@
+#include "scenario/validate.h"
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "scenario/grid.h"
+#include "scenario/scenario_error.h"
+
+namespace hublab {
+namespace {
+
+constexpr double kSumTolerance = 1e-9;
+
+std::string at(const std::string& field, std::size_t index) { return field + "[" + std::to_string(index) + "]"; }
+
+void require_finite(double x, const std::string& field) {
+  if (!std::isfinite(x)) throw ScenarioError(field, "must be a finite number (NaN and infinity are not allowed)");
+}
+
+void require_names(const std::vector<std::string>& names, const std::string& field, std::size_t minimum) {
+  if (names.size() < minimum)
+    throw ScenarioError(field, "needs at least " + std::to_string(minimum) + (minimum == 1 ? " entry" : " entries"));
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].empty()) throw ScenarioError(at(field, i), "names must not be empty");
+    if (!seen.insert(names[i]).second) throw ScenarioError(at(field, i), "duplicate name \"" + names[i] + "\"");
+  }
+}
+
+// The sum of finite entries within [0, upper], `length` of them; `what` names
+// the entries in messages ("weights", "probabilities").
+double checked_sum(const std::vector<double>& x, std::size_t length, double upper, const std::string& what,
+                   const std::string& field) {
+  if (x.size() != length)
+    throw ScenarioError(field, "expected " + std::to_string(length) + " " + what + ", got " + std::to_string(x.size()));
+  double total = 0.0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    require_finite(x[i], at(field, i));
+    if (x[i] < 0.0 || x[i] > upper)
+      throw ScenarioError(at(field, i), what + (upper == 1.0 ? " must lie in [0, 1]" : " must be non-negative"));
+    total += x[i];
+  }
+  return total;
+}
+
+// Non-negative finite weights with a positive sum, of the expected length.
+void require_weights(const std::vector<double>& w, std::size_t length, const std::string& field) {
+  const double total = checked_sum(w, length, std::numeric_limits<double>::infinity(), "weights", field);
+  if (!(total > 0.0)) throw ScenarioError(field, "weights must have a positive sum");
+}
+
+void require_distribution(const std::vector<double>& p, std::size_t num_items, const std::string& field) {
+  const double total = checked_sum(p, num_items, 1.0, "probabilities", field);
+  if (std::abs(total - 1.0) > kSumTolerance) {
+    std::ostringstream s;
+    s << "probabilities must sum to 1 (they sum to " << total << ")";
+    throw ScenarioError(field, s.str());
+  }
+}
+
+std::string human_bytes(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  if (bytes >= double(1ULL << 30)) s << bytes / double(1ULL << 30) << " GiB";
+  else if (bytes >= double(1ULL << 20)) s << bytes / double(1ULL << 20) << " MiB";
+  else s << bytes << " bytes";
+  return s.str();
+}
+
+void validate_grid(const Scenario& sc, const ValidationLimits& limits) {
+  const auto n = static_cast<std::size_t>(sc.num_items());
+  if (sc.utility_levels.size() != n)
+    throw ScenarioError("grid.utility_levels", "expected levels for each of the " + std::to_string(n) + " items");
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& lv = sc.utility_levels[i];
+    const std::string f = at("grid.utility_levels", i);
+    if (lv.empty()) throw ScenarioError(f, "each item needs at least one utility level");
+    for (std::size_t l = 0; l < lv.size(); ++l) {
+      require_finite(lv[l], at(f, l));
+      if (l > 0 && !(lv[l] > lv[l - 1])) throw ScenarioError(at(f, l), "utility levels must be strictly increasing");
+    }
+  }
+  if (sc.arm_distributions.empty()) throw ScenarioError("grid", "needs arm_resolution >= 1 or a non-empty arm_distributions list");
+  for (std::size_t d = 0; d < sc.arm_distributions.size(); ++d)
+    require_distribution(sc.arm_distributions[d], n, at("grid.arm_distributions", d));
+  std::set<std::vector<double>> seen(sc.arm_distributions.begin(), sc.arm_distributions.end());
+  if (seen.size() != sc.arm_distributions.size()) throw ScenarioError("grid.arm_distributions", "contains a distribution twice");
+
+  const double bytes = belief_memory_bytes(sc);
+  if (bytes > static_cast<double>(limits.memory_bytes))
+    throw ScenarioError("grid", "the exact belief needs " + human_bytes(bytes) + ", more than the memory limit of " +
+                                    human_bytes(static_cast<double>(limits.memory_bytes)));
+  double nu = 1.0;
+  for (const auto& lv : sc.utility_levels) nu *= static_cast<double>(lv.size());
+  if (nu > 4.0e9) throw ScenarioError("grid.utility_levels", "more than 2^32 utility vectors");
+}
+
+void validate_prior(const Scenario& sc) {
+  const auto& p = sc.prior;
+  if (!p.utility.empty()) {
+    if (p.utility.size() != sc.utility_levels.size())
+      throw ScenarioError("prior.utility", "expected one weight list per item");
+    for (std::size_t i = 0; i < p.utility.size(); ++i)
+      require_weights(p.utility[i], sc.utility_levels[i].size(), at("prior.utility", i));
+  }
+  if (!p.arms.empty()) {
+    if (p.arms.size() != sc.arms.size()) throw ScenarioError("prior.arms", "expected one weight list per arm");
+    for (std::size_t k = 0; k < p.arms.size(); ++k)
+      require_weights(p.arms[k], sc.arm_distributions.size(), at("prior.arms", k));
+  }
+}
+
+void validate_tasks(const Scenario& sc) {
+  const HypothesisGrid grid(sc);
+  std::set<std::string> names;
+  for (std::size_t t = 0; t < sc.tasks.size(); ++t) {
+    const auto& task = sc.tasks[t];
+    const std::string f = at("tasks", t);
+    if (task.name.empty()) throw ScenarioError(f + ".name", "task names must not be empty");
+    if (!names.insert(task.name).second) throw ScenarioError(f + ".name", "duplicate task name \"" + task.name + "\"");
+    if (task.utility.size() != sc.items.size())
+      throw ScenarioError(f + ".utility", "expected " + std::to_string(sc.items.size()) + " values, one per item");
+    for (std::size_t i = 0; i < task.utility.size(); ++i) require_finite(task.utility[i], at(f + ".utility", i));
+    if (task.arms.size() != sc.arms.size())
+      throw ScenarioError(f + ".arms", "expected " + std::to_string(sc.arms.size()) + " distributions, one per arm");
+    for (std::size_t k = 0; k < task.arms.size(); ++k) require_distribution(task.arms[k], sc.items.size(), at(f + ".arms", k));
+    const HubState s = grid.state_of(task, f);
+    // A true state the prior rules out can never be learned: reject it.
+    for (int i = 0; i < sc.num_items() && !sc.prior.utility.empty(); ++i)
+      if (sc.prior.utility[static_cast<std::size_t>(i)][static_cast<std::size_t>(grid.level_of(s.utility, i))] == 0.0)
+        throw ScenarioError(f + ".utility", "has zero prior probability");
+    for (std::size_t k = 0; k < s.arms.size() && !sc.prior.arms.empty(); ++k)
+      if (sc.prior.arms[k][s.arms[k]] == 0.0) throw ScenarioError(at(f + ".arms", k), "has zero prior probability");
+  }
+}
+
+}  // namespace
+
+double belief_memory_bytes(const Scenario& sc) {
+  double nu = 1.0;
+  for (const auto& lv : sc.utility_levels) nu *= static_cast<double>(lv.size());
+  const double n = static_cast<double>(sc.items.size());
+  const double nd = static_cast<double>(sc.arm_distributions.size());
+  const double k = static_cast<double>(sc.arms.size());
+  // Utility table (nu x n) and weights (nu), plus a scratch vector (nu); the
+  // distribution table (nd x n) and one weight vector per arm.
+  return 8.0 * (nu * (n + 2.0) + nd * n + k * nd);
+}
+
+void validate_scenario(const Scenario& sc, const ValidationLimits& limits) {
+  require_names(sc.items, "items", 2);
+  require_names(sc.arms, "arms", 1);
+  if (sc.teachers.empty()) throw ScenarioError("teachers", "needs at least 1 entry");
+  std::set<std::string> teacher_names;
+  for (std::size_t m = 0; m < sc.teachers.size(); ++m) {
+    const auto& t = sc.teachers[m];
+    const std::string f = at("teachers", m);
+    if (t.name.empty()) throw ScenarioError(f + ".name", "names must not be empty");
+    if (!teacher_names.insert(t.name).second) throw ScenarioError(f + ".name", "duplicate name \"" + t.name + "\"");
+    require_finite(t.beta, f + ".beta");
+    if (t.beta < 0.0) throw ScenarioError(f + ".beta", "rationality must be >= 0");
+    require_finite(t.cost, f + ".cost");
+    if (t.cost < 0.0) throw ScenarioError(f + ".cost", "query cost must be >= 0");
+  }
+  require_finite(sc.discount, "discount");
+  if (!(sc.discount > 0.0 && sc.discount <= 1.0)) throw ScenarioError("discount", "must lie in (0, 1]");
+  if (sc.steps < 1 || sc.steps > limits.max_steps)
+    throw ScenarioError("steps", "must lie in [1, " + std::to_string(limits.max_steps) + "]");
+
+  if (sc.query_profile.empty()) throw ScenarioError("query_profile", "needs at least one pair");
+  std::set<std::pair<int, int>> pairs;
+  double total = 0.0;
+  for (std::size_t q = 0; q < sc.query_profile.size(); ++q) {
+    const auto& p = sc.query_profile[q];
+    const std::string f = at("query_profile", q);
+    if (p.first < 0 || p.first >= sc.num_items() || p.second < 0 || p.second >= sc.num_items())
+      throw ScenarioError(f + ".pair", "item index out of range");
+    if (p.first == p.second) throw ScenarioError(f + ".pair", "a query compares two different items");
+    if (!pairs.insert({p.first, p.second}).second) throw ScenarioError(f + ".pair", "the same ordered pair appears twice");
+    require_finite(p.weight, f + ".weight");
+    if (p.weight < 0.0) throw ScenarioError(f + ".weight", "weights must be non-negative");
+    total += p.weight;
+  }
+  if (!(total > 0.0)) throw ScenarioError("query_profile", "weights must have a positive sum");
+
+  validate_grid(sc, limits);
+  validate_prior(sc);
+  validate_tasks(sc);
+}
+
+}  // namespace hublab

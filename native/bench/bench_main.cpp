@@ -1,0 +1,75 @@
+// hublab's benchmarks (Google Benchmark). Run: build/native/native/hublab_bench
+// Figures and the machine they came from are kept in docs/PERFORMANCE.md.
+#include <benchmark/benchmark.h>
+
+#include "belief/product_belief.h"
+#include "experiment/episode.h"
+#include "model/environment.h"
+#include "scenario/presets.h"
+#include "scenario/scenario_json.h"
+
+namespace {
+
+using namespace hublab;
+
+// 6 items at 5 levels, 8 arms at resolution 4: about 10^21 joint states.
+Scenario large_scenario() {
+  return parse_scenario(R"({
+    "items": ["i1","i2","i3","i4","i5","i6"], "arms": ["a1","a2","a3","a4","a5","a6","a7","a8"],
+    "teachers": [{"beta": 0.5}, {"beta": 4}],
+    "grid": {"utility_levels": [0, 1, 2, 3, 4], "arm_resolution": 4}
+  })");
+}
+
+// Belief updates with the observations of a random policy in a fixed world.
+void belief_updates(benchmark::State& state, const Scenario& sc) {
+  const HubModel m(sc, Selection::Specific);
+  Rng rng(1);
+  const HubState truth = ProductBelief(m).sample(rng);
+  std::vector<std::pair<int, Observation>> steps;
+  for (int t = 0; t < 4096; ++t) {
+    const int a = static_cast<int>(rng.below(static_cast<std::uint64_t>(m.num_actions())));
+    steps.emplace_back(a, m.sample_observation(truth, a, rng));
+  }
+  ProductBelief b(m);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    if (i == steps.size()) {
+      state.PauseTiming();
+      b = ProductBelief(m);
+      i = 0;
+      state.ResumeTiming();
+    }
+    b.update(steps[i].first, steps[i].second);
+    ++i;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_BeliefUpdatePaper(benchmark::State& state) { belief_updates(state, load_preset("paper-recommendation")); }
+void BM_BeliefUpdateLargeGrid(benchmark::State& state) { belief_updates(state, large_scenario()); }
+
+// Whole 1000-step episodes of a baseline on paper task 1217, belief included.
+void episodes(benchmark::State& state, const char* policy) {
+  const Scenario sc = load_preset("paper-recommendation");
+  const HubModel m(sc, Selection::Specific);
+  const PolicyFactory f(parse_policy_spec(policy), sc);
+  int run = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(run_episode(f, m, sc.tasks[0], 1, run++, 1000));
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_EpisodeRandom(benchmark::State& s) { episodes(s, "random"); }
+void BM_EpisodeRandomArms(benchmark::State& s) { episodes(s, "random-arms"); }
+void BM_EpisodeNaive50(benchmark::State& s) { episodes(s, "naive:T=50,teacher=2"); }
+void BM_EpisodeOracle(benchmark::State& s) { episodes(s, "oracle"); }
+
+}  // namespace
+
+BENCHMARK(BM_BeliefUpdatePaper);
+BENCHMARK(BM_BeliefUpdateLargeGrid);
+BENCHMARK(BM_EpisodeRandom)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EpisodeRandomArms)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EpisodeNaive50)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EpisodeOracle)->Unit(benchmark::kMicrosecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,247 @@
+// hublab experiment SCENARIO: tasks x runs x policies on all cores, resumable
+// and shardable; hublab merge: joins shards and summarises.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <thread>
+#include <tuple>
+
+#include "cli/commands.h"
+#include "cli/output_file.h"
+#include "cli/scenario_source.h"
+#include "experiment/plan.h"
+#include "experiment/summary.h"
+#include "report/summary_table.h"
+#include "runner/parallel_episodes.h"
+#include "runner/progress.h"
+#include "runner/results_file.h"
+#include "scenario/scenario_error.h"
+#include "scenario/task_select.h"
+
+namespace hublab::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExperimentArgs {
+  std::string scenario;
+  std::vector<std::string> policies;
+  std::vector<std::string> tasks = {"all"};
+  int runs = 25;
+  int steps = 0;
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  std::string out;
+  std::string shard = "1/1";
+  bool resume = false;
+  bool force = false;
+  bool quiet = false;
+  double memory_limit = 4096;
+};
+
+std::vector<std::string> default_policies(const Scenario& sc) {
+  if (sc.name == "paper-recommendation")
+    return {"random", "random-arms", "naive:T=50,teacher=2", "naive:T=100,teacher=2", "naive:T=200,teacher=2", "oracle"};
+  return {"random", "random-arms", "naive", "oracle"};
+}
+
+using Key = std::tuple<std::string, std::string, int>;
+Key key_of(const EpisodeRecord& r) { return {r.policy, r.task, r.run}; }
+
+// Sorts records into plan order so that summaries do not depend on which
+// thread finished first (floating-point sums are order-sensitive).
+void sort_in_plan_order(const ExperimentConfig& cfg, std::vector<EpisodeRecord>& records) {
+  std::map<Key, std::size_t> position;
+  const auto plan = plan_episodes(cfg);
+  for (std::size_t i = 0; i < plan.size(); ++i)
+    position[{cfg.policies[plan[i].policy], cfg.tasks[plan[i].task].name, plan[i].run}] = i;
+  std::sort(records.begin(), records.end(),
+            [&](const EpisodeRecord& a, const EpisodeRecord& b) { return position.at(key_of(a)) < position.at(key_of(b)); });
+}
+
+// Writes summary.json and prints the table.
+void summarize_into(const ExperimentConfig& cfg, std::vector<EpisodeRecord> records, const fs::path& dir) {
+  sort_in_plan_order(cfg, records);
+  const ExperimentSummary summary = summarize(cfg.scenario, cfg.tasks, cfg.policies, cfg.steps, records);
+  nlohmann::json doc = summary_to_json(summary, cfg.scenario);
+  doc["config"] = {{"runs", cfg.runs}, {"seed", cfg.seed}, {"policies", cfg.policies}};
+  write_file_atomically((dir / "summary.json").string(), doc.dump(1) + "\n");
+  print_summary_table(std::cout, summary, cfg.scenario);
+  std::cout << "\nsummary: " << (dir / "summary.json").string() << "\n";
+}
+
+std::vector<PolicyFactory> factories_for(const ExperimentConfig& cfg) {
+  std::vector<PolicyFactory> out;
+  for (const auto& p : cfg.policies) out.emplace_back(parse_policy_spec(p), cfg.scenario);
+  return out;
+}
+
+int experiment(const ExperimentArgs& a) {
+  // Everything is checked before anything is written.
+  ExperimentConfig cfg;
+  cfg.scenario = load_scenario(a.scenario, limits_from(a.memory_limit));
+  cfg.tasks = select_tasks(cfg.scenario, a.tasks);
+  cfg.policies = a.policies.empty() ? default_policies(cfg.scenario) : a.policies;
+  std::vector<std::string> sorted = cfg.policies;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) throw ScenarioError("--policies", "a policy is listed twice");
+  cfg.runs = a.runs;
+  cfg.steps = a.steps > 0 ? a.steps : cfg.scenario.steps;
+  cfg.seed = a.seed;
+  const auto factories = factories_for(cfg);
+  const Shard shard = parse_shard(a.shard);
+  const fs::path dir = a.out.empty() ? fs::path("results") / cfg.scenario.name : fs::path(a.out);
+  const fs::path file = dir / (shard.count == 1 ? std::string("episodes.jsonl")
+                                                : "episodes.shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".jsonl");
+  const nlohmann::json config_json = nlohmann::json::parse(config_to_json(cfg).dump());
+
+  std::vector<EpisodeRecord> records;
+  std::uintmax_t keep = 0;
+  const bool exists = fs::exists(file);
+  if (exists && !a.resume && !a.force)
+    throw ScenarioError("--out", file.string() + " exists: pass --resume to continue it or --force to start over");
+  if (exists && a.resume) {
+    ResultsContents old = read_results(file.string());
+    if (old.config != config_json)
+      throw ScenarioError("--resume", file.string() + " was written by a different configuration (scenario, tasks, policies, runs, steps or seed)");
+    if (old.shard != shard.text()) throw ScenarioError("--resume", file.string() + " holds shard " + old.shard + ", not " + shard.text());
+    records = std::move(old.records);
+    keep = old.complete_bytes;
+    if (old.partial_tail) std::cerr << "hublab: dropping the partial last line of " << file.string() << "\n";
+  }
+  std::map<Key, bool> done;
+  for (const auto& r : records) done[key_of(r)] = true;
+  const auto plan = plan_episodes(cfg);
+  std::vector<EpisodeKey> todo;
+  std::size_t in_shard = 0;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    if (!shard.contains(i)) continue;
+    ++in_shard;
+    const auto& k = plan[i];
+    if (!done.count({cfg.policies[k.policy], cfg.tasks[k.task].name, k.run})) todo.push_back(k);
+  }
+
+  fs::create_directories(dir);
+  ResultsWriter writer(file.string(), config_json, shard.text(), exists && a.resume, keep);
+  const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  if (!a.quiet || in_shard != todo.size())
+    std::cerr << "hublab: " << in_shard << " episodes in " << (shard.count > 1 ? "shard " + shard.text() : "the experiment") << ", "
+              << (in_shard - todo.size()) << " already done; " << jobs << " jobs; results in " << file.string() << "\n";
+  Progress progress("episodes", todo.size(), !a.quiet);
+  run_episodes(cfg, factories, todo, jobs, [&](const EpisodeRecord& rec) {
+    writer.append(rec);
+    records.push_back(rec);
+    progress.advance();
+  });
+  progress.finish();
+  if (shard.count > 1) {
+    std::cout << "shard " << shard.text() << " complete: " << records.size() << " episodes in " << file.string()
+              << "\njoin the shards with: hublab merge " << dir.string() << " --out <dir>\n";
+    return 0;
+  }
+  summarize_into(cfg, std::move(records), dir);
+  return 0;
+}
+
+struct MergeArgs {
+  std::vector<std::string> inputs;
+  std::string out;
+  bool force = false;
+};
+
+int merge(const MergeArgs& a) {
+  std::vector<std::string> files;
+  for (const auto& in : a.inputs) {
+    if (fs::is_directory(in)) {
+      std::vector<std::string> found;
+      for (const auto& e : fs::directory_iterator(in)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("episodes", 0) == 0 && e.path().extension() == ".jsonl") found.push_back(e.path().string());
+      }
+      std::sort(found.begin(), found.end());
+      if (found.empty()) throw ScenarioError("inputs", "no episodes*.jsonl files in " + in);
+      files.insert(files.end(), found.begin(), found.end());
+    } else {
+      files.push_back(in);
+    }
+  }
+  const fs::path dir(a.out);
+  const fs::path merged_path = dir / "episodes.jsonl";
+  for (const auto& f : files)
+    if (fs::exists(merged_path) && fs::equivalent(f, merged_path))
+      throw ScenarioError("--out", "an input is the merged output file itself; choose another --out");
+  if (fs::exists(merged_path) && !a.force) throw ScenarioError("--out", merged_path.string() + " exists: pass --force to replace it");
+
+  nlohmann::json config;
+  std::map<Key, EpisodeRecord> by_key;
+  for (const auto& f : files) {
+    ResultsContents c = read_results(f);
+    if (config.is_null()) config = c.config;
+    else if (c.config != config) throw ScenarioError("inputs", f + " belongs to a different experiment than " + files.front());
+    for (auto& r : c.records) {
+      const auto [it, inserted] = by_key.emplace(key_of(r), r);
+      if (!inserted && record_to_json(it->second) != record_to_json(r))
+        throw ScenarioError("inputs", "two different results for policy " + r.policy + ", task " + r.task + ", run " + std::to_string(r.run));
+    }
+  }
+  const ExperimentConfig cfg = config_from_json(config);
+  std::size_t missing = 0;
+  std::string example;
+  for (const auto& k : plan_episodes(cfg)) {
+    const Key key{cfg.policies[k.policy], cfg.tasks[k.task].name, k.run};
+    if (!by_key.count(key)) {
+      if (missing++ == 0) example = "policy " + std::get<0>(key) + ", task " + std::get<1>(key) + ", run " + std::to_string(k.run);
+    }
+  }
+  if (missing > 0)
+    throw ScenarioError("inputs", std::to_string(missing) + " episodes are missing (first: " + example + "): run or resume the missing shards");
+  if (by_key.size() != plan_episodes(cfg).size()) throw ScenarioError("inputs", "results for episodes outside the experiment's plan");
+
+  std::vector<EpisodeRecord> records;
+  for (auto& [k, r] : by_key) records.push_back(std::move(r));
+  sort_in_plan_order(cfg, records);
+  fs::create_directories(dir);
+  {
+    AtomicOutputFile out(merged_path.string());
+    out.stream() << nlohmann::json{{"hublab_results", 1}, {"shard", "1/1"}, {"config", config}}.dump() << '\n';
+    for (const auto& r : records) out.stream() << record_to_json(r).dump() << '\n';
+    out.commit();
+  }
+  std::cerr << "hublab: merged " << files.size() << " files, " << records.size() << " episodes into " << merged_path.string() << "\n";
+  summarize_into(cfg, std::move(records), dir);
+  return 0;
+}
+
+}  // namespace
+
+void add_experiment_commands(CLI::App& app, Action& action) {
+  static ExperimentArgs a;
+  auto* cmd = app.add_subcommand("experiment", "Run tasks x runs x policies on all cores, resumably, and summarise");
+  cmd->add_option("scenario", a.scenario, "Preset name or scenario file")->required();
+  cmd->add_option("-p,--policies", a.policies, "Policy specifications (default: the scenario's baselines)");
+  cmd->add_option("-t,--tasks", a.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
+  cmd->add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, 1'000'000));
+  cmd->add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, 10'000'000));
+  cmd->add_option("-s,--seed", a.seed, "Master seed: with the task and run it fixes each episode")->capture_default_str();
+  cmd->add_option("-j,--jobs", a.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  cmd->add_option("-o,--out", a.out, "Results folder (default: results/<scenario name>)");
+  cmd->add_option("--shard", a.shard, "Run only part i of n (1-based) of the episodes")->capture_default_str();
+  cmd->add_flag("--resume", a.resume, "Continue an interrupted run from its results file");
+  cmd->add_flag("--force", a.force, "Start over, replacing an existing results file");
+  cmd->add_flag("-q,--quiet", a.quiet, "No progress output");
+  add_memory_limit_option(*cmd, a.memory_limit);
+  cmd->callback([&action] {
+    if (a.resume && a.force) throw CLI::ValidationError("--resume and --force exclude each other");
+    action = [] { return experiment(a); };
+  });
+
+  static MergeArgs m;
+  auto* mc = app.add_subcommand("merge", "Join the shards of an experiment and summarise them");
+  mc->add_option("inputs", m.inputs, "Results files or folders holding episodes*.jsonl")->required();
+  mc->add_option("-o,--out", m.out, "Folder for the merged episodes.jsonl and summary.json")->required();
+  mc->add_flag("--force", m.force, "Replace an existing merged file");
+  mc->callback([&action] { action = [] { return merge(m); }; });
+}
+
+}  // namespace hublab::cli

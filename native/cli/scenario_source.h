@@ -1,0 +1,15 @@
+// Where the CLI gets a scenario: a built-in preset's name or a JSON file's path.
+#pragma once
+
+#include <string>
+
+#include "scenario/scenario.h"
+#include "scenario/validate.h"
+
+namespace hublab::cli {
+
+// Throws ScenarioError: unknown preset, unreadable file, or invalid content.
+Scenario load_scenario(const std::string& name_or_path, const ValidationLimits& limits);
+std::string read_text_file(const std::string& path, const std::string& field);
+
+}  // namespace hublab::cli

@@ -1,0 +1,34 @@
+// hublab: the native command-line program. See README.md and `hublab --help`.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "scenario/scenario_error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hublab: Hidden Utility Bandits and Active Teacher Selection"};
+  app.require_subcommand(1);
+  hublab::cli::Action action;
+  hublab::cli::add_list_commands(app, action);
+  hublab::cli::add_run_command(app, action);
+  hublab::cli::add_experiment_commands(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "hublab: error: " << e.what() << "\n(run `hublab --help` for usage)\n";
+    return 2;
+  }
+  try {
+    return action ? action() : 0;
+  } catch (const hublab::ScenarioError& e) {
+    std::cerr << "hublab: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "hublab: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,45 @@
+#include "runner/parallel_episodes.h"
+
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace hublab::cli {
+
+void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactory>& factories,
+                  const std::vector<EpisodeKey>& todo, int jobs, const std::function<void(const EpisodeRecord&)>& on_done) {
+  // The models are read-only after construction and shared by every thread.
+  const HubModel specific(config.scenario, Selection::Specific);
+  const HubModel general(config.scenario, Selection::General);
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex mutex;
+
+  auto worker = [&] {
+    while (!failed) {
+      const std::size_t i = next++;
+      if (i >= todo.size()) return;
+      const EpisodeKey& key = todo[i];
+      try {
+        const PolicyFactory& factory = factories[key.policy];
+        const HubModel& model = factory.selection() == Selection::Specific ? specific : general;
+        const EpisodeRecord rec = run_episode(factory, model, config.tasks[key.task], config.seed, key.run, config.steps);
+        std::lock_guard<std::mutex> lock(mutex);
+        on_done(rec);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!failed.exchange(true)) error = std::current_exception();
+      }
+    }
+  };
+  const int n = std::max(1, std::min<int>(jobs, static_cast<int>(todo.size())));
+  std::vector<std::thread> threads;
+  for (int t = 1; t < n; ++t) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
+}  // namespace hublab::cli

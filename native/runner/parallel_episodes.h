@@ -1,0 +1,20 @@
+// Runs a list of episodes on several threads. Each episode's seeds come from
+// (seed, task, run) alone, so the results do not depend on the job count or
+// on which thread ran what.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "experiment/plan.h"
+#include "policy/registry.h"
+
+namespace hublab::cli {
+
+// Runs `todo` with `jobs` threads and calls `on_done` (serialised, from the
+// worker threads) with each finished record. The first exception thrown by an
+// episode stops the remaining work and is rethrown here.
+void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactory>& factories,
+                  const std::vector<EpisodeKey>& todo, int jobs, const std::function<void(const EpisodeRecord&)>& on_done);
+
+}  // namespace hublab::cli

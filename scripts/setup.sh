@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Installs what hublab needs on Debian 12, if it is missing: the compilers and
+# build tools, Eigen, Catch2, nlohmann/json, CLI11, Google Benchmark and
+# Emscripten, all from Debian's packages. Safe to run again: it installs only
+# what is not there.
+set -euo pipefail
+
+packages=(cmake ninja-build g++ libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev libbenchmark-dev emscripten)
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+fi

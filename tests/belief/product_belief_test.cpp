@@ -1,0 +1,201 @@
+// The exact product belief against brute-force enumeration of the joint
+// posterior over every (utility, arm distributions) state.
+#include "belief/product_belief.h"
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cmath>
+
+#include "model/environment.h"
+#include "scenario/scenario_json.h"
+#include "support/small_scenarios.h"
+
+using namespace hublab;
+
+namespace {
+
+// The joint posterior computed the slow way: the prior of each state times the
+// product of the likelihoods of all observations, with the likelihoods written
+// out from the paper's definitions (not taken from the model or the belief).
+struct BruteForce {
+  const HubModel& m;
+  std::vector<HubState> states;
+  std::vector<double> weights;
+
+  explicit BruteForce(const HubModel& model) : m(model) {
+    const auto& g = m.grid();
+    const auto& prior = m.scenario().prior;
+    const auto nd = static_cast<std::uint32_t>(g.num_distributions());
+    for (std::uint32_t u = 0; u < g.num_utility_vectors(); ++u)
+      for (std::uint32_t d0 = 0; d0 < nd; ++d0)
+        for (std::uint32_t d1 = 0; d1 < nd; ++d1) {
+          double w = 1.0;
+          for (int i = 0; i < g.num_items(); ++i)
+            w *= prior.utility.empty() ? 1.0 : prior.utility[static_cast<std::size_t>(i)][static_cast<std::size_t>(g.level_of(u, i))];
+          w *= prior.arms.empty() ? 1.0 : prior.arms[0][d0] * prior.arms[1][d1];
+          states.push_back({u, {d0, d1}});
+          weights.push_back(w);
+        }
+    normalise();
+  }
+  void normalise() {
+    double t = 0;
+    for (double w : weights) t += w;
+    for (double& w : weights) w /= t;
+  }
+  void observe(int action, const Observation& o) {
+    const auto& g = m.grid();
+    for (std::size_t s = 0; s < states.size(); ++s) {
+      double lik;
+      if (m.is_arm(action)) {
+        lik = g.distributions()(states[s].arms[static_cast<std::size_t>(action)], o.item);
+      } else {
+        const auto& q = m.scenario().query_profile[static_cast<std::size_t>(o.pair)];
+        const double b = m.scenario().teachers[static_cast<std::size_t>(o.teacher)].beta;
+        const double ui = g.utilities()(states[s].utility, q.first), uj = g.utilities()(states[s].utility, q.second);
+        const double p_second = std::exp(b * uj) / (std::exp(b * ui) + std::exp(b * uj));
+        lik = o.label == 1 ? p_second : 1.0 - p_second;
+      }
+      weights[s] *= lik;
+    }
+    normalise();
+  }
+  double expect(const std::function<double(const HubState&)>& f) const {
+    double e = 0;
+    for (std::size_t s = 0; s < states.size(); ++s) e += weights[s] * f(states[s]);
+    return e;
+  }
+};
+
+void check_against(const ProductBelief& b, const BruteForce& bf) {
+  const auto& g = bf.m.grid();
+  constexpr double tol = 1e-12;
+  // Every joint probability.
+  for (std::size_t s = 0; s < bf.states.size(); ++s) REQUIRE(b.probability(bf.states[s]) == Approx(bf.weights[s]).margin(tol));
+  // Marginals of each item's level.
+  for (int i = 0; i < g.num_items(); ++i) {
+    const Eigen::VectorXd m = b.item_marginal(i);
+    for (Eigen::Index l = 0; l < m.size(); ++l)
+      CHECK(m[l] == Approx(bf.expect([&](const HubState& s) { return g.level_of(s.utility, i) == l ? 1.0 : 0.0; })).margin(tol));
+  }
+  // Posterior mean utilities, arm values and their standard deviations.
+  const Eigen::VectorXd mu = b.mean_utility();
+  for (int i = 0; i < g.num_items(); ++i)
+    CHECK(mu[i] == Approx(bf.expect([&](const HubState& s) { return g.utilities()(s.utility, i); })).margin(tol));
+  for (int k = 0; k < g.num_arms(); ++k) {
+    const double mean = bf.expect([&](const HubState& s) { return g.arm_value(s, k); });
+    const double second = bf.expect([&](const HubState& s) { return g.arm_value(s, k) * g.arm_value(s, k); });
+    CHECK(b.arm_value_mean(k) == Approx(mean).margin(tol));
+    CHECK(b.arm_value_sd(k) == Approx(std::sqrt(std::max(0.0, second - mean * mean))).margin(1e-9));
+  }
+  // MAP state and entropy.
+  std::size_t best = 0;
+  double h = 0;
+  for (std::size_t s = 0; s < bf.states.size(); ++s) {
+    if (bf.weights[s] > bf.weights[best] + 1e-15) best = s;
+    if (bf.weights[s] > 0) h -= bf.weights[s] * std::log(bf.weights[s]);
+  }
+  CHECK(b.probability(b.map_state()) == Approx(bf.weights[best]).margin(tol));
+  CHECK(b.entropy() == Approx(h).margin(1e-10));
+}
+
+}  // namespace
+
+TEST_CASE("the product belief equals the brute-force joint posterior (specific and general)") {
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::uniform_scenario()}) {
+    for (Selection sel : {Selection::Specific, Selection::General}) {
+      const HubModel m(sc, sel);
+      for (std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
+        INFO("scenario " << sc.name << " seed " << seed);
+        Rng pick(seed);
+        const HubState truth = m.grid().state_of(sc.tasks[0]);
+        Environment env(m, truth, seed + 100);
+        ProductBelief b(m);
+        BruteForce bf(m);
+        check_against(b, bf);
+        for (int t = 0; t < 40; ++t) {
+          const int a = static_cast<int>(pick.below(static_cast<std::uint64_t>(m.num_actions())));
+          const Observation o = env.step(a).observation;
+          b.update(a, o);
+          bf.observe(a, o);
+        }
+        check_against(b, bf);
+      }
+    }
+  }
+}
+
+TEST_CASE("an impossible observation throws and leaves the belief unchanged") {
+  const Scenario sc = testing::irregular_scenario();
+  const HubModel m(sc, Selection::Specific);
+  ProductBelief b(m);
+  // Items a and b from arm 0 leave only [.5, .5, 0]; item c is then impossible.
+  b.update_arm(0, 0);
+  b.update_arm(0, 1);
+  const Eigen::VectorXd before = b.arm_weights(0);
+  CHECK(before[4] == Approx(1.0));  // [.5, .5, 0] is the only distribution left
+  CHECK_THROWS_AS(b.update_arm(0, 2), std::domain_error);
+  CHECK(b.arm_weights(0) == before);
+  CHECK_THROWS_AS(b.update_arm(2, 0), std::out_of_range);
+  CHECK_THROWS_AS(b.update_preference(0, 9, 1), std::out_of_range);
+}
+
+TEST_CASE("a beta = 0 answer leaves the utility factor exactly unchanged") {
+  const Scenario sc = testing::irregular_scenario();
+  const HubModel m(sc, Selection::Specific);
+  ProductBelief b(m);
+  const Eigen::VectorXd before = b.utility_weights();
+  b.update_preference(2, 1, 1);
+  CHECK((b.utility_weights() - before).cwiseAbs().maxCoeff() < 1e-15);
+}
+
+TEST_CASE("samples follow the posterior (5 standard errors per utility vector)") {
+  const Scenario sc = testing::irregular_scenario();
+  const HubModel m(sc, Selection::Specific);
+  ProductBelief b(m);
+  b.update_preference(1, 0, 1);
+  b.update_arm(1, 1);
+  Rng rng(17);
+  const int n = 50000;
+  std::vector<int> counts(m.grid().num_utility_vectors(), 0);
+  std::vector<int> arm1(m.grid().num_distributions(), 0);
+  for (int k = 0; k < n; ++k) {
+    const HubState s = b.sample(rng);
+    ++counts[s.utility];
+    ++arm1[s.arms[1]];
+  }
+  for (std::size_t u = 0; u < counts.size(); ++u) {
+    const double p = b.utility_weights()[static_cast<Eigen::Index>(u)];
+    CHECK(std::abs(counts[u] - n * p) <= 5 * std::sqrt(n * p * (1 - p)) + 1e-9);
+  }
+  for (std::size_t d = 0; d < arm1.size(); ++d) {
+    const double p = b.arm_weights(1)[static_cast<Eigen::Index>(d)];
+    CHECK(std::abs(arm1[d] - n * p) <= 5 * std::sqrt(n * p * (1 - p)) + 1e-9);
+  }
+}
+
+TEST_CASE("the belief stays exact and small on a grid far beyond joint enumeration") {
+  // 6 items at 5 levels, 8 arms at resolution 4: 15625 x 126^8 (about 10^21) joint states.
+  const Scenario sc = parse_scenario(R"({
+    "items": ["i1","i2","i3","i4","i5","i6"], "arms": ["a1","a2","a3","a4","a5","a6","a7","a8"],
+    "teachers": [{"beta": 0.5}, {"beta": 4}],
+    "grid": {"utility_levels": [0, 1, 2, 3, 4], "arm_resolution": 4},
+    "truth": {"utility": [4, 0, 1, 3, 2, 2],
+              "arms": [[1,0,0,0,0,0],[0,0.25,0.75,0,0,0],[0,0,0,1,0,0],[0.25,0.25,0.25,0.25,0,0],
+                       [0,0,0,0,0.5,0.5],[0,0,0,0,0,1],[0.5,0.5,0,0,0,0],[0,0,0.25,0,0.75,0]]}
+  })");
+  const HubModel m(sc, Selection::Specific);
+  CHECK(m.grid().joint_size() > 9e20);
+  ProductBelief b(m);
+  Environment env(m, m.grid().state_of(sc.tasks[0]), 4);
+  Rng pick(8);
+  for (int t = 0; t < 2000; ++t) {
+    const int a = static_cast<int>(pick.below(static_cast<std::uint64_t>(m.num_actions())));
+    b.update(a, env.step(a).observation);
+  }
+  CHECK(b.utility_weights().sum() == Approx(1.0).margin(1e-12));
+  // After 2000 steps the mode of each arm's factor is its true distribution.
+  const HubState truth = m.grid().state_of(sc.tasks[0]);
+  CHECK(b.map_state().arms == truth.arms);
+  CHECK(b.best_arm() == m.grid().best_arm(truth));
+}

@@ -1,0 +1,109 @@
+#include "model/hub_model.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+
+#include "model/environment.h"
+#include "support/small_scenarios.h"
+
+using namespace hublab;
+
+namespace {
+
+// Every observation an action can produce.
+std::vector<Observation> all_observations(const HubModel& m, int action) {
+  std::vector<Observation> out;
+  if (m.is_arm(action)) {
+    for (int i = 0; i < m.grid().num_items(); ++i) out.push_back({i, -1, -1, -1});
+    return out;
+  }
+  for (int t = 0; t < m.num_teachers(); ++t)
+    for (int q = 0; q < static_cast<int>(m.scenario().query_profile.size()); ++q)
+      for (int l = 0; l < 2; ++l) out.push_back({-1, q, l, t});
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the Boltzmann preference matches equation 1 of the paper") {
+  // P(i > j) = exp(b u_i) / (exp(b u_i) + exp(b u_j)); label 1 means the second item wins.
+  const double b = 0.7, ui = 2.0, uj = -1.0;
+  CHECK(HubModel::prefer_second_probability(b, ui, uj) == Approx(std::exp(b * uj) / (std::exp(b * ui) + std::exp(b * uj))));
+  CHECK(HubModel::prefer_second_probability(0.0, 5.0, -5.0) == 0.5);
+  // Extreme gaps stay finite and exact.
+  CHECK(HubModel::prefer_second_probability(50.0, 8.0, -2.0) > 0.0);
+  CHECK(HubModel::prefer_second_probability(50.0, -2.0, 8.0) == 1.0);
+}
+
+TEST_CASE("observation probabilities sum to one for every state and action - both selection modes") {
+  const Scenario sc = testing::irregular_scenario();
+  for (Selection sel : {Selection::Specific, Selection::General}) {
+    const HubModel m(sc, sel);
+    CHECK(m.num_actions() == (sel == Selection::Specific ? 5 : 3));
+    for (std::uint32_t u = 0; u < m.grid().num_utility_vectors(); ++u)
+      for (std::uint32_t d = 0; d < m.grid().num_distributions(); ++d) {
+        const HubState s{u, {d, 5 - d}};
+        for (int a = 0; a < m.num_actions(); ++a) {
+          double total = 0.0;
+          for (const auto& o : all_observations(m, a)) total += m.observation_probability(s, a, o);
+          CHECK(total == Approx(1.0).margin(1e-12));
+        }
+      }
+  }
+}
+
+TEST_CASE("sampled observations follow observation_probability (5 standard errors)") {
+  const Scenario sc = testing::irregular_scenario();
+  for (Selection sel : {Selection::Specific, Selection::General}) {
+    const HubModel m(sc, sel);
+    const HubState s = m.grid().state_of(sc.tasks[0]);
+    Rng rng(99);
+    for (int a = 0; a < m.num_actions(); ++a) {
+      const int n = 60000;
+      std::map<std::tuple<int, int, int, int>, int> counts;
+      for (int k = 0; k < n; ++k) {
+        const Observation o = m.sample_observation(s, a, rng);
+        ++counts[{o.item, o.pair, o.label, o.teacher}];
+      }
+      for (const auto& o : all_observations(m, a)) {
+        const double p = m.observation_probability(s, a, o);
+        const int c = counts[{o.item, o.pair, o.label, o.teacher}];
+        CHECK(std::abs(c - n * p) <= 5 * std::sqrt(n * p * (1 - p)) + 1e-9);
+      }
+    }
+  }
+}
+
+TEST_CASE("rewards: expected arm utility - minus the answering teacher's cost") {
+  const Scenario sc = testing::irregular_scenario();
+  const HubModel spec(sc, Selection::Specific);
+  const HubModel gen(sc, Selection::General);
+  const HubState s = spec.grid().state_of(sc.tasks[0]);
+  CHECK(spec.expected_reward(s, 0) == Approx(1.25));
+  CHECK(spec.expected_reward(s, 3) == -0.5);
+  CHECK(spec.action_name(3) == "ask t2");
+  CHECK(gen.action_name(2) == "query");
+  CHECK(gen.expected_reward(s, 2) == Approx(-0.2));
+  CHECK(gen.step_reward(s, 2, Observation{-1, 0, 1, 1}) == -0.5);
+  CHECK(spec.query_action(2) == 4);
+  CHECK(gen.query_action(2) == 2);
+}
+
+TEST_CASE("the environment reports the drawn item's utility and the arm's expectation") {
+  const Scenario sc = testing::irregular_scenario();
+  const HubModel m(sc, Selection::Specific);
+  const HubState s = m.grid().state_of(sc.tasks[0]);
+  Environment env(m, s, 5);
+  for (int k = 0; k < 200; ++k) {
+    const StepOutcome o = env.step(0);
+    CHECK(o.expected_reward == Approx(1.25));
+    CHECK((o.reward == 2.0 || o.reward == 0.5));  // items a or c
+    CHECK(o.observation.item != 1);
+  }
+  const StepOutcome q = env.step(2);
+  CHECK(q.reward == -0.1);
+  CHECK(q.observation.teacher == 0);
+  CHECK_THROWS(env.step(5));
+  CHECK_THROWS(env.step(-1));
+}

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Command-line tests of `hublab`: exit codes, error messages, no half-written
+# output, reproducibility, job-count independence, resume and shard/merge.
+# Usage: cli_test.sh PATH/TO/hublab
+set -u
+hublab=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+ok() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
+
+# expect_error CODE PATTERN -- command...: exit code and a stderr line matching PATTERN.
+expect_error() {
+  local code=$1 pattern=$2
+  shift 3
+  "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  if [ "$got" -ne "$code" ]; then fail "$* exited $got, expected $code"; cat "$work/err"; return; fi
+  if ! grep -q -- "$pattern" "$work/err"; then fail "$*: stderr lacks '$pattern':"; cat "$work/err"; return; fi
+  ok
+}
+expect_same() { if cmp -s "$1" "$2"; then ok; else fail "$3: $1 and $2 differ"; fi; }
+
+cd "$work" || exit 1
+
+# --- listing and showing
+"$hublab" list | grep -q "paper-recommendation" && ok || fail "list shows the presets"
+"$hublab" show fruit >fruit.json && "$hublab" validate fruit.json | grep -q "ok" && ok || fail "show output validates"
+
+# --- bad input: exit 2, the field named, nothing written
+expect_error 2 "neither a preset" -- "$hublab" run no-such-scenario
+sed 's/"beta": 0.2/"beta": -1/' fruit.json >bad_beta.json
+expect_error 2 "teachers\[0\].beta: rationality must be >= 0" -- "$hublab" run bad_beta.json -o trace.csv
+[ ! -e trace.csv ] && ok || fail "a rejected run wrote its output file"
+expect_error 2 "bad_beta.json: teachers\[0\].beta" -- "$hublab" validate fruit.json bad_beta.json
+sed 's/"utility": \[/"utility": [9, /; s/8.0,/ /' fruit.json >off_grid.json
+expect_error 2 "utility" -- "$hublab" validate off_grid.json
+printf '{"items": ["a",' >broken.json
+expect_error 2 "not valid JSON" -- "$hublab" validate broken.json
+expect_error 2 "policy naive.T" -- "$hublab" run fruit -p naive:T=-3
+expect_error 2 "unknown policy" -- "$hublab" experiment fruit -p bogus -o exp_bad
+[ ! -e exp_bad ] && ok || fail "a rejected experiment created its folder"
+expect_error 2 "run: 0 not in range\|--runs" -- "$hublab" experiment fruit -r 0 -o exp_bad
+expect_error 2 "grid: the exact belief needs" -- "$hublab" validate --memory-limit 0.001 paper-recommendation
+expect_error 2 "tasks" -- "$hublab" experiment paper-recommendation -t nope -o exp_bad
+expect_error 2 "\-\-shard" -- "$hublab" experiment fruit --shard 3/2 -o exp_bad
+expect_error 2 "error" -- "$hublab" frobnicate
+
+# --- traces: one line per step, reproducible from the seed
+"$hublab" run paper-recommendation -t 1217 -p random -n 50 -s 7 -o a.csv 2>/dev/null
+"$hublab" run paper-recommendation -t 1217 -p random -n 50 -s 7 >b.csv 2>/dev/null
+"$hublab" run paper-recommendation -t 1217 -p random -n 50 -s 8 >c.csv 2>/dev/null
+[ "$(wc -l <a.csv)" -eq 51 ] && ok || fail "csv trace has a header and 50 steps"
+expect_same a.csv b.csv "same seed, same trace"
+cmp -s a.csv c.csv && fail "different seeds gave the same trace" || ok
+"$hublab" run fruit -f jsonl -n 20 >t.jsonl 2>/dev/null
+[ "$(grep -c '"belief_entropy"' t.jsonl)" -eq 20 ] && ok || fail "jsonl trace has 20 steps"
+
+# --- experiments: job count does not matter
+exp=(experiment paper-recommendation -t 1217 1245 3514 -r 4 -n 300 -q -p random naive:T=30,teacher=2 oracle)
+"$hublab" "${exp[@]}" -j 1 -o e1 >e1.txt || fail "experiment -j 1"
+"$hublab" "${exp[@]}" -j 2 -o e2 >e2.txt || fail "experiment -j 2"
+expect_same e1/summary.json e2/summary.json "summaries with 1 and 2 jobs"
+[ "$(wc -l <e1/episodes.jsonl)" -eq 37 ] && ok || fail "36 episodes and a header"
+grep -q "oracle" e1.txt && ok || fail "the table lists the oracle"
+
+# --- an existing results file is neither overwritten nor mixed with another configuration
+expect_error 2 "exists: pass --resume" -- "$hublab" "${exp[@]}" -o e1
+expect_error 2 "different configuration" -- "$hublab" "${exp[@]}" -s 2 -o e1 --resume
+
+# --- resume after an interruption: keep the header and 10 episodes, and half a line
+mkdir -p e3
+head -n 11 e1/episodes.jsonl >e3/episodes.jsonl
+sed -n 12p e1/episodes.jsonl | head -c 100 >>e3/episodes.jsonl
+"$hublab" "${exp[@]}" -o e3 --resume 2>e3.err >/dev/null || fail "resume"
+grep -q "dropping the partial last line" e3.err && ok || fail "resume reports the partial line"
+grep -q "36 episodes in the experiment, 10 already done" e3.err && ok || fail "resume counts the finished episodes"
+expect_same e1/summary.json e3/summary.json "resumed and uninterrupted summaries"
+[ "$(wc -l <e3/episodes.jsonl)" -eq 37 ] && ok || fail "resume neither loses nor repeats episodes"
+"$hublab" "${exp[@]}" -o e3 --resume >/dev/null 2>&1 && ok || fail "resuming a finished experiment"
+[ "$(wc -l <e3/episodes.jsonl)" -eq 37 ] && ok || fail "resuming a finished experiment adds nothing"
+
+# --- shards and merge
+for i in 1 2 3; do "$hublab" "${exp[@]}" --shard $i/3 -o shards >/dev/null || fail "shard $i/3"; done
+[ ! -e shards/summary.json ] && ok || fail "a shard writes no summary"
+expect_error 2 "episodes are missing" -- "$hublab" merge shards/episodes.shard-1-of-3.jsonl shards/episodes.shard-2-of-3.jsonl -o merged_bad
+"$hublab" merge shards -o merged >/dev/null 2>&1 || fail "merge"
+expect_same e1/summary.json merged/summary.json "merged shards and a single run"
+"$hublab" merge shards e3/episodes.jsonl -o merged2 >/dev/null 2>&1 && ok || fail "merging overlapping results of one experiment"
+expect_same e1/summary.json merged2/summary.json "merged overlapping results"
+"$hublab" "${exp[@]}" -s 5 --shard 1/3 -o other >/dev/null
+expect_error 2 "different experiment" -- "$hublab" merge shards other -o merged3
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,151 @@
+#include "scenario/scenario_json.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+
+#include "scenario/scenario_error.h"
+#include "scenario/validate.h"
+
+using namespace hublab;
+using nlohmann::json;
+
+namespace {
+
+json base() {
+  return json::parse(R"({
+    "name": "base",
+    "items": ["x", "y", "z"],
+    "arms": ["p", "q"],
+    "teachers": [{"name": "a", "beta": 1.0, "cost": 0.5}, {"name": "b", "beta": 3.0}],
+    "discount": 0.95,
+    "steps": 100,
+    "grid": {"utility_levels": [0, 5, 10], "arm_resolution": 2},
+    "truth": {"utility": [0, 5, 10], "arms": [[0.5, 0.5, 0], [0, 0, 1]]}
+  })");
+}
+
+// Applies `patch` to the base document and returns the error's field.
+std::string field_of_error(const std::function<void(json&)>& patch) {
+  json doc = base();
+  patch(doc);
+  try {
+    scenario_from_json(doc);
+  } catch (const ScenarioError& e) {
+    return e.field();
+  }
+  return "(accepted)";
+}
+
+}  // namespace
+
+TEST_CASE("a valid scenario parses - with defaults filled in") {
+  const Scenario sc = scenario_from_json(base());
+  CHECK(sc.items.size() == 3);
+  CHECK(sc.teachers[1].cost == 0.0);
+  CHECK(sc.query_profile.size() == 6);  // uniform over ordered pairs
+  CHECK(sc.arm_distributions.size() == 6);
+  CHECK(sc.tasks.size() == 1);
+  CHECK(sc.tasks[0].name == "truth");
+  CHECK(sc.utility_levels.size() == 3);
+}
+
+TEST_CASE("every malformed or inconsistent field is rejected by name") {
+  CHECK(field_of_error([](json& d) { d["items"] = json::array(); }) == "items");
+  CHECK(field_of_error([](json& d) { d["items"] = "xyz"; }) == "items");
+  CHECK(field_of_error([](json& d) { d["items"][2] = "x"; }) == "items[2]");
+  CHECK(field_of_error([](json& d) { d["items"][1] = ""; }) == "items[1]");
+  CHECK(field_of_error([](json& d) { d["arms"][1] = "p"; }) == "arms[1]");
+  CHECK(field_of_error([](json& d) { d["teachers"] = json::array(); }) == "teachers");
+  CHECK(field_of_error([](json& d) { d["teachers"][0]["beta"] = -1; }) == "teachers[0].beta");
+  CHECK(field_of_error([](json& d) { d["teachers"][1]["cost"] = -0.5; }) == "teachers[1].cost");
+  CHECK(field_of_error([](json& d) { d["teachers"][0]["beta"] = "high"; }) == "teachers[0].beta");
+  CHECK(field_of_error([](json& d) { d["teachers"][1]["name"] = "a"; }) == "teachers[1].name");
+  CHECK(field_of_error([](json& d) { d["teachers"][0]["rationality"] = 1; }) == "teachers[0].rationality");
+  CHECK(field_of_error([](json& d) { d["discount"] = 0; }) == "discount");
+  CHECK(field_of_error([](json& d) { d["discount"] = 1.5; }) == "discount");
+  CHECK(field_of_error([](json& d) { d["steps"] = 0; }) == "steps");
+  CHECK(field_of_error([](json& d) { d["steps"] = 2.5; }) == "steps");
+  CHECK(field_of_error([](json& d) { d["colour"] = "red"; }) == "colour");
+  CHECK(field_of_error([](json& d) { d["grid"]["resolution"] = 2; }) == "grid.resolution");
+  CHECK(field_of_error([](json& d) { d["grid"]["arm_distributions"] = {{1, 0, 0}}; }) == "grid");
+  CHECK(field_of_error([](json& d) { d["grid"].erase("arm_resolution"); }) == "grid");
+  CHECK(field_of_error([](json& d) { d["grid"]["arm_resolution"] = 0; }) == "grid.arm_resolution");
+  CHECK(field_of_error([](json& d) { d["grid"]["utility_levels"] = {0, 5, 5}; }) == "grid.utility_levels[0][2]");
+  CHECK(field_of_error([](json& d) { d["grid"]["utility_levels"] = {{0, 1}, {0, 1}}; }) == "grid.utility_levels");
+  CHECK(field_of_error([](json& d) {
+          d["grid"].erase("arm_resolution");
+          d["grid"]["arm_distributions"] = {{0.5, 0.5, 0}, {0.2, 0.2, 0.2}, {0, 0, 1}};
+        }) == "grid.arm_distributions[1]");
+  CHECK(field_of_error([](json& d) {
+          d["grid"].erase("arm_resolution");
+          d["grid"]["arm_distributions"] = {{0.5, 0.5, 0}, {0.5, 0.5, 0}, {0, 0, 1}};
+        }) == "grid.arm_distributions");
+  CHECK(field_of_error([](json& d) { d["truth"]["utility"] = {0, 5, 7}; }) == "truth.utility");
+  CHECK(field_of_error([](json& d) { d["truth"]["utility"] = {0, 5}; }) == "truth.utility");
+  CHECK(field_of_error([](json& d) { d["truth"]["arms"][0] = {0.5, 0.4, 0}; }) == "truth.arms[0]");
+  CHECK(field_of_error([](json& d) { d["truth"]["arms"][1] = {0.25, 0.25, 0.5}; }) == "truth.arms[1]");
+  CHECK(field_of_error([](json& d) { d["truth"]["arms"] = {{1, 0, 0}}; }) == "truth.arms");
+  CHECK(field_of_error([](json& d) { d["query_profile"] = {{{"pair", {"x", "x"}}}}; }) == "query_profile[0].pair");
+  CHECK(field_of_error([](json& d) { d["query_profile"] = {{{"pair", {"x", "w"}}}}; }) == "query_profile[0].pair[1]");
+  CHECK(field_of_error([](json& d) { d["query_profile"] = {{{"pair", {0, 1}}, {"weight", -1}}}; }) == "query_profile[0].weight");
+  CHECK(field_of_error([](json& d) { d["query_profile"] = {{{"pair", {0, 1}}}, {{"pair", {"x", "y"}}}}; }) == "query_profile[1].pair");
+  CHECK(field_of_error([](json& d) { d["query_profile"] = {{{"pair", {0, 1}}, {"weight", 0}}}; }) == "query_profile");
+  CHECK(field_of_error([](json& d) { d["prior"] = {{"utility", {{1, 1}, {1, 1, 1}, {1, 1, 1}}}}; }) == "prior.utility[0]");
+  CHECK(field_of_error([](json& d) { d["prior"] = {{"utility", "flat"}}; }) == "prior.utility");
+  CHECK(field_of_error([](json& d) { d["prior"] = {{"arms", {{1, 1, 1, 1, 1, 1}, {1, 1, 1, 1, 1, -1}}}}; }) == "prior.arms[1][5]");
+  CHECK(field_of_error([](json& d) { d["prior"] = {{"utility", {{0, 1, 1}, {1, 1, 1}, {1, 1, 1}}}}; }) == "truth.utility");
+  CHECK(field_of_error([](json& d) { d["tasks"] = {d["truth"]}; }) == "truth");
+  CHECK(field_of_error([](json& d) {
+          d["truth"]["name"] = "same";
+          d["tasks"] = {d["truth"], d["truth"]};
+          d.erase("truth");
+        }) == "tasks[1].name");
+}
+
+TEST_CASE("malformed JSON and non-finite numbers are rejected") {
+  CHECK_THROWS_WITH(parse_scenario("{\"items\": [\"a\", "), Catch::Contains("(document)"));
+  // JSON cannot spell NaN or infinity; nlohmann writes them as null, a non-number.
+  json doc = base();
+  doc["teachers"][0]["beta"] = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(scenario_from_json(doc), Catch::Contains("teachers[0].beta"));
+  // A Scenario built in code can hold them: validation catches it.
+  Scenario sc = scenario_from_json(base());
+  sc.teachers[1].beta = std::nan("");
+  CHECK_THROWS_WITH(validate_scenario(sc), Catch::Contains("teachers[1].beta: must be a finite number"));
+  sc = scenario_from_json(base());
+  sc.utility_levels[0][1] = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(validate_scenario(sc), Catch::Contains("grid.utility_levels[0][1]"));
+}
+
+TEST_CASE("grids too large for the memory limit are rejected - large product grids accepted") {
+  json doc = base();
+  doc["items"] = json::array();
+  for (int i = 0; i < 12; ++i) doc["items"].push_back("item" + std::to_string(i));
+  doc["grid"]["utility_levels"] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};  // 10^12 utility vectors
+  doc.erase("truth");
+  CHECK_THROWS_WITH(scenario_from_json(doc), Catch::Contains("grid: the exact belief needs") && Catch::Contains("memory limit"));
+
+  // 6 items at 5 levels, 8 arms at resolution 4: about 10^21 joint states, a small product belief.
+  json big = base();
+  big["items"] = {"i1", "i2", "i3", "i4", "i5", "i6"};
+  big["arms"] = {"a1", "a2", "a3", "a4", "a5", "a6", "a7", "a8"};
+  big["grid"] = {{"utility_levels", {0, 1, 2, 3, 4}}, {"arm_resolution", 4}};
+  big.erase("truth");
+  const Scenario sc = scenario_from_json(big);
+  CHECK(belief_memory_bytes(sc) < 2.0 * 1024 * 1024);
+  ValidationLimits tight;
+  tight.memory_bytes = 1024;
+  CHECK_THROWS_WITH(validate_scenario(sc, tight), Catch::Contains("grid"));
+}
+
+TEST_CASE("scenario_to_json round-trips every field") {
+  json doc = base();
+  doc["query_profile"] = {{{"pair", {"z", "x"}}, {"weight", 2.5}}, {{"pair", {"x", "y"}}}};
+  doc["prior"] = {{"utility", {{1, 2, 3}, {1, 1, 1}, {3, 2, 1}}}, {"arms", "uniform"}};
+  const Scenario sc = scenario_from_json(doc);
+  const json out = scenario_to_json(sc);
+  CHECK(out["query_profile"][0]["weight"] == 2.5);
+  CHECK(out["prior"]["utility"][2][0] == 3);
+  CHECK(scenario_to_json(scenario_from_json(out)) == out);
+}
