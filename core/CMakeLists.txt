@@ -11,11 +11,16 @@ add_library(hublab_core STATIC
   model/hub_model.cpp
   model/environment.cpp
   belief/product_belief.cpp
+  belief/history_posteriors.cpp
   policy/policy.cpp
   policy/policy_options.cpp
   policy/baselines.cpp
   policy/naive.cpp
+  policy/myopic.cpp
   policy/registry.cpp
+  ats/hub_planning_model.cpp
+  ats/leaf_values.cpp
+  ats/ats_policy.cpp
   experiment/episode.cpp
   experiment/summary.cpp
   experiment/plan.cpp

@@ -17,6 +17,8 @@ add_executable(hublab_core_tests
   policy/registry_test.cpp
   experiment/summary_test.cpp
   experiment/episode_test.cpp
+  planner/pomcpow_test.cpp
+  ats/ats_test.cpp
 )
 target_include_directories(hublab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hublab_core_tests PRIVATE hublab_core hublab_test_main)

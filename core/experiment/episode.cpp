@@ -23,14 +23,15 @@ int step_code(const HubModel& model, int action, const Observation& obs) {
 }
 
 EpisodeRecord run_episode(const PolicyFactory& factory, const HubModel& model, const Task& task, std::uint64_t master_seed,
-                          int run, int steps, const std::function<void(const StepTrace&)>& on_step) {
+                          int run, int steps, const std::function<void(const StepTrace&)>& on_step,
+                          const std::function<double()>& clock) {
   if (model.selection() != factory.selection())
     throw std::invalid_argument("run_episode: the model's selection mode differs from the policy's");
   const HubState truth = model.grid().state_of(task);
   Environment world(model, truth, episode_seed(master_seed, task.name, run, Stream::World));
   ProductBelief belief(model);
-  const PolicyContext ctx{model, episode_seed(master_seed, task.name, run, Stream::Policy), run,
-                          factory.reads_truth() ? &truth : nullptr};
+  const PolicyContext ctx{model, episode_seed(master_seed, task.name, run, Stream::Policy), run, steps,
+                          factory.reads_truth() ? &truth : nullptr, clock};
   auto policy = factory.make(ctx);
 
   EpisodeRecord rec;

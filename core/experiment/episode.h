@@ -51,8 +51,10 @@ struct StepTrace {
 int step_code(const HubModel& model, int action, const Observation& obs);
 
 // Runs one episode of `steps` steps. `model` must use the factory's selection
-// mode. `on_step`, if set, sees every step.
+// mode. `on_step`, if set, sees every step; `clock` (seconds), if set, is
+// handed to the policy for wall-clock budgets.
 EpisodeRecord run_episode(const PolicyFactory& factory, const HubModel& model, const Task& task, std::uint64_t master_seed,
-                          int run, int steps, const std::function<void(const StepTrace&)>& on_step = {});
+                          int run, int steps, const std::function<void(const StepTrace&)>& on_step = {},
+                          const std::function<double()>& clock = {});
 
 }  // namespace hublab

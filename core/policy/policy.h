@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "belief/product_belief.h"
@@ -19,9 +20,13 @@ struct PolicyContext {
   const HubModel& model;   // the HUB-POMDP the policy acts in
   std::uint64_t seed = 0;  // the seed of the policy's own random stream
   int run = 0;             // 0-based run index of the episode within its task
+  int steps = 0;           // the episode's length (planners with a horizon read it)
   // The true state. Only reference policies read it, and say so: the oracle,
   // and naive's emulation of the original code's pooling bug.
   const HubState* truth = nullptr;
+  // Seconds since any fixed origin, for wall-clock budgets; empty where the
+  // front end has no clock (core/ itself never reads one).
+  std::function<double()> clock;
 };
 
 // A policy's final estimates, for the L2 error figures.

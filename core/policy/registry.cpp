@@ -1,13 +1,26 @@
 #include "policy/registry.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
+#include "ats/ats_policy.h"
 #include "policy/baselines.h"
+#include "policy/myopic.h"
 #include "policy/naive.h"
 #include "scenario/scenario_error.h"
 
 namespace hublab {
 namespace {
+
+constexpr const char* kAtsHelp =
+    "queries=1000 tree queries per step; depth=4; c=1 UCB constant; k_action=10, alpha_action=0.5, k_obs=10, "
+    "alpha_obs=0.5 progressive widening; criterion=maxq|maxtries; rollout=best-arm|best-arm-particle|random-arm|"
+    "random-action|posterior (best-arm: best under the exact posterior of the leaf; best-arm-particle: the original "
+    "code's clairvoyant reading); gamma=<planning discount, default the scenario's>; reuse=0|1 tree reuse; "
+    "max_nodes=200000 memory budget; time=<seconds per step, needs the native clock; not reproducible>; "
+    "depth_limit_value=0|1; exact_rewards=0|1 tree rewards from each node's exact posterior; backup=sampled|expected (expected: children weighted by exact observation probabilities); expand_all=0|1 create every observation child at once (with backup=expected)";
+constexpr double kPosteriorUcb = 10.0;
 
 // A teacher given by 1-based index or by name.
 int teacher_option(PolicyOptions& opts, const Scenario& sc, int fallback) {
@@ -35,6 +48,35 @@ int median_beta_teacher(const Scenario& sc) {
   return order[(order.size() - 1) / 2];
 }
 
+// The options shared by the ATS family; `leaf` is the default leaf estimator.
+AtsOptions ats_options(PolicyOptions& opts, LeafKind leaf, double ucb_c) {
+  AtsOptions o;
+  auto& s = o.search;
+  s.tree_queries = opts.get_int("queries", 1000, 1, 100'000'000);
+  s.max_depth = opts.get_int("depth", 4, 1, 100'000);
+  s.ucb_c = opts.get_double("c", ucb_c, 0.0, 1e12);
+  s.k_action = opts.get_double("k_action", 10.0, 0.0, 1e12);
+  s.alpha_action = opts.get_double("alpha_action", 0.5, 0.0, 1.0);
+  s.k_observation = opts.get_double("k_obs", 10.0, 0.0, 1e12);
+  s.alpha_observation = opts.get_double("alpha_obs", 0.5, 0.0, 1.0);
+  s.final_criterion = opts.get_choice("criterion", "maxq", {"maxq", "maxtries"}) == "maxq" ? planner::FinalCriterion::MaxQ
+                                                                                         : planner::FinalCriterion::MaxTries;
+  s.reuse_tree = opts.get_bool("reuse", false);
+  s.backup = opts.get_choice("backup", leaf == LeafKind::Posterior ? "expected" : "sampled", {"sampled", "expected"}) == "sampled"
+                 ? planner::Backup::Sampled
+                 : planner::Backup::Expected;
+  s.max_observation_nodes = static_cast<std::size_t>(opts.get_int("max_nodes", 200'000, 16, 100'000'000));
+  s.max_time = opts.get_double("time", std::numeric_limits<double>::infinity(), 1e-6, std::numeric_limits<double>::infinity());
+  o.leaf = parse_leaf_kind(opts.get_text("rollout", leaf == LeafKind::Posterior ? "posterior" : "best-arm"), opts.field("rollout"));
+  s.estimate_at_depth_limit = opts.get_bool("depth_limit_value", o.leaf == LeafKind::Posterior);
+  // The posterior leaf is the value of exploiting the posterior forever: a policy the agent can follow.
+  s.leaf_is_lower_bound = o.leaf == LeafKind::Posterior && s.backup == planner::Backup::Expected;
+  s.expand_all_observations = opts.get_bool("expand_all", s.backup == planner::Backup::Expected);
+  o.planning_discount = opts.get_double("gamma", -1.0, -1.0, 1.0);
+  o.exact_rewards = opts.get_bool("exact_rewards", o.leaf == LeafKind::Posterior);
+  return o;
+}
+
 }  // namespace
 
 std::vector<PolicyInfo> list_policies() {
@@ -46,6 +88,13 @@ std::vector<PolicyInfo> list_policies() {
        "eps=1e-6 clamp of P^; pool=0|1 emulates the original code's pooling across runs",
        false},
       {"oracle", "always pulls the true best arm (reads the true state)", "", true},
+      {"myopic", "one-step value of information on the exact belief (after Barnett et al.)", "", false},
+      {"ats", "the paper's ATS: POMCPOW on the HUB-POMDP, one action per teacher (specific selection)", kAtsHelp, false},
+      {"ats-general", "ATS with general selection: one query action, the teacher drawn at random", kAtsHelp, false},
+      {"ats-posterior",
+       "ATS that values information correctly: leaves are worth exploiting their exact posterior for the rest of "
+       "the episode",
+       std::string(kAtsHelp) + "; defaults here: rollout=posterior, c=" + std::to_string(kPosteriorUcb), false},
   };
 }
 
@@ -70,6 +119,19 @@ PolicyFactory::PolicyFactory(const PolicySpec& spec, const Scenario& sc) : spec_
     o.pool = opts.get_bool("pool", false);
     reads_truth_ = o.pool;
     build_ = [o](const PolicyContext& ctx) { return std::make_unique<NaivePolicy>(ctx, o); };
+  } else if (spec_.name == "myopic") {
+    build_ = [](const PolicyContext& ctx) { return std::make_unique<MyopicPolicy>(ctx); };
+  } else if (spec_.name == "ats" || spec_.name == "ats-general" || spec_.name == "ats-posterior") {
+    const bool posterior = spec_.name == "ats-posterior";
+    const AtsOptions o = ats_options(opts, posterior ? LeafKind::Posterior : LeafKind::BestArm, posterior ? kPosteriorUcb : 1.0);
+    selection_ = spec_.name == "ats-general" ? Selection::General : Selection::Specific;
+    build_ = [o](const PolicyContext& ctx) {
+      AtsOptions with_clock = o;
+      with_clock.search.clock = ctx.clock;
+      if (std::isfinite(o.search.max_time) && !ctx.clock)
+        throw ScenarioError("policy ats.time", "a time budget needs a clock, which this front end does not provide");
+      return std::make_unique<AtsPolicy>(ctx, with_clock);
+    };
   } else {
     std::string names;
     for (const auto& p : list_policies()) names += (names.empty() ? "" : ", ") + p.name;

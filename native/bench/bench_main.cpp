@@ -2,6 +2,7 @@
 // Figures and the machine they came from are kept in docs/PERFORMANCE.md.
 #include <benchmark/benchmark.h>
 
+#include "ats/ats_policy.h"
 #include "belief/product_belief.h"
 #include "experiment/episode.h"
 #include "model/environment.h"
@@ -64,8 +65,55 @@ void BM_EpisodeRandomArms(benchmark::State& s) { episodes(s, "random-arms"); }
 void BM_EpisodeNaive50(benchmark::State& s) { episodes(s, "naive:T=50,teacher=2"); }
 void BM_EpisodeOracle(benchmark::State& s) { episodes(s, "oracle"); }
 
+// One ATS decision (a full search) on paper task 1217: at the start (the
+// prior) and after 100 steps of random play. Items are tree queries.
+void ats_search(benchmark::State& state, const char* spec, int warmup_steps) {
+  const Scenario sc = load_preset("paper-recommendation");
+  const PolicyFactory f(parse_policy_spec(spec), sc);
+  const HubModel m(sc, f.selection());
+  const HubState truth = m.grid().state_of(sc.tasks[0]);
+  ProductBelief belief(m);
+  Rng rng(3);
+  for (int t = 0; t < warmup_steps; ++t) {
+    const int a = static_cast<int>(rng.below(static_cast<std::uint64_t>(m.num_actions())));
+    belief.update(a, m.sample_observation(truth, a, rng));
+  }
+  auto policy = f.make(PolicyContext{m, 1, 0, sc.steps, nullptr});
+  int queries = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(policy->act(belief));
+    queries += dynamic_cast<AtsPolicy&>(*policy).last_search().queries;
+  }
+  state.SetItemsProcessed(queries);
+}
+
+void BM_AtsSearchPrior(benchmark::State& s) { ats_search(s, "ats", 0); }
+void BM_AtsSearchMidEpisode(benchmark::State& s) { ats_search(s, "ats", 100); }
+void BM_AtsParticleSearchPrior(benchmark::State& s) { ats_search(s, "ats:rollout=best-arm-particle", 0); }
+void BM_AtsGeneralSearchPrior(benchmark::State& s) { ats_search(s, "ats-general", 0); }
+void BM_AtsPosteriorSearchPrior(benchmark::State& s) { ats_search(s, "ats-posterior", 0); }
+void BM_AtsPosteriorSearchMidEpisode(benchmark::State& s) { ats_search(s, "ats-posterior", 100); }
+
+// One myopic decision on the paper grid.
+void BM_MyopicStep(benchmark::State& state) {
+  const Scenario sc = load_preset("paper-recommendation");
+  const PolicyFactory f(parse_policy_spec("myopic"), sc);
+  const HubModel m(sc, Selection::Specific);
+  ProductBelief belief(m);
+  auto policy = f.make(PolicyContext{m, 1, 0, sc.steps, nullptr});
+  for (auto _ : state) benchmark::DoNotOptimize(policy->act(belief));
+  state.SetItemsProcessed(state.iterations());
+}
+
 }  // namespace
 
+BENCHMARK(BM_AtsSearchPrior)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AtsSearchMidEpisode)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AtsParticleSearchPrior)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AtsGeneralSearchPrior)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AtsPosteriorSearchPrior)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AtsPosteriorSearchMidEpisode)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MyopicStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BeliefUpdatePaper);
 BENCHMARK(BM_BeliefUpdateLargeGrid);
 BENCHMARK(BM_EpisodeRandom)->Unit(benchmark::kMicrosecond);

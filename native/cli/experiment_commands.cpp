@@ -27,6 +27,7 @@ namespace fs = std::filesystem;
 struct ExperimentArgs {
   std::string scenario;
   std::vector<std::string> policies;
+  std::string suite = "main";
   std::vector<std::string> tasks = {"all"};
   int runs = 25;
   int steps = 0;
@@ -40,10 +41,24 @@ struct ExperimentArgs {
   double memory_limit = 4096;
 };
 
-std::vector<std::string> default_policies(const Scenario& sc) {
-  if (sc.name == "paper-recommendation")
-    return {"random", "random-arms", "naive:T=50,teacher=2", "naive:T=100,teacher=2", "naive:T=200,teacher=2", "oracle"};
-  return {"random", "random-arms", "naive", "oracle"};
+// The policy lists of the named suites (--suite); --policies overrides them.
+std::vector<std::string> suite_policies(const Scenario& sc, const std::string& suite) {
+  const bool paper = sc.name == "paper-recommendation";
+  const std::string t = paper ? ",teacher=2" : "";
+  if (suite == "main") {
+    if (paper)
+      return {"ats", "ats-general", "naive:T=50,teacher=2", "naive:T=100,teacher=2", "naive:T=200,teacher=2", "random",
+              "random-arms", "ats-posterior", "myopic", "oracle"};
+    return {"ats", "ats-general", "naive", "random", "random-arms", "ats-posterior", "myopic", "oracle"};
+  }
+  if (suite == "baselines")
+    return {"random", "random-arms", "naive:T=50" + t, "naive:T=100" + t, "naive:T=200" + t,
+            "naive:T=50" + t + ",pool=1,estimator=original", "naive:T=100" + t + ",pool=1,estimator=original",
+            "naive:T=200" + t + ",pool=1,estimator=original", "myopic", "oracle"};
+  if (suite == "selection") return {"ats", "ats-general", "ats:gamma=1", "ats-general:gamma=1"};
+  if (suite == "rollouts")
+    return {"ats:rollout=best-arm", "ats:rollout=best-arm-particle", "ats:rollout=random-arm", "ats:rollout=random-action"};
+  throw ScenarioError("--suite", "unknown suite \"" + suite + "\"");
 }
 
 using Key = std::tuple<std::string, std::string, int>;
@@ -82,7 +97,7 @@ int experiment(const ExperimentArgs& a) {
   ExperimentConfig cfg;
   cfg.scenario = load_scenario(a.scenario, limits_from(a.memory_limit));
   cfg.tasks = select_tasks(cfg.scenario, a.tasks);
-  cfg.policies = a.policies.empty() ? default_policies(cfg.scenario) : a.policies;
+  cfg.policies = a.policies.empty() ? suite_policies(cfg.scenario, a.suite) : a.policies;
   std::vector<std::string> sorted = cfg.policies;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) throw ScenarioError("--policies", "a policy is listed twice");
@@ -219,7 +234,12 @@ void add_experiment_commands(CLI::App& app, Action& action) {
   static ExperimentArgs a;
   auto* cmd = app.add_subcommand("experiment", "Run tasks x runs x policies on all cores, resumably, and summarise");
   cmd->add_option("scenario", a.scenario, "Preset name or scenario file")->required();
-  cmd->add_option("-p,--policies", a.policies, "Policy specifications (default: the scenario's baselines)");
+  cmd->add_option("-p,--policies", a.policies, "Policy specifications (default: those of --suite)");
+  cmd->add_option("--suite", a.suite,
+                  "Named policy list: main (every algorithm of the paper, ats-posterior, myopic, oracle), baselines "
+                  "(with the original code's naive), selection (specific vs general, section 5.2), rollouts (Appendix B)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"main", "baselines", "selection", "rollouts"}));
   cmd->add_option("-t,--tasks", a.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
   cmd->add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, 1'000'000));
   cmd->add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, 10'000'000));

@@ -8,6 +8,7 @@
 #include "cli/scenario_source.h"
 #include "experiment/episode.h"
 #include "policy/registry.h"
+#include "runner/parallel_episodes.h"
 #include "scenario/scenario_error.h"
 #include "scenario/task_select.h"
 
@@ -90,7 +91,7 @@ int run(const RunArgs& a) {
     j["arm_value_mean"] = means;
     j["arm_value_sd"] = sds;
     out << j.dump() << "\n";
-  });
+  }, steady_seconds);
   if (file) file->commit();
   std::cerr << "task " << rec.task << ", " << steps << " steps: sampled return " << rec.sampled_undiscounted
             << " (discounted " << rec.sampled_discounted << ")\n";

@@ -1,11 +1,16 @@
 #include "runner/parallel_episodes.h"
 
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <mutex>
 #include <thread>
 
 namespace hublab::cli {
+
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactory>& factories,
                   const std::vector<EpisodeKey>& todo, int jobs, const std::function<void(const EpisodeRecord&)>& on_done) {
@@ -25,7 +30,8 @@ void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactor
       try {
         const PolicyFactory& factory = factories[key.policy];
         const HubModel& model = factory.selection() == Selection::Specific ? specific : general;
-        const EpisodeRecord rec = run_episode(factory, model, config.tasks[key.task], config.seed, key.run, config.steps);
+        const EpisodeRecord rec =
+            run_episode(factory, model, config.tasks[key.task], config.seed, key.run, config.steps, {}, steady_seconds);
         std::lock_guard<std::mutex> lock(mutex);
         on_done(rec);
       } catch (...) {

@@ -11,6 +11,9 @@
 
 namespace hublab::cli {
 
+// Seconds on the monotonic clock: the clock policies get for time budgets.
+double steady_seconds();
+
 // Runs `todo` with `jobs` threads and calls `on_done` (serialised, from the
 // worker threads) with each finished record. The first exception thrown by an
 // episode stops the remaining work and is rethrown here.

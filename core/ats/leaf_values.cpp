@@ -1,0 +1,123 @@
+#include "ats/leaf_values.h"
+
+#include <cmath>
+
+#include "scenario/scenario_error.h"
+
+namespace hublab {
+
+LeafKind parse_leaf_kind(const std::string& text, const std::string& field) {
+  if (text == "random-action") return LeafKind::RandomAction;
+  if (text == "random-arm") return LeafKind::RandomArm;
+  if (text == "best-arm") return LeafKind::BestArm;
+  if (text == "best-arm-particle") return LeafKind::BestArmParticle;
+  if (text == "posterior") return LeafKind::Posterior;
+  throw ScenarioError(field, "\"" + text + "\" is not one of: random-action, random-arm, best-arm, best-arm-particle, posterior");
+}
+
+bool needs_posteriors(LeafKind kind) { return kind == LeafKind::BestArm || kind == LeafKind::Posterior; }
+
+HubLeafEstimator::HubLeafEstimator(HubPlanningModel& model, HistoryPosteriors* posteriors, LeafKind kind)
+    : model_(model), posteriors_(posteriors), kind_(kind) {
+  if (needs_posteriors(kind) && posteriors == nullptr) throw std::invalid_argument("HubLeafEstimator: posteriors required");
+  double total = 0.0;
+  for (const auto& t : model.hub().scenario().teachers) total += t.cost;
+  mean_query_cost_ = total / model.hub().num_teachers();
+}
+
+void HubLeafEstimator::begin_search(const ProductBelief& belief, int planning_depth, int steps_left) {
+  belief_ = &belief;
+  planning_depth_ = planning_depth;
+  steps_left_ = steps_left;
+}
+
+void HubLeafEstimator::clear() {
+  model_.clear_particles();
+  if (posteriors_ && belief_) posteriors_->reset(0, *belief_);
+}
+
+void HubLeafEstimator::set_root(int node) {
+  if (posteriors_) posteriors_->set_root(node);
+}
+
+void HubLeafEstimator::set_exact_rewards(bool on) {
+  if (on && posteriors_ == nullptr) throw std::invalid_argument("HubLeafEstimator: exact rewards need posteriors");
+  exact_rewards_ = on;
+}
+
+double HubLeafEstimator::node_reward(int node, int action) {
+  const auto& hub = model_.hub();
+  if (hub.is_arm(action)) return posteriors_->arm_values(node)[action];
+  const int t = hub.teacher_of(action);
+  return t >= 0 ? 0.0 - hub.scenario().teachers[static_cast<std::size_t>(t)].cost : 0.0 - mean_query_cost_;
+}
+
+void HubLeafEstimator::observations(int, int action, std::vector<HubPlanningModel::Observation>& out) {
+  const auto& hub = model_.hub();
+  if (hub.is_arm(action)) {
+    for (int i = 0; i < hub.grid().num_items(); ++i) out.push_back(i);
+    return;
+  }
+  const int pairs = static_cast<int>(hub.scenario().query_profile.size());
+  const int first = hub.teacher_of(action) >= 0 ? hub.teacher_of(action) : 0;
+  const int last = hub.teacher_of(action) >= 0 ? first + 1 : hub.num_teachers();
+  for (int t = first; t < last; ++t)
+    for (int q = 0; q < pairs; ++q)
+      for (int label = 0; label < 2; ++label) out.push_back(model_.encode(Observation{-1, q, label, t}));
+}
+
+double HubLeafEstimator::geometric_sum(int steps) const {
+  if (steps <= 0) return 0.0;
+  const double g = model_.discount();
+  return g == 1.0 ? steps : (1.0 - std::pow(g, steps)) / (1.0 - g);
+}
+
+double HubLeafEstimator::estimate(const HubPlanningModel::State& s, const planner::Leaf<HubPlanningModel::Observation>& leaf, Rng& rng) {
+  if (posteriors_ && leaf.parent >= 0) {
+    const Observation o = model_.decode(leaf.action, *leaf.observation);
+    if (probability_.size() <= static_cast<std::size_t>(leaf.node)) probability_.resize(static_cast<std::size_t>(leaf.node) + 1, 0.0);
+    double p = 0.0;
+    try {
+      p = posteriors_->derive(leaf.node, leaf.parent, leaf.action, o);
+    } catch (const std::domain_error&) {
+      // An enumerated observation the history rules out: probability 0, never visited.
+      probability_[static_cast<std::size_t>(leaf.node)] = 0.0;
+      return 0.0;
+    }
+    const auto& hub = model_.hub();
+    if (!hub.is_arm(leaf.action)) {
+      p *= hub.query_pair_probability(o.pair);
+      if (hub.teacher_of(leaf.action) < 0) p /= hub.num_teachers();
+    }
+    probability_[static_cast<std::size_t>(leaf.node)] = p;
+  }
+  const int n = leaf.depth_left;
+  switch (kind_) {
+    case LeafKind::Posterior: {
+      const int depth = planning_depth_ - leaf.depth_left;  // actions taken from the root to reach the leaf
+      return posteriors_->greedy_value(leaf.node) * geometric_sum(steps_left_ - depth);
+    }
+    case LeafKind::BestArm:
+      return model_.arm_value(s, posteriors_->greedy_arm(leaf.node)) * geometric_sum(n);
+    case LeafKind::BestArmParticle:
+      return model_.arm_value(s, model_.best_arm(s)) * geometric_sum(n);
+    case LeafKind::RandomArm:
+    case LeafKind::RandomAction: {
+      const auto& hub = model_.hub();
+      const int choices = kind_ == LeafKind::RandomArm ? hub.num_arms() : hub.num_actions();
+      double total = 0.0, g = 1.0;
+      for (int i = 0; i < n; ++i) {
+        const int a = static_cast<int>(rng.below(static_cast<std::uint64_t>(choices)));
+        const double r = hub.is_arm(a) ? model_.arm_value(s, a)
+                         : hub.teacher_of(a) >= 0 ? 0.0 - hub.scenario().teachers[static_cast<std::size_t>(hub.teacher_of(a))].cost
+                                                  : 0.0 - mean_query_cost_;
+        total += g * r;
+        g *= model_.discount();
+      }
+      return total;
+    }
+  }
+  return 0.0;
+}
+
+}  // namespace hublab

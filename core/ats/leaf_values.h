@@ -1,0 +1,74 @@
+// How ATS values a new leaf of its search tree (the paper's Appendix B and ours).
+//
+//   random-action      roll out uniformly random actions for the remaining depth
+//   random-arm         roll out uniformly random arm pulls
+//   best-arm           roll out the arm that is best under the agent's belief at
+//                      the leaf: the exact posterior of the leaf's history (the
+//                      paper's text: "the highest expected utility according to
+//                      the current belief")
+//   best-arm-particle  roll out the best arm of the simulated particle itself:
+//                      what the original code did, since its leaf belief held a
+//                      single particle. The rollout then knows the state, so
+//                      information is worth almost nothing inside the tree.
+//   posterior          no rollout: the leaf is worth what exploiting its exact
+//                      posterior earns for the rest of the episode,
+//                      max_k E[u . d_k | history] * sum_{i < H} gamma^i, with H the
+//                      steps left after the leaf. A query that can change the
+//                      best arm raises this value; one that cannot (a beta = 0
+//                      teacher) leaves it unchanged, so it is worth exactly its cost.
+// Rollouts earn the particle's rewards for `depth_left` steps, discounted by the
+// planning discount.
+#pragma once
+
+#include <string>
+
+#include "ats/hub_planning_model.h"
+#include "belief/history_posteriors.h"
+
+namespace hublab {
+
+enum class LeafKind { RandomAction, RandomArm, BestArm, BestArmParticle, Posterior };
+
+// "random-action" ... "posterior"; throws ScenarioError(field) for anything else.
+LeafKind parse_leaf_kind(const std::string& text, const std::string& field);
+bool needs_posteriors(LeafKind kind);
+
+class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, HubPlanningModel::Observation> {
+ public:
+  // `posteriors` may be null unless the kind needs them.
+  HubLeafEstimator(HubPlanningModel& model, HistoryPosteriors* posteriors, LeafKind kind);
+
+  // Before each search: the agent's belief, the depth simulations start with,
+  // and the steps left in the episode (including the one being planned).
+  void begin_search(const ProductBelief& belief, int planning_depth, int steps_left);
+
+  double estimate(const HubPlanningModel::State& s, const planner::Leaf<HubPlanningModel::Observation>& leaf, Rng& rng) override;
+  void clear() override;
+  void set_root(int node) override;
+  // With exact_rewards, the tree's rewards are the expected rewards under each
+  // node's exact posterior (needs posteriors).
+  void set_exact_rewards(bool on);
+  bool has_node_rewards() const override { return exact_rewards_; }
+  double node_reward(int node, int action) override;
+  // Exact observation probabilities from the node posteriors (Backup::Expected).
+  bool has_observation_probabilities() const override { return posteriors_ != nullptr; }
+  double observation_probability(int node) override { return probability_[static_cast<std::size_t>(node)]; }
+  // Every observation of an action (expand_all_observations).
+  bool enumerates_observations() const override { return posteriors_ != nullptr; }
+  void observations(int node, int action, std::vector<HubPlanningModel::Observation>& out) override;
+
+ private:
+  double geometric_sum(int steps) const;
+
+  HubPlanningModel& model_;
+  HistoryPosteriors* posteriors_;
+  LeafKind kind_;
+  const ProductBelief* belief_ = nullptr;
+  int planning_depth_ = 0;
+  int steps_left_ = 0;
+  double mean_query_cost_ = 0.0;
+  bool exact_rewards_ = false;
+  std::vector<double> probability_;  // P(o | parent, a) of each node's observation
+};
+
+}  // namespace hublab

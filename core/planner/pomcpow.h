@@ -1,0 +1,532 @@
+// POMCPOW: partially observable Monte Carlo planning with observation widening.
+//
+// The algorithm (Sunberg and Kochenderfer, "Online algorithms for POMDPs with
+// continuous state, action, and observation spaces", ICAPS 2018; the reference
+// implementation is POMCPOW.jl, whose option names and defaults we keep). Each
+// of `tree_queries` simulations draws a state s from the root belief and calls
+// simulate(root, s, depth):
+//
+//   simulate(h, s, d):
+//     if d = 0 or s is terminal: return 0
+//     a  <- ACTION PROG WIDEN(h), then argmax over tried a of
+//             Q(ha) + c sqrt(log N(h) / N(ha))          (untried: +infinity)
+//     s', o, r <- G(s, a)                                  (the generative model)
+//     if |C(ha)| <= k_o N(ha)^alpha_o:                     (observation widening)
+//       M(hao) += 1, creating node hao if o is new (or any o, without check_repeat_obs)
+//     else:
+//       o <- a child of ha drawn with probability M(hao) / sum M
+//     B(hao) += s' with weight Z(o | s, a, s')             (a weighted particle belief)
+//     if hao was just created:
+//       total <- r + gamma * ESTIMATE(s', hao, d - 1)      (leaf: rollout or value)
+//     else:
+//       s', r <- a particle of B(hao) drawn by weight
+//       total <- r + gamma * simulate(hao, s', d - 1)
+//     (at d = 0 simulate returns 0, or with estimate_at_depth_limit ESTIMATE(s, h, 0))
+//     N(h) += 1, N(ha) += 1, Q(ha) += (total - Q(ha)) / N(ha)
+//     return total
+//
+// The action taken is the root child of maximum Q (or, with MaxTries, of most
+// visits). The depth is at most max_depth and, when gamma < 1, at most
+// ceil(log(eps) / log(gamma)).
+//
+// The tree lives in flat vectors indexed by node id; observation nodes keep
+// their particles in per-node vectors that are reused, not freed, between
+// searches, so steady-state planning allocates nothing. One seeded random
+// stream per planner; the model and the estimator draw from it.
+//
+// The model concept (GenerativePomdp) is all POMCPOW needs: a number of
+// actions, a discount, a terminal test, a generative step and observation
+// weights. Any POMDP fits: tests/planner holds a second, non-HUB one.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <concepts>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "planner/pomcpow_options.h"
+#include "random/rng.h"
+
+namespace hublab::planner {
+
+template <class State, class Observation>
+struct Transition {
+  State next;
+  Observation observation;
+  double reward = 0.0;
+};
+
+// A generative POMDP with discrete actions 0..num_actions()-1 and observations
+// comparable with ==.
+template <class M>
+concept GenerativePomdp = requires(const M& m, const typename M::State& s, int a, Rng& rng,
+                                   const typename M::Observation& o) {
+  { m.num_actions() } -> std::convertible_to<int>;
+  { m.discount() } -> std::convertible_to<double>;
+  { m.is_terminal(s) } -> std::convertible_to<bool>;
+  { m.generate(s, a, rng) } -> std::same_as<Transition<typename M::State, typename M::Observation>>;
+  // Z(o | s, a, s'), up to a factor that may depend on (a, o) but not on the states.
+  { m.observation_weight(s, a, s, o) } -> std::convertible_to<double>;
+};
+
+// Where a leaf estimate is asked for: the new observation node `node`, reached
+// from observation node `parent` by `action` and `observation`, with
+// `depth_left` steps of the planning horizon left below it. With
+// estimate_at_depth_limit, an existing node reached with no depth left is
+// also valued: then parent = action = -1 and depth_left = 0.
+template <class Observation>
+struct Leaf {
+  int node = 0;
+  int parent = 0;
+  int action = 0;
+  const Observation* observation = nullptr;
+  int depth_left = 0;
+};
+
+// Values new leaves: a rollout policy, a value function, or anything else.
+// The node ids let an estimator keep data per node (they restart at clear()).
+template <class State, class Observation>
+class LeafEstimator {
+ public:
+  virtual ~LeafEstimator() = default;
+  virtual double estimate(const State& s, const Leaf<Observation>& leaf, Rng& rng) = 0;
+  // The tree was emptied; node ids will be reused.
+  virtual void clear() {}
+  // An estimator that knows the exact expected reward of an action at a node
+  // (for example from the node's exact posterior) may return it here; the
+  // tree then uses it instead of the sampled reward (a Rao-Blackwellisation:
+  // same expectation, less variance). The default keeps sampled rewards.
+  virtual bool has_node_rewards() const { return false; }
+  virtual double node_reward(int /*node*/, int /*action*/) { return 0.0; }
+  // For Backup::Expected: P(o | h, a) of the observation that created `node`,
+  // valid once estimate() has been called for it.
+  virtual bool has_observation_probabilities() const { return false; }
+  virtual double observation_probability(int /*node*/) { return 1.0; }
+  // For expand_all_observations: every observation `action` can produce at `node`.
+  virtual bool enumerates_observations() const { return false; }
+  virtual void observations(int /*node*/, int /*action*/, std::vector<Observation>& /*out*/) {}
+  // The root moved to `node` (tree reuse).
+  virtual void set_root(int /*node*/) {}
+};
+
+// What the web page and the tests can see of a search.
+struct RootActionStats {
+  int action = 0;
+  int visits = 0;
+  double q = 0.0;
+};
+struct TreeSummary {
+  int queries = 0;                      // simulations run in the last search
+  std::vector<RootActionStats> root;    // every tried root action
+  std::vector<int> best_path;           // actions along the most visited path
+  std::size_t observation_nodes = 0;
+  std::size_t action_nodes = 0;
+};
+
+template <GenerativePomdp Model>
+class Pomcpow {
+ public:
+  using State = typename Model::State;
+  using Observation = typename Model::Observation;
+  using Estimator = LeafEstimator<State, Observation>;
+
+  // Keeps a reference to `model`, which must outlive the planner.
+  Pomcpow(const Model& model, PomcpowOptions options) : model_(model), opt_(std::move(options)), rng_(opt_.seed) {
+    if (opt_.tree_queries < 0) throw std::invalid_argument("pomcpow: tree_queries must be >= 0");
+    if (opt_.clock_check_interval < 1) throw std::invalid_argument("pomcpow: clock_check_interval must be >= 1");
+    if (std::isfinite(opt_.max_time) && !opt_.clock) throw std::invalid_argument("pomcpow: max_time needs a clock");
+    clear();
+  }
+
+  // Searches from the root belief, drawn from by `sample_root(rng)`, and
+  // returns the action to take.
+  template <class RootSampler>
+  int plan(RootSampler&& sample_root, Estimator& estimator) {
+    estimator_ = &estimator;
+    if (opt_.backup == Backup::Expected && !estimator.has_observation_probabilities())
+      throw std::invalid_argument("pomcpow: Backup::Expected needs observation probabilities from the estimator");
+    if (opt_.expand_all_observations && (opt_.backup != Backup::Expected || !estimator.enumerates_observations()))
+      throw std::invalid_argument("pomcpow: expand_all_observations needs Backup::Expected and an enumerating estimator");
+    if (needs_reset_ || !opt_.reuse_tree || obs_.size() >= opt_.max_observation_nodes / 2) {
+      clear();
+      estimator.clear();
+      needs_reset_ = false;
+    }
+    const double start = std::isfinite(opt_.max_time) ? opt_.clock() : 0.0;
+    const int depth = planning_depth();
+    queries_ = 0;
+    try {
+      if (opt_.backup == Backup::Expected && obs_[static_cast<std::size_t>(root_)].total_n == 0) {
+        // The root's own leaf value stands in for observations not generated yet.
+        const Leaf<Observation> leaf{root_, -1, -1, &obs_[static_cast<std::size_t>(root_)].label, depth};
+        ObsNode& r = obs_[static_cast<std::size_t>(root_)];
+        r.leaf_value = r.value = estimator.estimate(sample_root(rng_), leaf, rng_);
+      }
+      for (int i = 0; i < opt_.tree_queries; ++i) {
+        if (obs_.size() >= opt_.max_observation_nodes) break;  // the memory budget
+        if (std::isfinite(opt_.max_time) && i % opt_.clock_check_interval == 0 && i > 0 &&
+            opt_.clock() - start >= opt_.max_time)
+          break;
+        const State s = sample_root(rng_);
+        if (model_.is_terminal(s)) continue;
+        simulate(root_, s, depth);
+        ++queries_;
+      }
+    } catch (...) {
+      if (opt_.default_action < 0) throw;
+      return opt_.default_action;
+    }
+    const int best = best_root_child();
+    if (best < 0) {
+      if (opt_.default_action < 0) throw std::runtime_error("pomcpow: search ran no query");
+      return opt_.default_action;
+    }
+    return act_[static_cast<std::size_t>(best)].action;
+  }
+
+  // With reuse_tree: the subtree below (action, observation) becomes the root,
+  // or the tree is cleared if that branch was never built.
+  void advance(int action, const Observation& observation) {
+    if (!opt_.reuse_tree) return;
+    const int ha = find_action(root_, action);
+    const int hao = ha < 0 ? -1 : find_child(ha, observation);
+    if (hao < 0) {
+      needs_reset_ = true;  // the next plan() starts afresh
+      return;
+    }
+    root_ = hao;
+    if (estimator_) estimator_->set_root(hao);
+  }
+
+  TreeSummary summary() const {
+    TreeSummary t;
+    t.queries = queries_;
+    t.observation_nodes = obs_.size();
+    t.action_nodes = act_.size();
+    const ObsNode& r = obs_[static_cast<std::size_t>(root_)];
+    for (int i = 0; i < r.n_tried; ++i) {
+      const ActNode& a = act_[static_cast<std::size_t>(tried_[static_cast<std::size_t>(r.tried_begin + i)])];
+      t.root.push_back({a.action, a.n, a.v});
+    }
+    for (int h = root_; h >= 0;) {  // follow the most visited action, then observation
+      int best = -1;
+      const ObsNode& node = obs_[static_cast<std::size_t>(h)];
+      for (int i = 0; i < node.n_tried; ++i) {
+        const int ha = tried_[static_cast<std::size_t>(node.tried_begin + i)];
+        if (best < 0 || act_[static_cast<std::size_t>(ha)].n > act_[static_cast<std::size_t>(best)].n) best = ha;
+      }
+      if (best < 0 || act_[static_cast<std::size_t>(best)].n == 0) break;
+      t.best_path.push_back(act_[static_cast<std::size_t>(best)].action);
+      int next = -1;
+      for (int c = act_[static_cast<std::size_t>(best)].first_child; c >= 0; c = obs_[static_cast<std::size_t>(c)].next_sibling)
+        if (next < 0 || obs_[static_cast<std::size_t>(c)].total_n > obs_[static_cast<std::size_t>(next)].total_n) next = c;
+      h = next;
+    }
+    return t;
+  }
+
+  Rng& rng() { return rng_; }
+  const PomcpowOptions& options() const { return opt_; }
+
+ private:
+  struct ObsNode {
+    int total_n = 0;         // N(h)
+    int count = 0;           // M(hao): times generated
+    int next_sibling = -1;   // next child of the same action node
+    int tried_begin = 0;     // this node's slots in tried_
+    int n_tried = 0;
+    Observation label{};
+    // Backup::Expected only: P(o | parent), the leaf value, and V(h).
+    double probability = 1.0;
+    double leaf_value = 0.0;
+    double value = 0.0;
+  };
+  struct ActNode {
+    int n = 0;               // N(ha)
+    double v = 0.0;          // Q(ha)
+    int action = 0;
+    int first_child = -1;    // observation children, linked through next_sibling
+    int n_generated = 0;     // |C(ha)| counted with repeats, as POMCPOW.jl's generated list
+    double reward_mean = 0.0;  // Backup::Expected only
+  };
+  // The weighted particle belief of one observation node.
+  struct NodeBelief {
+    std::vector<State> states;
+    std::vector<double> rewards;
+    std::vector<double> cdf;  // running sum of weights
+    void clear() {
+      states.clear();
+      rewards.clear();
+      cdf.clear();
+    }
+    void push(const State& s, double r, double w) {
+      states.push_back(s);
+      rewards.push_back(r);
+      cdf.push_back((cdf.empty() ? 0.0 : cdf.back()) + w);
+    }
+    std::size_t sample(Rng& rng) const {
+      const double target = rng.uniform() * cdf.back();
+      const auto it = std::upper_bound(cdf.begin(), cdf.end(), target);
+      return std::min(static_cast<std::size_t>(it - cdf.begin()), cdf.size() - 1);
+    }
+  };
+
+ public:
+  // The depth simulations start with: max_depth, limited by eps when gamma < 1.
+  int planning_depth() const {
+    int d = opt_.max_depth;
+    const double g = model_.discount();
+    if (g < 1.0) d = std::min<double>(d, std::ceil(std::log(opt_.eps) / std::log(g)));
+    return d;
+  }
+
+ private:
+  void clear() {
+    obs_.clear();
+    act_.clear();
+    tried_.clear();
+    root_ = new_obs_node(Observation{});
+  }
+
+  int new_obs_node(const Observation& label) {
+    const int id = static_cast<int>(obs_.size());
+    ObsNode node;
+    node.label = label;
+    node.tried_begin = static_cast<int>(tried_.size());
+    tried_.resize(tried_.size() + static_cast<std::size_t>(model_.num_actions()), -1);
+    obs_.push_back(node);
+    if (beliefs_.size() < obs_.size()) beliefs_.emplace_back();
+    beliefs_[static_cast<std::size_t>(id)].clear();  // reuse the capacity of an earlier search
+    return id;
+  }
+
+  int find_action(int h, int action) const {
+    const ObsNode& node = obs_[static_cast<std::size_t>(h)];
+    for (int i = 0; i < node.n_tried; ++i) {
+      const int ha = tried_[static_cast<std::size_t>(node.tried_begin + i)];
+      if (act_[static_cast<std::size_t>(ha)].action == action) return ha;
+    }
+    return -1;
+  }
+
+  int find_child(int ha, const Observation& o) const {
+    for (int c = act_[static_cast<std::size_t>(ha)].first_child; c >= 0; c = obs_[static_cast<std::size_t>(c)].next_sibling)
+      if (obs_[static_cast<std::size_t>(c)].label == o) return c;
+    return -1;
+  }
+
+  void add_action(int h, int action) {
+    ObsNode& node = obs_[static_cast<std::size_t>(h)];
+    if (node.n_tried >= model_.num_actions()) return;  // only repeats can be left
+    if (opt_.check_repeat_act && find_action(h, action) >= 0) return;
+    ActNode a;
+    a.action = action;
+    a.n = opt_.init_n;
+    a.v = opt_.init_v;
+    tried_[static_cast<std::size_t>(node.tried_begin + node.n_tried)] = static_cast<int>(act_.size());
+    ++node.n_tried;
+    act_.push_back(a);
+  }
+
+  // k * n^alpha; the common alpha = 1/2 without a call to pow.
+  static double widening_limit(double k, int n, double alpha) {
+    return alpha == 0.5 ? k * std::sqrt(static_cast<double>(n)) : k * std::pow(static_cast<double>(n), alpha);
+  }
+
+  // ACTION PROG WIDEN, then the UCB choice among tried actions.
+  int choose_action(int h) {
+    const int total_n = obs_[static_cast<std::size_t>(h)].total_n;
+    if (opt_.enable_action_pw) {
+      if (obs_[static_cast<std::size_t>(h)].n_tried <= widening_limit(opt_.k_action, total_n, opt_.alpha_action)) {
+        const int a = static_cast<int>(rng_.below(static_cast<std::uint64_t>(model_.num_actions())));
+        add_action(h, a);
+      }
+    } else if (obs_[static_cast<std::size_t>(h)].n_tried == 0) {
+      for (int a = 0; a < model_.num_actions(); ++a) add_action(h, a);
+    }
+    const ObsNode& node = obs_[static_cast<std::size_t>(h)];
+    const double ltn = std::log(static_cast<double>(total_n));
+    int best = -1;
+    double best_value = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < node.n_tried; ++i) {
+      const int ha = tried_[static_cast<std::size_t>(node.tried_begin + i)];
+      const ActNode& a = act_[static_cast<std::size_t>(ha)];
+      double value;
+      if (a.n == 0) value = ltn <= 0.0 ? a.v : std::numeric_limits<double>::infinity();
+      else value = a.v + opt_.ucb_c * std::sqrt(ltn / a.n);
+      if (best < 0 || value > best_value) {
+        best = ha;
+        best_value = value;
+      }
+    }
+    return best;
+  }
+
+  // A child of ha drawn with probability proportional to its generation count.
+  int sample_child(int ha) {
+    int target = static_cast<int>(rng_.below(static_cast<std::uint64_t>(act_[static_cast<std::size_t>(ha)].n_generated)));
+    int c = act_[static_cast<std::size_t>(ha)].first_child;
+    for (; c >= 0; c = obs_[static_cast<std::size_t>(c)].next_sibling) {
+      target -= obs_[static_cast<std::size_t>(c)].count;
+      if (target < 0) return c;
+    }
+    throw std::logic_error("pomcpow: generation counts out of step");
+  }
+
+  double simulate(int h, const State& s, int depth_left) {
+    if (model_.is_terminal(s)) return 0.0;
+    if (depth_left <= 0) {
+      if (opt_.backup == Backup::Expected) return obs_[static_cast<std::size_t>(h)].value;  // its leaf value, unused by the backup
+      if (!opt_.estimate_at_depth_limit) return 0.0;
+      const Leaf<Observation> leaf{h, -1, -1, &obs_[static_cast<std::size_t>(h)].label, 0};
+      return estimator_->estimate(s, leaf, rng_);
+    }
+    const int ha = choose_action(h);
+    const int a = act_[static_cast<std::size_t>(ha)].action;
+    if (opt_.expand_all_observations && act_[static_cast<std::size_t>(ha)].first_child < 0) expand_all(h, ha, s, depth_left);
+    auto step = model_.generate(s, a, rng_);
+    int hao = -1;
+    bool new_node = false;
+    if (opt_.expand_all_observations) {
+      // Follow the sampled observation; its first visit ends the query like a new node.
+      hao = find_child(ha, step.observation);
+      if (hao >= 0 && obs_[static_cast<std::size_t>(hao)].count == 0) {
+        ++obs_[static_cast<std::size_t>(hao)].count;
+        ++act_[static_cast<std::size_t>(ha)].n_generated;
+        beliefs_[static_cast<std::size_t>(hao)].push(step.next, step.reward, model_.observation_weight(s, a, step.next, step.observation));
+        if (estimator_->has_node_rewards()) step.reward = estimator_->node_reward(h, a);
+        return finish(h, ha, step.reward, step.reward + model_.discount() * obs_[static_cast<std::size_t>(hao)].leaf_value);
+      }
+    }
+    if (hao >= 0) {
+      ++obs_[static_cast<std::size_t>(hao)].count;
+      ++act_[static_cast<std::size_t>(ha)].n_generated;
+    } else if (act_[static_cast<std::size_t>(ha)].n_generated <=
+        widening_limit(opt_.k_observation, act_[static_cast<std::size_t>(ha)].n, opt_.alpha_observation)) {
+      if (opt_.check_repeat_obs) hao = find_child(ha, step.observation);
+      if (hao < 0) {
+        hao = new_obs_node(step.observation);
+        ObsNode& child = obs_[static_cast<std::size_t>(hao)];
+        child.next_sibling = act_[static_cast<std::size_t>(ha)].first_child;
+        act_[static_cast<std::size_t>(ha)].first_child = hao;
+        new_node = true;
+      }
+      ++obs_[static_cast<std::size_t>(hao)].count;
+      ++act_[static_cast<std::size_t>(ha)].n_generated;
+    }
+    double total;
+    const double gamma = model_.discount();
+    if (estimator_->has_node_rewards()) step.reward = estimator_->node_reward(h, a);
+    if (new_node) {
+      beliefs_[static_cast<std::size_t>(hao)].push(step.next, step.reward, model_.observation_weight(s, a, step.next, step.observation));
+      const Leaf<Observation> leaf{hao, h, a, &obs_[static_cast<std::size_t>(hao)].label, depth_left - 1};
+      const double leaf_value = estimator_->estimate(step.next, leaf, rng_);
+      total = step.reward + gamma * leaf_value;
+      if (opt_.backup == Backup::Expected) {
+        ObsNode& child = obs_[static_cast<std::size_t>(hao)];
+        child.probability = estimator_->observation_probability(hao);
+        child.leaf_value = child.value = leaf_value;
+      }
+    } else {
+      if (!opt_.expand_all_observations || hao < 0) hao = sample_child(ha);
+      NodeBelief& b = beliefs_[static_cast<std::size_t>(hao)];
+      b.push(step.next, step.reward, model_.observation_weight(s, a, step.next, obs_[static_cast<std::size_t>(hao)].label));
+      const std::size_t k = b.sample(rng_);
+      const State next = b.states[k];
+      const double r = estimator_->has_node_rewards() ? step.reward : b.rewards[k];
+      total = r + gamma * simulate(hao, next, depth_left - 1);
+    }
+    return finish(h, ha, step.reward, total);
+  }
+
+  // The backup of one simulation through (h, ha) that earned `reward` and returned `total`.
+  double finish(int h, int ha, double reward, double total) {
+    const double gamma = model_.discount();
+    ++obs_[static_cast<std::size_t>(h)].total_n;
+    ActNode& node = act_[static_cast<std::size_t>(ha)];
+    ++node.n;
+    if (opt_.backup == Backup::Sampled) {
+      node.v += (total - node.v) / node.n;
+    } else {
+      // Mean reward, then the probability-weighted values of the children.
+      node.reward_mean += (reward - node.reward_mean) / node.n;
+      // Observations not generated yet keep the parent's leaf value.
+      double weight = 0.0, sum = 0.0;
+      for (int c = node.first_child; c >= 0; c = obs_[static_cast<std::size_t>(c)].next_sibling) {
+        weight += obs_[static_cast<std::size_t>(c)].probability;
+        sum += obs_[static_cast<std::size_t>(c)].probability * obs_[static_cast<std::size_t>(c)].value;
+      }
+      if (weight < 1.0) sum += (1.0 - weight) * obs_[static_cast<std::size_t>(h)].leaf_value;
+      else sum /= weight;
+      node.v = node.reward_mean + gamma * sum;
+      update_node_value(h);
+    }
+    return total;
+  }
+
+  // Creates every observation child of (h, ha) with its probability and leaf value.
+  void expand_all(int h, int ha, const State& s, int depth_left) {
+    scratch_observations_.clear();
+    estimator_->observations(h, act_[static_cast<std::size_t>(ha)].action, scratch_observations_);
+    for (const Observation& o : scratch_observations_) {
+      const int hao = new_obs_node(o);
+      obs_[static_cast<std::size_t>(hao)].next_sibling = act_[static_cast<std::size_t>(ha)].first_child;
+      act_[static_cast<std::size_t>(ha)].first_child = hao;
+      const Leaf<Observation> leaf{hao, h, act_[static_cast<std::size_t>(ha)].action, &obs_[static_cast<std::size_t>(hao)].label, depth_left - 1};
+      const double value = estimator_->estimate(s, leaf, rng_);
+      ObsNode& child = obs_[static_cast<std::size_t>(hao)];
+      child.probability = estimator_->observation_probability(hao);
+      child.leaf_value = child.value = value;
+    }
+  }
+
+  // V(h) for Backup::Expected: the best value of the actions tried at h (the
+  // leaf value until one is), and never below the leaf value when that is the
+  // value of a policy the agent could follow (leaf_is_lower_bound).
+  void update_node_value(int h) {
+    ObsNode& node = obs_[static_cast<std::size_t>(h)];
+    double best = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < node.n_tried; ++i) {
+      const ActNode& a = act_[static_cast<std::size_t>(tried_[static_cast<std::size_t>(node.tried_begin + i)])];
+      if (a.n > 0) best = std::max(best, a.v);
+    }
+    if (best == -std::numeric_limits<double>::infinity() || (opt_.leaf_is_lower_bound && node.leaf_value > best)) best = node.leaf_value;
+    node.value = best;
+  }
+
+  int best_root_child() const {
+    const ObsNode& r = obs_[static_cast<std::size_t>(root_)];
+    int best = -1;
+    for (int i = 0; i < r.n_tried; ++i) {
+      const int ha = tried_[static_cast<std::size_t>(r.tried_begin + i)];
+      const ActNode& a = act_[static_cast<std::size_t>(ha)];
+      if (a.n == 0) continue;
+      if (best < 0) {
+        best = ha;
+        continue;
+      }
+      const ActNode& b = act_[static_cast<std::size_t>(best)];
+      const bool better = opt_.final_criterion == FinalCriterion::MaxQ ? a.v > b.v : a.n > b.n;
+      if (better) best = ha;
+    }
+    return best;
+  }
+
+  const Model& model_;
+  PomcpowOptions opt_;
+  Rng rng_;
+  std::vector<ObsNode> obs_;
+  std::vector<ActNode> act_;
+  std::vector<int> tried_;
+  std::vector<NodeBelief> beliefs_;
+  int root_ = 0;
+  int queries_ = 0;
+  bool needs_reset_ = true;  // the tree and the estimator must be cleared before the next search
+  Estimator* estimator_ = nullptr;
+  std::vector<Observation> scratch_observations_;
+};
+
+}  // namespace hublab::planner

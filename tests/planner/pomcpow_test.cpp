@@ -1,0 +1,233 @@
+// POMCPOW on a POMDP that is not a HUB (the tiger problem), against exact
+// finite-horizon values computed by expectimax over beliefs.
+#include "planner/pomcpow.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+using namespace hublab;
+using namespace hublab::planner;
+
+namespace {
+
+// The tiger POMDP (Kaelbling, Littman and Cassandra 1998). State 0: tiger
+// behind the left door. Actions: 0 listen (-1; hears the tiger's side with
+// probability 0.85), 1 open left, 2 open right (+10 without the tiger, -100
+// with it; the tiger is then placed afresh and the observation is a coin flip).
+struct Tiger {
+  using State = int;
+  using Observation = int;
+  static constexpr double kAccuracy = 0.85;
+  int num_actions() const { return 3; }
+  double discount() const { return 0.95; }
+  bool is_terminal(int) const { return false; }
+  static double reward(int s, int a) {
+    if (a == 0) return -1.0;
+    const bool opened_tiger = (a == 1 && s == 0) || (a == 2 && s == 1);
+    return opened_tiger ? -100.0 : 10.0;
+  }
+  Transition<int, int> generate(int s, int a, Rng& rng) const {
+    if (a == 0) {
+      const bool correct = rng.bernoulli(kAccuracy);
+      return {s, correct ? s : 1 - s, reward(s, a)};
+    }
+    const int next = static_cast<int>(rng.below(2));
+    const int obs = static_cast<int>(rng.below(2));
+    return {next, obs, reward(s, a)};
+  }
+  double observation_weight(int, int a, int next, int o) const {
+    if (a != 0) return 0.5;
+    return o == next ? kAccuracy : 1.0 - kAccuracy;
+  }
+};
+
+// P(tiger left) after observation o of action a from belief p, and P(o).
+std::pair<double, double> update(double p, int a, int o) {
+  if (a != 0) return {0.5, 0.5};
+  const double left = p * (o == 0 ? Tiger::kAccuracy : 1 - Tiger::kAccuracy);
+  const double right = (1 - p) * (o == 1 ? Tiger::kAccuracy : 1 - Tiger::kAccuracy);
+  return {left / (left + right), left + right};
+}
+
+double expected_reward(double p, int a) { return p * Tiger::reward(0, a) + (1 - p) * Tiger::reward(1, a); }
+
+// Exact Q_d(p, a) and V_d(p) of the horizon-d problem (value 0 beyond it).
+double exact_v(double p, int d);
+double exact_q(double p, int a, int d) {
+  double q = expected_reward(p, a);
+  if (d > 1)
+    for (int o = 0; o < 2; ++o) {
+      const auto [next, prob] = update(p, a, o);
+      q += 0.95 * prob * exact_v(next, d - 1);
+    }
+  return q;
+}
+double exact_v(double p, int d) {
+  double best = -1e300;
+  for (int a = 0; a < 3; ++a) best = std::max(best, exact_q(p, a, d));
+  return best;
+}
+
+// A leaf worth 0 (the finite horizon), which also knows each node's belief,
+// so that it can supply exact rewards and observation probabilities.
+class TigerLeaf : public LeafEstimator<int, int> {
+ public:
+  bool exact = false;
+  double estimate(const int&, const Leaf<int>& leaf, Rng&) override {
+    if (leaf.parent >= 0) {
+      grow(leaf.node);
+      const auto [next, prob] = update(belief_[static_cast<std::size_t>(leaf.parent)], leaf.action, *leaf.observation);
+      belief_[static_cast<std::size_t>(leaf.node)] = next;
+      prob_[static_cast<std::size_t>(leaf.node)] = prob;
+    }
+    return 0.0;
+  }
+  void clear() override {
+    belief_.assign(1, 0.5);
+    prob_.assign(1, 1.0);
+  }
+  bool has_node_rewards() const override { return exact; }
+  double node_reward(int node, int action) override { return expected_reward(belief_[static_cast<std::size_t>(node)], action); }
+  bool has_observation_probabilities() const override { return exact; }
+  double observation_probability(int node) override { return prob_[static_cast<std::size_t>(node)]; }
+
+ private:
+  void grow(int node) {
+    if (belief_.size() <= static_cast<std::size_t>(node)) {
+      belief_.resize(static_cast<std::size_t>(node) + 1, 0.5);
+      prob_.resize(static_cast<std::size_t>(node) + 1, 1.0);
+    }
+  }
+  std::vector<double> belief_{0.5};
+  std::vector<double> prob_{1.0};
+};
+
+double root_q(const TreeSummary& t, int action) {
+  for (const auto& r : t.root)
+    if (r.action == action) return r.q;
+  return std::nan("");
+}
+
+int sample_uniform_tiger(Rng& rng) { return static_cast<int>(rng.below(2)); }
+
+}  // namespace
+
+TEST_CASE("pomcpow with expected backups reproduces the exact expectimax values of the tiger problem") {
+  for (int depth : {1, 2, 3}) {
+    INFO("depth " << depth);
+    const Tiger tiger;
+    PomcpowOptions o;
+    o.tree_queries = 20000;
+    o.max_depth = depth;
+    o.ucb_c = 1000.0;  // explore widely, so that every branch of the horizon is built
+    o.backup = Backup::Expected;
+    o.seed = 3;
+    Pomcpow<Tiger> planner(tiger, o);
+    TigerLeaf leaf;
+    leaf.exact = true;
+    const int action = planner.plan(sample_uniform_tiger, leaf);
+    const TreeSummary t = planner.summary();
+    int best = 0;
+    for (int a = 0; a < 3; ++a) {
+      // Every branch of the horizon is generated: the values are exact.
+      CHECK(root_q(t, a) == Approx(exact_q(0.5, a, depth)).margin(1e-9));
+      if (exact_q(0.5, a, depth) > exact_q(0.5, best, depth)) best = a;
+    }
+    CHECK(action == best);
+  }
+  // Listening first is optimal at depth 3 (and not at depth 1, where nothing is learned in time).
+  CHECK(exact_q(0.5, 0, 3) > exact_q(0.5, 1, 3));
+}
+
+TEST_CASE("pomcpow's sampled root values approach the exact ones as queries grow") {
+  const Tiger tiger;
+  const int depth = 3;
+  std::vector<double> errors;
+  for (int queries : {300, 3000, 60000}) {
+    PomcpowOptions o;
+    o.tree_queries = queries;
+    o.max_depth = depth;
+    o.ucb_c = 100.0;
+    o.seed = 11;
+    Pomcpow<Tiger> planner(tiger, o);
+    TigerLeaf leaf;
+    const int action = planner.plan(sample_uniform_tiger, leaf);
+    const double q_listen = root_q(planner.summary(), 0);
+    errors.push_back(std::abs(q_listen - exact_q(0.5, 0, depth)));
+    if (queries == 60000) CHECK(action == 0);
+  }
+  INFO("errors " << errors[0] << " " << errors[1] << " " << errors[2]);
+  CHECK(errors[2] < errors[0]);
+  // Within 2% of the reward range (110) after 60000 queries.
+  CHECK(errors[2] < 2.2);
+}
+
+TEST_CASE("pomcpow options: widening, final criterion, budget, default action and inspection") {
+  const Tiger tiger;
+  TigerLeaf leaf;
+  PomcpowOptions o;
+  o.tree_queries = 500;
+  o.max_depth = 2;
+  o.final_criterion = FinalCriterion::MaxTries;
+  Pomcpow<Tiger> planner(tiger, o);
+  const int action = planner.plan(sample_uniform_tiger, leaf);
+  const TreeSummary t = planner.summary();
+  CHECK(t.queries == 500);
+  int most = 0;
+  for (const auto& r : t.root)
+    if (r.visits > most) most = r.visits;
+  for (const auto& r : t.root)
+    if (r.action == action) CHECK(r.visits == most);
+  CHECK_FALSE(t.best_path.empty());
+  CHECK(t.best_path.front() == action);
+
+  // A memory budget stops the search early.
+  o.max_observation_nodes = 10;
+  Pomcpow<Tiger> small(tiger, o);
+  small.plan(sample_uniform_tiger, leaf);
+  CHECK(small.summary().observation_nodes <= 11);
+  CHECK(small.summary().queries < 500);
+
+  // A clock-bounded search stops when its budget is spent.
+  double now = 0.0;
+  o = PomcpowOptions{};
+  o.max_time = 1.0;
+  o.clock = [&now] { return now += 0.1; };
+  o.clock_check_interval = 1;
+  Pomcpow<Tiger> timed(tiger, o);
+  timed.plan(sample_uniform_tiger, leaf);
+  CHECK(timed.summary().queries < 20);
+
+  // A failing model gives the default action, or rethrows without one.
+  struct Failing : Tiger {
+    Transition<int, int> generate(int, int, Rng&) const { throw std::runtime_error("model failure"); }
+  };
+  const Failing failing;
+  o = PomcpowOptions{};
+  o.default_action = 2;
+  Pomcpow<Failing> fallback(failing, o);
+  CHECK(fallback.plan(sample_uniform_tiger, leaf) == 2);
+  o.default_action = -1;
+  Pomcpow<Failing> rethrow(failing, o);
+  CHECK_THROWS_AS(rethrow.plan(sample_uniform_tiger, leaf), std::runtime_error);
+  CHECK_THROWS_AS(Pomcpow<Tiger>(tiger, [] { PomcpowOptions x; x.max_time = 1; return x; }()), std::invalid_argument);
+}
+
+TEST_CASE("tree reuse keeps the subtree of the step taken") {
+  const Tiger tiger;
+  TigerLeaf leaf;
+  PomcpowOptions o;
+  o.tree_queries = 2000;
+  o.max_depth = 3;
+  o.reuse_tree = true;
+  Pomcpow<Tiger> planner(tiger, o);
+  planner.plan(sample_uniform_tiger, leaf);
+  const std::size_t before = planner.summary().observation_nodes;
+  planner.advance(0, 1);  // listened, heard right
+  planner.plan(sample_uniform_tiger, leaf);
+  CHECK(planner.summary().observation_nodes > before);  // grown on top of the kept tree
+  planner.advance(1, 7);  // an observation never generated: start afresh
+  planner.plan(sample_uniform_tiger, leaf);
+  CHECK(planner.summary().observation_nodes < before + 2000);
+}
