@@ -15,45 +15,15 @@ HubPlanningModel::HubPlanningModel(const HubModel& model, double planning_discou
     double acc = 0.0;
     for (int i = 0; i < items_; ++i) dist_cdf_.push_back(acc += d(r, i));
   }
-}
-
-std::size_t HubPlanningModel::sample_cdf(const std::vector<double>& cdf, std::size_t begin, std::size_t size, Rng& rng) const {
-  const double target = rng.uniform() * cdf[begin + size - 1];
-  const auto first = cdf.begin() + static_cast<std::ptrdiff_t>(begin);
-  const auto it = std::upper_bound(first, first + static_cast<std::ptrdiff_t>(size), target);
-  return std::min(static_cast<std::size_t>(it - first), size - 1);
-}
-
-planner::Transition<HubPlanningModel::State, HubPlanningModel::Observation> HubPlanningModel::generate(State s, int action, Rng& rng) const {
-  if (model_.is_arm(action)) {
-    const std::size_t dist = arm_dist_[s * static_cast<std::size_t>(arms_) + static_cast<std::size_t>(action)];
-    const auto item = sample_cdf(dist_cdf_, dist * static_cast<std::size_t>(items_), static_cast<std::size_t>(items_), rng);
-    return {s, static_cast<Observation>(item), arm_value(s, action)};
+  // Arm values of every (utility vector, distribution) pair, unless the table
+  // would be large (then they are computed per particle).
+  const auto& u = model.grid().utilities();
+  if (static_cast<double>(u.rows()) * static_cast<double>(d.rows()) <= 1 << 20) {
+    const Eigen::MatrixXd table = u * d.transpose();
+    value_table_.resize(static_cast<std::size_t>(table.size()));
+    for (Eigen::Index v = 0; v < table.rows(); ++v)
+      for (Eigen::Index r = 0; r < table.cols(); ++r) value_table_[static_cast<std::size_t>(v * table.cols() + r)] = table(v, r);
   }
-  const auto& sc = model_.scenario();
-  int teacher = model_.teacher_of(action);
-  if (teacher < 0) teacher = static_cast<int>(rng.below(static_cast<std::uint64_t>(model_.num_teachers())));
-  const auto pair = static_cast<int>(sample_cdf(pair_cdf_, 0, pair_cdf_.size(), rng));
-  const auto& q = sc.query_profile[static_cast<std::size_t>(pair)];
-  const auto& u = model_.grid().utilities();
-  const double p = HubModel::prefer_second_probability(sc.teachers[static_cast<std::size_t>(teacher)].beta,
-                                                       u(utility_[s], q.first), u(utility_[s], q.second));
-  const int label = rng.bernoulli(p) ? 1 : 0;
-  return {s, (teacher * pairs_ + pair) * 2 + label, 0.0 - sc.teachers[static_cast<std::size_t>(teacher)].cost};
-}
-
-double HubPlanningModel::observation_weight(State, int action, State next, Observation o) const {
-  if (model_.is_arm(action))
-    return model_.grid().distributions()(arm_dist_[next * static_cast<std::size_t>(arms_) + static_cast<std::size_t>(action)], o);
-  const int label = o % 2;
-  const int pair = (o / 2) % pairs_;
-  const int teacher = (o / 2) / pairs_;
-  const auto& sc = model_.scenario();
-  const auto& q = sc.query_profile[static_cast<std::size_t>(pair)];
-  const auto& u = model_.grid().utilities();
-  const double beta = sc.teachers[static_cast<std::size_t>(teacher)].beta;
-  const double ui = u(utility_[next], q.first), uj = u(utility_[next], q.second);
-  return label == 1 ? HubModel::prefer_second_probability(beta, ui, uj) : HubModel::prefer_second_probability(beta, uj, ui);
 }
 
 void HubPlanningModel::set_root_belief(const ProductBelief& belief) {
@@ -78,7 +48,7 @@ HubPlanningModel::State HubPlanningModel::sample_particle(Rng& rng) {
   for (int k = 0; k < arms_; ++k) {
     const auto dist = static_cast<std::uint32_t>(sample_cdf(root_arm_cdf_, static_cast<std::size_t>(k) * nd, nd, rng));
     arm_dist_.push_back(dist);
-    values_.push_back(u.row(utility_[id]).dot(d.row(dist)));
+    values_.push_back(value_table_.empty() ? u.row(utility_[id]).dot(d.row(dist)) : value_table_[utility_[id] * nd + dist]);
     if (values_.back() > values_[id * static_cast<std::size_t>(arms_) + static_cast<std::size_t>(best)]) best = k;
   }
   best_.push_back(best);

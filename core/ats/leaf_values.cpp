@@ -1,5 +1,6 @@
 #include "ats/leaf_values.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scenario/scenario_error.h"
@@ -29,6 +30,16 @@ void HubLeafEstimator::begin_search(const ProductBelief& belief, int planning_de
   belief_ = &belief;
   planning_depth_ = planning_depth;
   steps_left_ = steps_left;
+  // Leaves ask for sum_{i < n} gamma^i with n at most the steps left (or the depth).
+  const std::size_t needed = static_cast<std::size_t>(std::max(steps_left, planning_depth)) + 1;
+  if (geometric_.size() < needed) {
+    geometric_.assign(1, 0.0);
+    double term = 1.0;
+    while (geometric_.size() < needed) {
+      geometric_.push_back(geometric_.back() + term);
+      term *= model_.discount();
+    }
+  }
 }
 
 void HubLeafEstimator::clear() {
@@ -68,6 +79,7 @@ void HubLeafEstimator::observations(int, int action, std::vector<HubPlanningMode
 
 double HubLeafEstimator::geometric_sum(int steps) const {
   if (steps <= 0) return 0.0;
+  if (static_cast<std::size_t>(steps) < geometric_.size()) return geometric_[static_cast<std::size_t>(steps)];
   const double g = model_.discount();
   return g == 1.0 ? steps : (1.0 - std::pow(g, steps)) / (1.0 - g);
 }
@@ -76,10 +88,8 @@ double HubLeafEstimator::estimate(const HubPlanningModel::State& s, const planne
   if (posteriors_ && leaf.parent >= 0) {
     const Observation o = model_.decode(leaf.action, *leaf.observation);
     if (probability_.size() <= static_cast<std::size_t>(leaf.node)) probability_.resize(static_cast<std::size_t>(leaf.node) + 1, 0.0);
-    double p = 0.0;
-    try {
-      p = posteriors_->derive(leaf.node, leaf.parent, leaf.action, o);
-    } catch (const std::domain_error&) {
+    double p = posteriors_->try_derive(leaf.node, leaf.parent, leaf.action, o);
+    if (p == 0.0) {
       // An enumerated observation the history rules out: probability 0, never visited.
       probability_[static_cast<std::size_t>(leaf.node)] = 0.0;
       return 0.0;

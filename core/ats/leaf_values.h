@@ -69,6 +69,7 @@ class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, 
   double mean_query_cost_ = 0.0;
   bool exact_rewards_ = false;
   std::vector<double> probability_;  // P(o | parent, a) of each node's observation
+  std::vector<double> geometric_;    // geometric_[n] = sum_{i < n} gamma^i, for n up to the steps left
 };
 
 }  // namespace hublab

@@ -55,6 +55,12 @@ void HistoryPosteriors::set_root(int root) {
 }
 
 double HistoryPosteriors::derive(int node, int parent, int action, const Observation& o) {
+  const double p = try_derive(node, parent, action, o);
+  if (!(p > 0.0)) throw std::domain_error("HistoryPosteriors: impossible observation");
+  return p;
+}
+
+double HistoryPosteriors::try_derive(int node, int parent, int action, const Observation& o) {
   if (!has(parent)) throw std::logic_error("HistoryPosteriors: parent posterior missing");
   ensure(node);
   const double* p = block(parent);
@@ -78,7 +84,10 @@ double HistoryPosteriors::derive(int node, int parent, int action, const Observa
   }
   double total = 0.0;
   for (std::size_t i = 0; i < size; ++i) total += (factor[i] *= lik[i]);
-  if (!(total > 0.0)) throw std::domain_error("HistoryPosteriors: impossible observation");
+  if (!(total > 0.0)) {
+    known_[static_cast<std::size_t>(node)] = 0;
+    return 0.0;
+  }
   const double inv = 1.0 / total;
   for (std::size_t i = 0; i < size; ++i) factor[i] *= inv;
   known_[static_cast<std::size_t>(node)] = 1;

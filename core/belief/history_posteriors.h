@@ -31,6 +31,9 @@ class HistoryPosteriors {
   // pull, P(label | pair, teacher) for a query. Throws std::domain_error if the
   // observation is impossible under the parent.
   double derive(int node, int parent, int action, const Observation& o);
+  // The same, but an impossible observation returns 0 (and leaves `node`
+  // unknown) instead of throwing: for enumerating every outcome.
+  double try_derive(int node, int parent, int action, const Observation& o);
   bool has(int node) const { return node < static_cast<int>(known_.size()) && known_[static_cast<std::size_t>(node)]; }
 
   // E[u . d_k] of every arm under the node's posterior; their maximum and the

@@ -19,15 +19,6 @@ HubModel::HubModel(const Scenario& scenario, Selection selection)
   for (const auto& q : scenario.query_profile) pair_probabilities_.push_back(q.weight / total);
 }
 
-int HubModel::num_actions() const {
-  return num_arms() + (selection_ == Selection::Specific ? num_teachers() : 1);
-}
-
-int HubModel::teacher_of(int action) const {
-  if (is_arm(action) || selection_ == Selection::General) return -1;
-  return action - num_arms();
-}
-
 int HubModel::query_action(int teacher) const {
   return num_arms() + (selection_ == Selection::Specific ? teacher : 0);
 }

@@ -44,10 +44,12 @@ class HubModel {
 
   int num_arms() const { return scenario_.num_arms(); }
   int num_teachers() const { return scenario_.num_teachers(); }
-  int num_actions() const;
+  int num_actions() const { return num_arms() + (selection_ == Selection::Specific ? num_teachers() : 1); }
   bool is_arm(int action) const { return action < num_arms(); }
   // The teacher a query action asks; -1 for arms and for the general query.
-  int teacher_of(int action) const;
+  int teacher_of(int action) const {
+    return is_arm(action) || selection_ == Selection::General ? -1 : action - num_arms();
+  }
   // The action that asks teacher m (specific selection) or the general query.
   int query_action(int teacher) const;
   std::string action_name(int action) const;

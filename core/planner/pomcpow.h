@@ -288,6 +288,11 @@ class Pomcpow {
     obs_.clear();
     act_.clear();
     tried_.clear();
+    // Node slots keep their particle buffers for the next search, except large
+    // ones: a slot that once held a busy node (a reused root gathers thousands
+    // of particles) would otherwise keep that memory forever.
+    for (auto& b : beliefs_)
+      if (b.states.capacity() > kKeptParticles) b = NodeBelief{};
     root_ = new_obs_node(Observation{});
   }
 
@@ -331,6 +336,31 @@ class Pomcpow {
     act_.push_back(a);
   }
 
+  static constexpr std::size_t kKeptParticles = 16;
+
+  // log n and 1 / sqrt(n), tabulated for the small counts that dominate.
+  static constexpr int kTable = 4096;
+  static const std::vector<double>& log_table() {
+    static const std::vector<double> t = [] {
+      std::vector<double> v(kTable);
+      for (int i = 0; i < kTable; ++i) v[static_cast<std::size_t>(i)] = std::log(static_cast<double>(i));
+      return v;
+    }();
+    return t;
+  }
+  static const std::vector<double>& inverse_sqrt_table() {
+    static const std::vector<double> t = [] {
+      std::vector<double> v(kTable);
+      for (int i = 1; i < kTable; ++i) v[static_cast<std::size_t>(i)] = 1.0 / std::sqrt(static_cast<double>(i));
+      return v;
+    }();
+    return t;
+  }
+  static double log_of(int n) { return n < kTable ? log_table()[static_cast<std::size_t>(n)] : std::log(static_cast<double>(n)); }
+  static double inverse_sqrt_of(int n) {
+    return n < kTable ? inverse_sqrt_table()[static_cast<std::size_t>(n)] : 1.0 / std::sqrt(static_cast<double>(n));
+  }
+
   // k * n^alpha; the common alpha = 1/2 without a call to pow.
   static double widening_limit(double k, int n, double alpha) {
     return alpha == 0.5 ? k * std::sqrt(static_cast<double>(n)) : k * std::pow(static_cast<double>(n), alpha);
@@ -340,7 +370,9 @@ class Pomcpow {
   int choose_action(int h) {
     const int total_n = obs_[static_cast<std::size_t>(h)].total_n;
     if (opt_.enable_action_pw) {
-      if (obs_[static_cast<std::size_t>(h)].n_tried <= widening_limit(opt_.k_action, total_n, opt_.alpha_action)) {
+      // Once every action is tried, widening could only draw repeats: skip the draw.
+      const int tried = obs_[static_cast<std::size_t>(h)].n_tried;
+      if (tried < model_.num_actions() && tried <= widening_limit(opt_.k_action, total_n, opt_.alpha_action)) {
         const int a = static_cast<int>(rng_.below(static_cast<std::uint64_t>(model_.num_actions())));
         add_action(h, a);
       }
@@ -348,7 +380,8 @@ class Pomcpow {
       for (int a = 0; a < model_.num_actions(); ++a) add_action(h, a);
     }
     const ObsNode& node = obs_[static_cast<std::size_t>(h)];
-    const double ltn = std::log(static_cast<double>(total_n));
+    const double ltn = log_of(total_n);
+    const double c_sqrt_ltn = ltn > 0.0 ? opt_.ucb_c * std::sqrt(ltn) : 0.0;
     int best = -1;
     double best_value = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < node.n_tried; ++i) {
@@ -356,7 +389,7 @@ class Pomcpow {
       const ActNode& a = act_[static_cast<std::size_t>(ha)];
       double value;
       if (a.n == 0) value = ltn <= 0.0 ? a.v : std::numeric_limits<double>::infinity();
-      else value = a.v + opt_.ucb_c * std::sqrt(ltn / a.n);
+      else value = a.v + c_sqrt_ltn * inverse_sqrt_of(a.n);  // c sqrt(log N / n)
       if (best < 0 || value > best_value) {
         best = ha;
         best_value = value;

@@ -1,11 +1,13 @@
 #include "policy/myopic.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace hublab {
 
-MyopicPolicy::MyopicPolicy(const PolicyContext& ctx) : model_(ctx.model), posteriors_(ctx.model), steps_(ctx.steps) {}
+MyopicPolicy::MyopicPolicy(const PolicyContext& ctx)
+    : model_(ctx.model), posteriors_(ctx.model), rng_(ctx.seed), steps_(ctx.steps) {}
 
 int MyopicPolicy::act(const ProductBelief& belief) {
   posteriors_.reset(0, belief);
@@ -22,13 +24,8 @@ int MyopicPolicy::act(const ProductBelief& belief) {
     if (model_.is_arm(action)) {
       for (int i = 0; i < model_.grid().num_items(); ++i) {
         const Observation o{i, -1, -1, -1};
-        double p = 0.0;
-        try {
-          p = posteriors_.derive(1, 0, action, o);
-        } catch (const std::domain_error&) {
-          continue;  // an impossible item
-        }
-        total += p * posteriors_.greedy_value(1);
+        const double p = posteriors_.try_derive(1, 0, action, o);
+        if (p > 0.0) total += p * posteriors_.greedy_value(1);
       }
       return total;
     }
@@ -38,19 +35,13 @@ int MyopicPolicy::act(const ProductBelief& belief) {
     for (int t = t_begin; t < t_end; ++t)
       for (int q = 0; q < pairs; ++q)
         for (int label = 0; label < 2; ++label) {
-          double p = 0.0;
-          try {
-            p = posteriors_.derive(1, 0, action, Observation{-1, q, label, t});
-          } catch (const std::domain_error&) {
-            continue;
-          }
-          total += teacher_p * model_.query_pair_probability(q) * p * posteriors_.greedy_value(1);
+          const double p = posteriors_.try_derive(1, 0, action, Observation{-1, q, label, t});
+          if (p > 0.0) total += teacher_p * model_.query_pair_probability(q) * p * posteriors_.greedy_value(1);
         }
     return total;
   };
 
-  int best = 0;
-  double best_q = 0.0;
+  q_.assign(static_cast<std::size_t>(model_.num_actions()), 0.0);
   for (int a = 0; a < model_.num_actions(); ++a) {
     double immediate;
     if (model_.is_arm(a)) {
@@ -62,13 +53,18 @@ int MyopicPolicy::act(const ProductBelief& belief) {
         for (const auto& t : sc.teachers) cost += t.cost / model_.num_teachers();
       immediate = 0.0 - cost;
     }
-    const double q = immediate + g * horizon * future(a);
-    if (a == 0 || q > best_q) {
-      best = a;
-      best_q = q;
-    }
+    q_[static_cast<std::size_t>(a)] = immediate + g * horizon * future(a);
   }
-  return best;
+  // Ties (to rounding) are broken uniformly at random: the order of the arms
+  // must not matter (in the paper's tasks the first arm is always the best).
+  const double best = *std::max_element(q_.begin(), q_.end());
+  const double tolerance = 1e-9 * std::max(1.0, std::abs(best));
+  int ties = 0;
+  for (double q : q_) ties += q >= best - tolerance;
+  auto pick = static_cast<int>(rng_.below(static_cast<std::uint64_t>(ties)));
+  for (int a = 0; a < model_.num_actions(); ++a)
+    if (q_[static_cast<std::size_t>(a)] >= best - tolerance && pick-- == 0) return a;
+  return 0;
 }
 
 }  // namespace hublab

@@ -5,13 +5,14 @@
 //   V(b) = max_k E_b[u . d_k] * sum_{i < H - 1} gamma^i,
 //
 // with b_{a,o} the exact posterior after (a, o) and H the steps left. It takes
-// the action of highest Q (the lowest index on ties, so arms before queries).
+// the action of highest Q, breaking ties uniformly at random.
 // A query is worth its cost exactly when one answer could change the best arm
 // enough; but the policy never looks beyond one step.
 #pragma once
 
 #include "belief/history_posteriors.h"
 #include "policy/policy.h"
+#include "random/rng.h"
 
 namespace hublab {
 
@@ -24,6 +25,8 @@ class MyopicPolicy : public Policy {
  private:
   const HubModel& model_;
   HistoryPosteriors posteriors_;
+  Rng rng_;
+  std::vector<double> q_;
   int steps_ = 0;
   int step_ = 0;
 };

@@ -20,7 +20,12 @@ constexpr const char* kAtsHelp =
     "code's clairvoyant reading); gamma=<planning discount, default the scenario's>; reuse=0|1 tree reuse; "
     "max_nodes=200000 memory budget; time=<seconds per step, needs the native clock; not reproducible>; "
     "depth_limit_value=0|1; exact_rewards=0|1 tree rewards from each node's exact posterior; backup=sampled|expected (expected: children weighted by exact observation probabilities); expand_all=0|1 create every observation child at once (with backup=expected)";
-constexpr double kPosteriorUcb = 10.0;
+// ats-posterior's defaults, chosen on the paper's instance (20 tasks x 10 runs,
+// docs/REPRODUCTION.md): its values are on the scale of the whole remaining
+// episode, so the exploration constant is larger than the paper's c = 1; with
+// expected backups half the queries and tree reuse lose nothing measurable.
+constexpr double kPosteriorUcb = 5.0;
+constexpr int kPosteriorQueries = 500;
 
 // A teacher given by 1-based index or by name.
 int teacher_option(PolicyOptions& opts, const Scenario& sc, int fallback) {
@@ -49,10 +54,10 @@ int median_beta_teacher(const Scenario& sc) {
 }
 
 // The options shared by the ATS family; `leaf` is the default leaf estimator.
-AtsOptions ats_options(PolicyOptions& opts, LeafKind leaf, double ucb_c) {
+AtsOptions ats_options(PolicyOptions& opts, LeafKind leaf, double ucb_c, int queries, bool reuse) {
   AtsOptions o;
   auto& s = o.search;
-  s.tree_queries = opts.get_int("queries", 1000, 1, 100'000'000);
+  s.tree_queries = opts.get_int("queries", queries, 1, 100'000'000);
   s.max_depth = opts.get_int("depth", 4, 1, 100'000);
   s.ucb_c = opts.get_double("c", ucb_c, 0.0, 1e12);
   s.k_action = opts.get_double("k_action", 10.0, 0.0, 1e12);
@@ -61,7 +66,7 @@ AtsOptions ats_options(PolicyOptions& opts, LeafKind leaf, double ucb_c) {
   s.alpha_observation = opts.get_double("alpha_obs", 0.5, 0.0, 1.0);
   s.final_criterion = opts.get_choice("criterion", "maxq", {"maxq", "maxtries"}) == "maxq" ? planner::FinalCriterion::MaxQ
                                                                                          : planner::FinalCriterion::MaxTries;
-  s.reuse_tree = opts.get_bool("reuse", false);
+  s.reuse_tree = opts.get_bool("reuse", reuse);
   s.backup = opts.get_choice("backup", leaf == LeafKind::Posterior ? "expected" : "sampled", {"sampled", "expected"}) == "sampled"
                  ? planner::Backup::Sampled
                  : planner::Backup::Expected;
@@ -94,7 +99,8 @@ std::vector<PolicyInfo> list_policies() {
       {"ats-posterior",
        "ATS that values information correctly: leaves are worth exploiting their exact posterior for the rest of "
        "the episode",
-       std::string(kAtsHelp) + "; defaults here: rollout=posterior, c=" + std::to_string(kPosteriorUcb), false},
+       std::string(kAtsHelp) + "; defaults here: rollout=posterior, c=5, queries=500, reuse=1, backup=expected, expand_all=1, exact_rewards=1",
+       false},
   };
 }
 
@@ -123,7 +129,8 @@ PolicyFactory::PolicyFactory(const PolicySpec& spec, const Scenario& sc) : spec_
     build_ = [](const PolicyContext& ctx) { return std::make_unique<MyopicPolicy>(ctx); };
   } else if (spec_.name == "ats" || spec_.name == "ats-general" || spec_.name == "ats-posterior") {
     const bool posterior = spec_.name == "ats-posterior";
-    const AtsOptions o = ats_options(opts, posterior ? LeafKind::Posterior : LeafKind::BestArm, posterior ? kPosteriorUcb : 1.0);
+    const AtsOptions o = posterior ? ats_options(opts, LeafKind::Posterior, kPosteriorUcb, kPosteriorQueries, true)
+                                   : ats_options(opts, LeafKind::BestArm, 1.0, 1000, false);
     selection_ = spec_.name == "ats-general" ? Selection::General : Selection::Specific;
     build_ = [o](const PolicyContext& ctx) {
       AtsOptions with_clock = o;

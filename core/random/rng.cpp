@@ -12,13 +12,19 @@ double Rng::uniform() {
 
 std::uint64_t Rng::below(std::uint64_t n) {
   if (n == 0) throw std::invalid_argument("Rng::below: n must be at least 1");
-  // Accept raw values below the largest multiple of n, so every residue is
-  // equally likely. At most one rejection in two on average, usually none.
-  const std::uint64_t limit = std::uint64_t(-1) - (std::uint64_t(-1) % n + 1) % n;
-  for (;;) {
-    const std::uint64_t x = next();
-    if (x <= limit) return x % n;
+  // Lemire's multiply-and-shift: the high word of x * n is uniform on [0, n)
+  // once the few low words below 2^64 mod n are rejected. Exactly unbiased, and
+  // the costly modulo runs only when a low word is smaller than n.
+  unsigned __int128 m = static_cast<unsigned __int128>(next()) * n;
+  auto low = static_cast<std::uint64_t>(m);
+  if (low < n) {
+    const std::uint64_t threshold = (0 - n) % n;  // 2^64 mod n
+    while (low < threshold) {
+      m = static_cast<unsigned __int128>(next()) * n;
+      low = static_cast<std::uint64_t>(m);
+    }
   }
+  return static_cast<std::uint64_t>(m >> 64);
 }
 
 bool Rng::bernoulli(double p) { return uniform() < p; }

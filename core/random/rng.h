@@ -24,7 +24,7 @@ class Rng {
   // A double uniform on [0, 1), from the top 53 bits of one raw output.
   double uniform();
 
-  // An integer uniform on [0, n), n >= 1, exactly unbiased (rejection sampling).
+  // An integer uniform on [0, n), n >= 1, exactly unbiased (Lemire's method).
   std::uint64_t below(std::uint64_t n);
 
   // True with probability p (p outside [0, 1] is clamped).

@@ -91,8 +91,8 @@ void BM_AtsSearchPrior(benchmark::State& s) { ats_search(s, "ats", 0); }
 void BM_AtsSearchMidEpisode(benchmark::State& s) { ats_search(s, "ats", 100); }
 void BM_AtsParticleSearchPrior(benchmark::State& s) { ats_search(s, "ats:rollout=best-arm-particle", 0); }
 void BM_AtsGeneralSearchPrior(benchmark::State& s) { ats_search(s, "ats-general", 0); }
-void BM_AtsPosteriorSearchPrior(benchmark::State& s) { ats_search(s, "ats-posterior", 0); }
-void BM_AtsPosteriorSearchMidEpisode(benchmark::State& s) { ats_search(s, "ats-posterior", 100); }
+void BM_AtsPosteriorSearchPrior(benchmark::State& s) { ats_search(s, "ats-posterior:reuse=0", 0); }
+void BM_AtsPosteriorSearchMidEpisode(benchmark::State& s) { ats_search(s, "ats-posterior:reuse=0", 100); }
 
 // One myopic decision on the paper grid.
 void BM_MyopicStep(benchmark::State& state) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <thread>
 #include <tuple>
 
@@ -82,8 +83,11 @@ void summarize_into(const ExperimentConfig& cfg, std::vector<EpisodeRecord> reco
   nlohmann::json doc = summary_to_json(summary, cfg.scenario);
   doc["config"] = {{"runs", cfg.runs}, {"seed", cfg.seed}, {"policies", cfg.policies}};
   write_file_atomically((dir / "summary.json").string(), doc.dump(1) + "\n");
+  std::ostringstream markdown;
+  print_summary_table(markdown, summary, cfg.scenario, TableFormat::Markdown);
+  write_file_atomically((dir / "table.md").string(), markdown.str());
   print_summary_table(std::cout, summary, cfg.scenario);
-  std::cout << "\nsummary: " << (dir / "summary.json").string() << "\n";
+  std::cout << "\nsummary: " << (dir / "summary.json").string() << ", table: " << (dir / "table.md").string() << "\n";
 }
 
 std::vector<PolicyFactory> factories_for(const ExperimentConfig& cfg) {

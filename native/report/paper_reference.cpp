@@ -10,6 +10,19 @@ std::optional<PaperNumbers> paper_numbers_for(const PolicySpec& spec) {
   if (spec.name == "random" && spec.options.empty()) return PaperNumbers{"Random", 143.8489, 25.804, 0.1344, 0.1696, 0.5016, 0.4996};
   if (spec.name == "random-arms" && spec.options.empty()) return PaperNumbers{"Random arms", 289.1881, 51.8, 0.2716, 0.326, 0.0, 0.0};
   if (spec.name == "oracle" && spec.options.empty()) return PaperNumbers{"Oracle", 495.0, 0.0, 1.0, 1.0, 0.0, 0.0};
+  // ATS: the paper's rows came from the original code (rollout=best-arm-particle);
+  // our default best-arm reading is matched to the same row for comparison.
+  if (spec.name == "ats" || spec.name == "ats-general") {
+    for (const auto& [key, value] : spec.options)
+      if (!(key == "gamma" && value == "1") && !(key == "rollout" && (value == "best-arm" || value == "best-arm-particle")))
+        return std::nullopt;
+    const bool finite = opt("gamma") == "1";
+    if (spec.name == "ats")
+      return finite ? PaperNumbers{"ATS finite (gamma=1)", 325.3744, 47.687, 0.6802, 0.7062, 0.0676, 0.089}
+                    : PaperNumbers{"ATS (specific)", 324.2812, 48.473, 0.6755, 0.6904, 0.0634, 0.0863};
+    return finite ? PaperNumbers{"ATS general, finite (bugged)", 264.7022, 48.119, 0.2667, 0.2892, 0.0777, 0.0723}
+                  : PaperNumbers{"ATS general (bugged)", 266.2294, 45.11, 0.284, 0.294, 0.0706, 0.0655};
+  }
   if (spec.name != "naive") return std::nullopt;
   const std::string teacher = opt("teacher");
   if (!(teacher.empty() || teacher == "2" || teacher == "Professor 2")) return std::nullopt;

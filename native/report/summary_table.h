@@ -8,6 +8,11 @@
 
 namespace hublab::cli {
 
-void print_summary_table(std::ostream& out, const ExperimentSummary& summary, const Scenario& scenario);
+enum class TableFormat { Text, Markdown };
+
+// The table, the paper's matching rows, and paired differences by task
+// against the first ats-posterior policy (or the first policy).
+void print_summary_table(std::ostream& out, const ExperimentSummary& summary, const Scenario& scenario,
+                         TableFormat format = TableFormat::Text);
 
 }  // namespace hublab::cli

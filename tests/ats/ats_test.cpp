@@ -173,6 +173,7 @@ TEST_CASE("myopic takes the action of the best exact one-step lookahead") {
     // Q(a) = E r + gamma * sum_o P(o) * max_k E[v_k | o] * G(H - 1), computed the slow way.
     double best_q = -1e300;
     int best = -1;
+    std::vector<double> qs;
     for (int c = 0; c < m.num_actions(); ++c) {
       double q = m.is_arm(c) ? b.arm_value_mean(c) : 0.0 - sc.teachers[static_cast<std::size_t>(m.teacher_of(c))].cost;
       for (const auto& o : observations(m, c)) {
@@ -182,12 +183,14 @@ TEST_CASE("myopic takes the action of the best exact one-step lookahead") {
         next.update(c, o);
         q += m.discount() * p * next.arm_value_means().maxCoeff() * geometric(m.discount(), 20 - step - 1);
       }
+      qs.push_back(q);
       if (q > best_q + 1e-9) {
         best_q = q;
         best = c;
       }
     }
-    CHECK(a == best);
+    // The chosen action is a best one (ties are broken at random).
+    CHECK(qs[static_cast<std::size_t>(a)] >= best_q - 1e-9);
     const Observation o = m.sample_observation(truth, a, rng);
     b.update(a, o);
     myopic.observe(a, o);
