@@ -78,7 +78,7 @@ void ats_search(benchmark::State& state, const char* spec, int warmup_steps) {
     const int a = static_cast<int>(rng.below(static_cast<std::uint64_t>(m.num_actions())));
     belief.update(a, m.sample_observation(truth, a, rng));
   }
-  auto policy = f.make(PolicyContext{m, 1, 0, sc.steps, nullptr});
+  auto policy = f.make(PolicyContext{m, 1, 0, sc.steps, nullptr, {}});
   int queries = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(policy->act(belief));
@@ -100,7 +100,7 @@ void BM_MyopicStep(benchmark::State& state) {
   const PolicyFactory f(parse_policy_spec("myopic"), sc);
   const HubModel m(sc, Selection::Specific);
   ProductBelief belief(m);
-  auto policy = f.make(PolicyContext{m, 1, 0, sc.steps, nullptr});
+  auto policy = f.make(PolicyContext{m, 1, 0, sc.steps, nullptr, {}});
   for (auto _ : state) benchmark::DoNotOptimize(policy->act(belief));
   state.SetItemsProcessed(state.iterations());
 }

@@ -146,7 +146,7 @@ TEST_CASE("ats-posterior's root values equal the exact expectimax on a tiny HUB"
   for (int depth : {1, 2}) {
     INFO("depth " << depth);
     const PolicyFactory f(parse_policy_spec("ats-posterior:queries=30000,c=10000,depth=" + std::to_string(depth)), sc);
-    auto policy = f.make(PolicyContext{m, 9, 0, sc.steps, nullptr});
+    auto policy = f.make(PolicyContext{m, 9, 0, sc.steps, nullptr, {}});
     ProductBelief b(m);
     b.update_arm(0, 0);  // something learned already: the arms differ
     const int action = policy->act(b);
@@ -164,7 +164,7 @@ TEST_CASE("ats-posterior's root values equal the exact expectimax on a tiny HUB"
 TEST_CASE("myopic takes the action of the best exact one-step lookahead") {
   const Scenario sc = testing::irregular_scenario();
   const HubModel m(sc, Selection::Specific);
-  MyopicPolicy myopic(PolicyContext{m, 1, 0, 20, nullptr});
+  MyopicPolicy myopic(PolicyContext{m, 1, 0, 20, nullptr, {}});
   ProductBelief b(m);
   Rng rng(2);
   const HubState truth = m.grid().state_of(sc.tasks[0]);
@@ -172,7 +172,6 @@ TEST_CASE("myopic takes the action of the best exact one-step lookahead") {
     const int a = myopic.act(b);
     // Q(a) = E r + gamma * sum_o P(o) * max_k E[v_k | o] * G(H - 1), computed the slow way.
     double best_q = -1e300;
-    int best = -1;
     std::vector<double> qs;
     for (int c = 0; c < m.num_actions(); ++c) {
       double q = m.is_arm(c) ? b.arm_value_mean(c) : 0.0 - sc.teachers[static_cast<std::size_t>(m.teacher_of(c))].cost;
@@ -184,10 +183,7 @@ TEST_CASE("myopic takes the action of the best exact one-step lookahead") {
         q += m.discount() * p * next.arm_value_means().maxCoeff() * geometric(m.discount(), 20 - step - 1);
       }
       qs.push_back(q);
-      if (q > best_q + 1e-9) {
-        best_q = q;
-        best = c;
-      }
+      best_q = std::max(best_q, q);
     }
     // The chosen action is a best one (ties are broken at random).
     CHECK(qs[static_cast<std::size_t>(a)] >= best_q - 1e-9);

@@ -59,6 +59,15 @@ cmp -s a.csv c.csv && fail "different seeds gave the same trace" || ok
 "$hublab" run fruit -f jsonl -n 20 >t.jsonl 2>/dev/null
 [ "$(grep -c '"belief_entropy"' t.jsonl)" -eq 20 ] && ok || fail "jsonl trace has 20 steps"
 
+# --- the ATS family and myopic run from the command line, reproducibly, with a time budget too
+"$hublab" run fruit -p ats-posterior:queries=50 -n 15 -s 3 >p1.csv 2>/dev/null && ok || fail "run ats-posterior"
+"$hublab" run fruit -p ats-posterior:queries=50 -n 15 -s 3 >p2.csv 2>/dev/null
+expect_same p1.csv p2.csv "same seed, same ats-posterior trace"
+"$hublab" run fruit -p ats:queries=1000000,time=0.002 -n 3 >/dev/null 2>&1 && ok || fail "a time-budgeted ats step"
+"$hublab" run fruit -p ats-general:queries=50 -n 5 >/dev/null 2>&1 && ok || fail "run ats-general"
+"$hublab" run fruit -p myopic -n 5 >/dev/null 2>&1 && ok || fail "run myopic"
+expect_error 2 "policy ats.rollout" -- "$hublab" run fruit -p ats:rollout=clairvoyant
+
 # --- experiments: job count does not matter
 exp=(experiment paper-recommendation -t 1217 1245 3514 -r 4 -n 300 -q -p random naive:T=30,teacher=2 oracle)
 "$hublab" "${exp[@]}" -j 1 -o e1 >e1.txt || fail "experiment -j 1"

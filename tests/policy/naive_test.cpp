@@ -50,7 +50,7 @@ TEST_CASE("naive explores for T steps with its one teacher - then exploits one a
   NaiveOptions o;
   o.exploration_steps = 40;
   o.teacher = 2;  // beta 50: near-perfect answers
-  NaivePolicy p(PolicyContext{m, 3, 0, 0, nullptr}, o);
+  NaivePolicy p(PolicyContext{m, 3, 0, 0, nullptr, {}}, o);
   ProductBelief b(m);
   Rng world(4);
   int queries = 0;
@@ -75,8 +75,8 @@ TEST_CASE("naive refuses a beta = 0 teacher and pooling without the truth") {
   const HubModel m(sc, Selection::Specific);
   NaiveOptions o;
   o.teacher = 0;
-  CHECK_THROWS(NaivePolicy(PolicyContext{m, 1, 0, 0, nullptr}, o));
+  CHECK_THROWS(NaivePolicy(PolicyContext{m, 1, 0, 0, nullptr, {}}, o));
   o.teacher = 1;
   o.pool = true;
-  CHECK_THROWS(NaivePolicy(PolicyContext{m, 1, 0, 0, nullptr}, o));
+  CHECK_THROWS(NaivePolicy(PolicyContext{m, 1, 0, 0, nullptr, {}}, o));
 }

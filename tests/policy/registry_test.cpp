@@ -50,7 +50,7 @@ TEST_CASE("naive's default teacher is the one of median beta") {
   const Scenario sc = load_preset("paper-recommendation");
   const HubModel m(sc, Selection::Specific);
   const PolicyFactory f(parse_policy_spec("naive:T=10"), sc);
-  auto p = f.make(PolicyContext{m, 1, 0, 0, nullptr});
+  auto p = f.make(PolicyContext{m, 1, 0, 0, nullptr, {}});
   ProductBelief b(m);
   bool asked = false;
   for (int t = 0; t < 10; ++t) {
@@ -68,7 +68,7 @@ TEST_CASE("random draws only its own actions and the oracle pulls the true best 
   const Scenario sc = load_preset("paper-recommendation");
   const HubModel m(sc, Selection::Specific);
   ProductBelief b(m);
-  RandomPolicy arms(PolicyContext{m, 5, 0, 0, nullptr}, true), all(PolicyContext{m, 5, 0, 0, nullptr}, false);
+  RandomPolicy arms(PolicyContext{m, 5, 0, 0, nullptr, {}}, true), all(PolicyContext{m, 5, 0, 0, nullptr, {}}, false);
   std::vector<int> seen(6, 0);
   for (int t = 0; t < 600; ++t) {
     CHECK(m.is_arm(arms.act(b)));
@@ -76,8 +76,8 @@ TEST_CASE("random draws only its own actions and the oracle pulls the true best 
   }
   for (int c : seen) CHECK(c > 50);
   const HubState truth = m.grid().state_of(sc.tasks[3]);
-  OraclePolicy oracle(PolicyContext{m, 1, 0, 0, &truth});
+  OraclePolicy oracle(PolicyContext{m, 1, 0, 0, &truth, {}});
   CHECK(oracle.act(b) == m.grid().best_arm(truth));
   CHECK(oracle.estimates(b).arm_values[0] == Approx(3.0));
-  CHECK_THROWS(OraclePolicy(PolicyContext{m, 1, 0, 0, nullptr}));
+  CHECK_THROWS(OraclePolicy(PolicyContext{m, 1, 0, 0, nullptr, {}}));
 }
