@@ -1,7 +1,6 @@
 #include "ats/leaf_values.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "scenario/scenario_error.h"
 
@@ -21,9 +20,6 @@ bool needs_posteriors(LeafKind kind) { return kind == LeafKind::BestArm || kind 
 HubLeafEstimator::HubLeafEstimator(HubPlanningModel& model, HistoryPosteriors* posteriors, LeafKind kind)
     : model_(model), posteriors_(posteriors), kind_(kind) {
   if (needs_posteriors(kind) && posteriors == nullptr) throw std::invalid_argument("HubLeafEstimator: posteriors required");
-  double total = 0.0;
-  for (const auto& t : model.hub().scenario().teachers) total += t.cost;
-  mean_query_cost_ = total / model.hub().num_teachers();
 }
 
 void HubLeafEstimator::begin_search(const ProductBelief& belief, int planning_depth, int steps_left) {
@@ -58,30 +54,19 @@ void HubLeafEstimator::set_exact_rewards(bool on) {
 
 double HubLeafEstimator::node_reward(int node, int action) {
   const auto& hub = model_.hub();
-  if (hub.is_arm(action)) return posteriors_->arm_values(node)[action];
-  const int t = hub.teacher_of(action);
-  return t >= 0 ? 0.0 - hub.scenario().teachers[static_cast<std::size_t>(t)].cost : 0.0 - mean_query_cost_;
+  return hub.is_arm(action) ? posteriors_->arm_values(node)[action] : 0.0 - hub.query_cost(action);
 }
 
 void HubLeafEstimator::observations(int, int action, std::vector<HubPlanningModel::Observation>& out) {
-  const auto& hub = model_.hub();
-  if (hub.is_arm(action)) {
-    for (int i = 0; i < hub.grid().num_items(); ++i) out.push_back(i);
-    return;
-  }
-  const int pairs = static_cast<int>(hub.scenario().query_profile.size());
-  const int first = hub.teacher_of(action) >= 0 ? hub.teacher_of(action) : 0;
-  const int last = hub.teacher_of(action) >= 0 ? first + 1 : hub.num_teachers();
-  for (int t = first; t < last; ++t)
-    for (int q = 0; q < pairs; ++q)
-      for (int label = 0; label < 2; ++label) out.push_back(model_.encode(Observation{-1, q, label, t}));
+  scratch_.clear();
+  model_.hub().observations(action, scratch_);
+  for (const auto& o : scratch_) out.push_back(model_.encode(o));
 }
 
 double HubLeafEstimator::geometric_sum(int steps) const {
   if (steps <= 0) return 0.0;
   if (static_cast<std::size_t>(steps) < geometric_.size()) return geometric_[static_cast<std::size_t>(steps)];
-  const double g = model_.discount();
-  return g == 1.0 ? steps : (1.0 - std::pow(g, steps)) / (1.0 - g);
+  return discounted_steps(model_.discount(), steps);
 }
 
 double HubLeafEstimator::estimate(const HubPlanningModel::State& s, const planner::Leaf<HubPlanningModel::Observation>& leaf, Rng& rng) {
@@ -94,12 +79,7 @@ double HubLeafEstimator::estimate(const HubPlanningModel::State& s, const planne
       probability_[static_cast<std::size_t>(leaf.node)] = 0.0;
       return 0.0;
     }
-    const auto& hub = model_.hub();
-    if (!hub.is_arm(leaf.action)) {
-      p *= hub.query_pair_probability(o.pair);
-      if (hub.teacher_of(leaf.action) < 0) p /= hub.num_teachers();
-    }
-    probability_[static_cast<std::size_t>(leaf.node)] = p;
+    probability_[static_cast<std::size_t>(leaf.node)] = p * model_.hub().observation_prior(leaf.action, o);
   }
   const int n = leaf.depth_left;
   switch (kind_) {
@@ -118,9 +98,7 @@ double HubLeafEstimator::estimate(const HubPlanningModel::State& s, const planne
       double total = 0.0, g = 1.0;
       for (int i = 0; i < n; ++i) {
         const int a = static_cast<int>(rng.below(static_cast<std::uint64_t>(choices)));
-        const double r = hub.is_arm(a) ? model_.arm_value(s, a)
-                         : hub.teacher_of(a) >= 0 ? 0.0 - hub.scenario().teachers[static_cast<std::size_t>(hub.teacher_of(a))].cost
-                                                  : 0.0 - mean_query_cost_;
+        const double r = hub.is_arm(a) ? model_.arm_value(s, a) : 0.0 - hub.query_cost(a);
         total += g * r;
         g *= model_.discount();
       }

@@ -66,7 +66,7 @@ class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, 
   const ProductBelief* belief_ = nullptr;
   int planning_depth_ = 0;
   int steps_left_ = 0;
-  double mean_query_cost_ = 0.0;
+  std::vector<Observation> scratch_;  // observations being enumerated
   bool exact_rewards_ = false;
   std::vector<double> probability_;  // P(o | parent, a) of each node's observation
   std::vector<double> geometric_;    // geometric_[n] = sum_{i < n} gamma^i, for n up to the steps left

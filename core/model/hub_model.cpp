@@ -35,11 +35,14 @@ void HubModel::check_action(int action, const std::string& field) const {
 }
 
 double HubModel::expected_reward(const HubState& s, int action) const {
-  if (is_arm(action)) return grid_.arm_value(s, action);
-  if (selection_ == Selection::Specific) return 0.0 - scenario_.teachers[static_cast<std::size_t>(teacher_of(action))].cost;
+  return is_arm(action) ? grid_.arm_value(s, action) : 0.0 - query_cost(action);
+}
+
+double HubModel::query_cost(int action) const {
+  if (selection_ == Selection::Specific) return scenario_.teachers[static_cast<std::size_t>(teacher_of(action))].cost;
   double total = 0.0;
   for (const auto& t : scenario_.teachers) total += t.cost;
-  return 0.0 - total / num_teachers();
+  return total / num_teachers();
 }
 
 double HubModel::step_reward(const HubState& s, int action, const Observation& obs) const {
@@ -73,9 +76,7 @@ double HubModel::observation_probability(const HubState& s, int action, const Ob
   if (obs.pair < 0 || obs.pair >= static_cast<int>(pair_probabilities_.size()) || obs.teacher < 0 ||
       obs.teacher >= num_teachers() || (obs.label != 0 && obs.label != 1))
     return 0.0;
-  double p_teacher = 1.0;
-  if (selection_ == Selection::General) p_teacher = 1.0 / num_teachers();
-  else if (obs.teacher != teacher_of(action)) return 0.0;
+  if (selection_ == Selection::Specific && obs.teacher != teacher_of(action)) return 0.0;
   const auto& q = scenario_.query_profile[static_cast<std::size_t>(obs.pair)];
   const auto& u = grid_.utilities();
   const double beta = scenario_.teachers[static_cast<std::size_t>(obs.teacher)].beta;
@@ -83,7 +84,30 @@ double HubModel::observation_probability(const HubState& s, int action, const Ob
   // Label 0 as sigmoid of the negated gap, not 1 - p: exact for large beta.
   const double p_label = obs.label == 1 ? prefer_second_probability(beta, u_first, u_second)
                                         : prefer_second_probability(beta, u_second, u_first);
-  return p_teacher * pair_probabilities_[static_cast<std::size_t>(obs.pair)] * p_label;
+  return observation_prior(action, obs) * p_label;
+}
+
+double HubModel::observation_prior(int action, const Observation& obs) const {
+  if (is_arm(action)) return 1.0;
+  const double p_teacher = selection_ == Selection::General ? 1.0 / num_teachers() : 1.0;
+  return p_teacher * pair_probabilities_[static_cast<std::size_t>(obs.pair)];
+}
+
+void HubModel::observations(int action, std::vector<Observation>& out) const {
+  if (is_arm(action)) {
+    for (int i = 0; i < grid_.num_items(); ++i) out.push_back({i, -1, -1, -1});
+    return;
+  }
+  const int first = selection_ == Selection::Specific ? teacher_of(action) : 0;
+  const int last = selection_ == Selection::Specific ? first + 1 : num_teachers();
+  for (int t = first; t < last; ++t)
+    for (int q = 0; q < static_cast<int>(pair_probabilities_.size()); ++q)
+      for (int label = 0; label < 2; ++label) out.push_back({-1, q, label, t});
+}
+
+double discounted_steps(double gamma, int n) {
+  if (n <= 0) return 0.0;
+  return gamma == 1.0 ? n : (1.0 - std::pow(gamma, n)) / (1.0 - gamma);
 }
 
 double HubModel::prefer_second_probability(double beta, double u_first, double u_second) {

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "random/rng.h"
 #include "scenario/grid.h"
@@ -58,6 +59,9 @@ class HubModel {
 
   // Expected immediate reward R(s, a); for the general query, minus the mean cost.
   double expected_reward(const HubState& s, int action) const;
+  // The expected cost of a query action: its teacher's, or under general
+  // selection the mean over the teachers (who is drawn uniformly).
+  double query_cost(int action) const;
   // The reward of a step that produced `obs`: arm value, or minus the answering teacher's cost.
   double step_reward(const HubState& s, int action, const Observation& obs) const;
 
@@ -66,6 +70,12 @@ class HubModel {
   Observation sample_observation(const HubState& s, int action, Rng& rng) const;
   // O(obs | s, a), including the query profile's and teacher choice's probability.
   double observation_probability(const HubState& s, int action, const Observation& obs) const;
+  // The state-independent factor of O(obs | s, a): 1 for a pull; for a query,
+  // the pair's probability times the teacher's (1, or 1/M under general selection).
+  double observation_prior(int action, const Observation& obs) const;
+  // Appends every observation `action` can produce: each item for a pull; each
+  // (teacher, pair, label) for a query, in that nesting order.
+  void observations(int action, std::vector<Observation>& out) const;
 
   // P(label = 1): the teacher prefers the second item, sigmoid(beta * (u_second - u_first)).
   static double prefer_second_probability(double beta, double u_first, double u_second);
@@ -81,5 +91,8 @@ class HubModel {
 
 // Numerically stable logistic function 1 / (1 + exp(-x)).
 double sigmoid(double x);
+
+// sum_{i < n} gamma^i: what n more steps of a constant unit reward are worth (0 for n <= 0).
+double discounted_steps(double gamma, int n);
 
 }  // namespace hublab

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 namespace hublab {
 
@@ -12,48 +11,20 @@ MyopicPolicy::MyopicPolicy(const PolicyContext& ctx)
 int MyopicPolicy::act(const ProductBelief& belief) {
   posteriors_.reset(0, belief);
   const double g = model_.discount();
-  const int after = std::max(0, steps_ - step_ - 1);  // steps left after this one
-  const double horizon = g == 1.0 ? after : (1.0 - std::pow(g, after)) / (1.0 - g);
-  const auto& sc = model_.scenario();
-  const int pairs = static_cast<int>(sc.query_profile.size());
-
-  // sum_o P(o) V(b_o) over the observations of `action`; `teacher_p` weights a
-  // teacher (1 under specific selection, 1/M under general).
-  auto future = [&](int action) {
-    double total = 0.0;
-    if (model_.is_arm(action)) {
-      for (int i = 0; i < model_.grid().num_items(); ++i) {
-        const Observation o{i, -1, -1, -1};
-        const double p = posteriors_.try_derive(1, 0, action, o);
-        if (p > 0.0) total += p * posteriors_.greedy_value(1);
-      }
-      return total;
-    }
-    const int t_begin = model_.teacher_of(action) >= 0 ? model_.teacher_of(action) : 0;
-    const int t_end = model_.teacher_of(action) >= 0 ? t_begin + 1 : model_.num_teachers();
-    const double teacher_p = 1.0 / (t_end - t_begin);
-    for (int t = t_begin; t < t_end; ++t)
-      for (int q = 0; q < pairs; ++q)
-        for (int label = 0; label < 2; ++label) {
-          const double p = posteriors_.try_derive(1, 0, action, Observation{-1, q, label, t});
-          if (p > 0.0) total += teacher_p * model_.query_pair_probability(q) * p * posteriors_.greedy_value(1);
-        }
-    return total;
-  };
-
+  // V(b) = max_k E_b[v_k] times the worth of the steps left after this one.
+  const double horizon = discounted_steps(g, steps_ - step_ - 1);
   q_.assign(static_cast<std::size_t>(model_.num_actions()), 0.0);
   for (int a = 0; a < model_.num_actions(); ++a) {
-    double immediate;
-    if (model_.is_arm(a)) {
-      immediate = posteriors_.arm_values(0)[a];
-    } else {
-      double cost = 0.0;
-      if (model_.teacher_of(a) >= 0) cost = sc.teachers[static_cast<std::size_t>(model_.teacher_of(a))].cost;
-      else
-        for (const auto& t : sc.teachers) cost += t.cost / model_.num_teachers();
-      immediate = 0.0 - cost;
+    // sum_o P(o | b, a) V(b_o); slot 1 holds each posterior b_o in turn.
+    double future = 0.0;
+    outcomes_.clear();
+    model_.observations(a, outcomes_);
+    for (const auto& o : outcomes_) {
+      const double p = posteriors_.try_derive(1, 0, a, o);
+      if (p > 0.0) future += model_.observation_prior(a, o) * p * posteriors_.greedy_value(1);
     }
-    q_[static_cast<std::size_t>(a)] = immediate + g * horizon * future(a);
+    const double immediate = model_.is_arm(a) ? posteriors_.arm_values(0)[a] : 0.0 - model_.query_cost(a);
+    q_[static_cast<std::size_t>(a)] = immediate + g * horizon * future;
   }
   // Ties (to rounding) are broken uniformly at random: the order of the arms
   // must not matter (in the paper's tasks the first arm is always the best).

@@ -27,6 +27,7 @@ class MyopicPolicy : public Policy {
   HistoryPosteriors posteriors_;
   Rng rng_;
   std::vector<double> q_;
+  std::vector<Observation> outcomes_;
   int steps_ = 0;
   int step_ = 0;
 };
