@@ -111,15 +111,20 @@ double root_q(const TreeSummary& t, int action) {
 
 int sample_uniform_tiger(Rng& rng) { return static_cast<int>(rng.below(2)); }
 
+PomcpowOptions tiger_options(int queries, int depth) {
+  PomcpowOptions o;
+  o.tree_queries = queries;
+  o.max_depth = depth;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("pomcpow with expected backups reproduces the exact expectimax values of the tiger problem") {
   for (int depth : {1, 2, 3}) {
     INFO("depth " << depth);
     const Tiger tiger;
-    PomcpowOptions o;
-    o.tree_queries = 20000;
-    o.max_depth = depth;
+    PomcpowOptions o = tiger_options(20000, depth);
     o.ucb_c = 1000.0;  // explore widely, so that every branch of the horizon is built
     o.backup = Backup::Expected;
     o.seed = 3;
@@ -145,9 +150,7 @@ TEST_CASE("pomcpow's sampled root values approach the exact ones as queries grow
   const int depth = 3;
   std::vector<double> errors;
   for (int queries : {300, 3000, 60000}) {
-    PomcpowOptions o;
-    o.tree_queries = queries;
-    o.max_depth = depth;
+    PomcpowOptions o = tiger_options(queries, depth);
     o.ucb_c = 100.0;
     o.seed = 11;
     Pomcpow<Tiger> planner(tiger, o);
@@ -166,9 +169,7 @@ TEST_CASE("pomcpow's sampled root values approach the exact ones as queries grow
 TEST_CASE("pomcpow options: widening, final criterion, budget, default action and inspection") {
   const Tiger tiger;
   TigerLeaf leaf;
-  PomcpowOptions o;
-  o.tree_queries = 500;
-  o.max_depth = 2;
+  PomcpowOptions o = tiger_options(500, 2);
   o.final_criterion = FinalCriterion::MaxTries;
   Pomcpow<Tiger> planner(tiger, o);
   const int action = planner.plan(sample_uniform_tiger, leaf);
@@ -217,9 +218,7 @@ TEST_CASE("pomcpow options: widening, final criterion, budget, default action an
 TEST_CASE("tree reuse keeps the subtree of the step taken") {
   const Tiger tiger;
   TigerLeaf leaf;
-  PomcpowOptions o;
-  o.tree_queries = 2000;
-  o.max_depth = 3;
+  PomcpowOptions o = tiger_options(2000, 3);
   o.reuse_tree = true;
   Pomcpow<Tiger> planner(tiger, o);
   planner.plan(sample_uniform_tiger, leaf);
