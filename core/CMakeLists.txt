@@ -17,11 +17,13 @@ add_library(hublab_core STATIC
   policy/baselines.cpp
   policy/naive.cpp
   policy/myopic.cpp
-  policy/registry.cpp
   ats/hub_planning_model.cpp
   ats/leaf_values.cpp
   ats/ats_policy.cpp
+  registry/policy_registry.cpp
   experiment/episode.cpp
+  experiment/trace.cpp
+  experiment/suites.cpp
   experiment/summary.cpp
   experiment/plan.cpp
 )

@@ -14,7 +14,7 @@ add_executable(hublab_core_tests
   model/hub_model_test.cpp
   belief/product_belief_test.cpp
   policy/naive_test.cpp
-  policy/registry_test.cpp
+  registry/policy_registry_test.cpp
   experiment/summary_test.cpp
   experiment/episode_test.cpp
   planner/pomcpow_test.cpp

@@ -1,5 +1,10 @@
 #include "ats/ats_policy.h"
 
+#include <cmath>
+#include <limits>
+
+#include "scenario/scenario_error.h"
+
 namespace hublab {
 namespace {
 
@@ -24,12 +29,123 @@ AtsPolicy::AtsPolicy(const PolicyContext& ctx, AtsOptions options)
 int AtsPolicy::act(const ProductBelief& belief) {
   planning_.set_root_belief(belief);
   estimator_.begin_search(belief, planner_.planning_depth(), steps_ - step_);
-  return planner_.plan([this](Rng& rng) { return planning_.sample_particle(rng); }, estimator_);
+  last_action_ = planner_.plan([this](Rng& rng) { return planning_.sample_particle(rng); }, estimator_);
+  estimator_.end_search();
+  last_search_ = planner_.summary();
+  return last_action_;
 }
 
 void AtsPolicy::observe(int action, const Observation& obs) {
   ++step_;
   planner_.advance(action, planning_.encode(obs));
+}
+
+PolicyInsight AtsPolicy::inspect() const {
+  PolicyInsight in;
+  in.kind = "planner";
+  if (last_action_ < 0) {
+    in.summary = "plans each step with POMCPOW from the exact belief";
+    return in;
+  }
+  for (const auto& r : last_search_.root) in.actions.push_back({r.action, r.q, r.visits});
+  in.best_path = last_search_.best_path;
+  in.tree_queries = last_search_.queries;
+  in.observation_nodes = last_search_.observation_nodes;
+  in.action_nodes = last_search_.action_nodes;
+  in.summary = "chose " + model_.action_name(last_action_) + " after " + std::to_string(last_search_.queries) + " simulations (" +
+               (options_.search.final_criterion == planner::FinalCriterion::MaxQ ? "highest Q" : "most visits") + ")";
+  return in;
+}
+
+namespace {
+
+// ats-posterior's defaults, chosen on the paper's instance (20 tasks x 10 runs,
+// docs/REPRODUCTION.md): its values are on the scale of the whole remaining
+// episode, so the exploration constant is larger than the paper's c = 1; with
+// expected backups half the queries and tree reuse lose nothing measurable.
+struct FamilyDefaults {
+  LeafKind leaf;
+  double ucb_c;
+  int queries;
+  bool reuse;
+};
+constexpr FamilyDefaults kPaperDefaults{LeafKind::BestArm, 1.0, 1000, false};
+constexpr FamilyDefaults kPosteriorDefaults{LeafKind::Posterior, 5.0, 500, true};
+
+// The options shared by the ATS family. Every getter runs whatever the
+// others say, so that the registry can list them all.
+AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
+  AtsOptions o;
+  auto& s = o.search;
+  const bool posterior_default = d.leaf == LeafKind::Posterior;
+  s.tree_queries = opts.get_int("queries", d.queries, 1, 100'000'000, "tree queries (simulations) per step");
+  s.max_depth = opts.get_int("depth", 4, 1, 100'000, "maximum depth of the search tree");
+  s.ucb_c = opts.get_double("c", d.ucb_c, 0.0, 1e12, "UCB exploration constant (on raw values)");
+  s.k_action = opts.get_double("k_action", 10.0, 0.0, 1e12, "action progressive widening: k");
+  s.alpha_action = opts.get_double("alpha_action", 0.5, 0.0, 1.0, "action progressive widening: alpha");
+  s.k_observation = opts.get_double("k_obs", 10.0, 0.0, 1e12, "observation progressive widening: k");
+  s.alpha_observation = opts.get_double("alpha_obs", 0.5, 0.0, 1.0, "observation progressive widening: alpha");
+  s.final_criterion = opts.get_choice("criterion", "maxq", {"maxq", "maxtries"}, "the action taken: highest Q or most visits") == "maxq"
+                          ? planner::FinalCriterion::MaxQ
+                          : planner::FinalCriterion::MaxTries;
+  s.reuse_tree = opts.get_bool("reuse", d.reuse, "keep the subtree of what happened for the next step");
+  s.backup = opts.get_choice("backup", posterior_default ? "expected" : "sampled", {"sampled", "expected"},
+                             "sampled: running means; expected: children weighted by exact observation probabilities") == "sampled"
+                 ? planner::Backup::Sampled
+                 : planner::Backup::Expected;
+  s.max_observation_nodes = static_cast<std::size_t>(
+      opts.get_int("max_nodes", 200'000, 16, 100'000'000, "memory budget: most observation nodes in the tree"));
+  s.max_time = opts.get_double("time", std::numeric_limits<double>::infinity(), 1e-6, std::numeric_limits<double>::infinity(),
+                               "seconds per step (needs the native clock; not reproducible)");
+  o.leaf = parse_leaf_kind(
+      opts.get_choice("rollout", posterior_default ? "posterior" : "best-arm",
+                      {"best-arm", "best-arm-particle", "random-arm", "random-action", "posterior"},
+                      "leaf value: best-arm under the leaf's exact posterior (the paper's text), best-arm-particle (the original "
+                      "code's clairvoyant reading), random-arm, random-action, or posterior (exploit the posterior for the rest of "
+                      "the episode)"),
+      opts.field("rollout"));
+  s.estimate_at_depth_limit = opts.get_bool("depth_limit_value", o.leaf == LeafKind::Posterior, "value nodes at the depth limit");
+  // The posterior leaf is the value of exploiting the posterior forever: a policy the agent can follow.
+  s.leaf_is_lower_bound = o.leaf == LeafKind::Posterior && s.backup == planner::Backup::Expected;
+  s.expand_all_observations = opts.get_bool("expand_all", s.backup == planner::Backup::Expected,
+                                            "create every observation child at once (needs backup=expected)");
+  o.planning_discount = opts.get_double("gamma", -1.0, -1.0, 1.0, "discount inside the tree; -1: the scenario's (1: the paper's \"finite\" ATS)");
+  o.exact_rewards = opts.get_bool("exact_rewards", o.leaf == LeafKind::Posterior, "tree rewards from each node's exact posterior");
+  return o;
+}
+
+PolicyEntry ats_entry(const char* name, const char* summary, const FamilyDefaults& defaults, Selection selection) {
+  return {name, summary, [defaults, selection](PolicyOptions& opts, const Scenario&) {
+            const AtsOptions o = ats_options(opts, defaults);
+            const std::string time_field = opts.field("time");
+            return PolicyRecipe{[o, time_field](const PolicyContext& ctx) {
+                                  AtsOptions with_clock = o;
+                                  with_clock.search.clock = ctx.clock;
+                                  if (std::isfinite(o.search.max_time) && !ctx.clock)
+                                    throw ScenarioError(time_field, "a time budget needs a clock, which this front end does not provide");
+                                  return std::make_unique<AtsPolicy>(ctx, with_clock);
+                                },
+                                selection, false};
+          }};
+}
+
+}  // namespace
+
+PolicyEntry ats_policy_entry() {
+  return ats_entry("ats", "the paper's ATS: POMCPOW on the HUB-POMDP, one action per teacher (specific selection)", kPaperDefaults,
+                   Selection::Specific);
+}
+
+PolicyEntry ats_general_policy_entry() {
+  return ats_entry("ats-general", "ATS with general selection: one query action, the teacher drawn at random", kPaperDefaults,
+                   Selection::General);
+}
+
+PolicyEntry ats_posterior_policy_entry() {
+  return ats_entry("ats-posterior",
+                   "ATS that values information correctly: leaves are worth exploiting their exact posterior for the rest of "
+                   "the episode",
+                   kPosteriorDefaults, Selection::Specific);
 }
 
 }  // namespace hublab

@@ -10,6 +10,7 @@
 #include "belief/history_posteriors.h"
 #include "planner/pomcpow.h"
 #include "policy/policy.h"
+#include "policy/policy_entry.h"
 
 namespace hublab {
 
@@ -30,8 +31,8 @@ class AtsPolicy : public Policy {
   AtsPolicy(const PolicyContext& ctx, AtsOptions options);
   int act(const ProductBelief& belief) override;
   void observe(int action, const Observation& obs) override;
-  // The last search's tree, for inspection.
-  planner::TreeSummary last_search() const { return planner_.summary(); }
+  // The last search: root actions' visits and Q, the most visited path, the tree's size.
+  PolicyInsight inspect() const override;
 
  private:
   const HubModel& model_;
@@ -42,6 +43,13 @@ class AtsPolicy : public Policy {
   planner::Pomcpow<HubPlanningModel> planner_;
   int steps_ = 0;
   int step_ = 0;
+  int last_action_ = -1;
+  planner::TreeSummary last_search_;  // taken before observe() moves the root
 };
+
+// The ATS family, one entry each (options: see ats_policy.cpp's getters, or `hublab list`):
+PolicyEntry ats_policy_entry();            // "ats": the paper's settings, specific selection
+PolicyEntry ats_general_policy_entry();    // "ats-general": general selection
+PolicyEntry ats_posterior_policy_entry();  // "ats-posterior": posterior leaf values (docs/ATS.md)
 
 }  // namespace hublab

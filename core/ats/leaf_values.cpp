@@ -1,6 +1,7 @@
 #include "ats/leaf_values.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "scenario/scenario_error.h"
 
@@ -40,7 +41,9 @@ void HubLeafEstimator::begin_search(const ProductBelief& belief, int planning_de
 
 void HubLeafEstimator::clear() {
   model_.clear_particles();
-  if (posteriors_ && belief_) posteriors_->reset(0, *belief_);
+  if (!posteriors_) return;
+  if (!belief_) throw std::logic_error("HubLeafEstimator: the tree was cleared outside a search");
+  posteriors_->reset(0, *belief_);
 }
 
 void HubLeafEstimator::set_root(int node) {

@@ -41,6 +41,8 @@ class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, 
   // Before each search: the agent's belief, the depth simulations start with,
   // and the steps left in the episode (including the one being planned).
   void begin_search(const ProductBelief& belief, int planning_depth, int steps_left);
+  // After each search: the belief may go away (the estimator keeps no pointer to it).
+  void end_search() { belief_ = nullptr; }
 
   double estimate(const HubPlanningModel::State& s, const planner::Leaf<HubPlanningModel::Observation>& leaf, Rng& rng) override;
   void clear() override;
@@ -63,7 +65,7 @@ class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, 
   HubPlanningModel& model_;
   HistoryPosteriors* posteriors_;
   LeafKind kind_;
-  const ProductBelief* belief_ = nullptr;
+  const ProductBelief* belief_ = nullptr;  // only between begin_search and end_search
   int planning_depth_ = 0;
   int steps_left_ = 0;
   std::vector<Observation> scratch_;  // observations being enumerated

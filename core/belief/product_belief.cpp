@@ -1,5 +1,7 @@
 #include "belief/product_belief.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 
@@ -121,6 +123,69 @@ double ProductBelief::arm_value_sd(int arm) const {
   const double second = utility_second_moment().cwiseProduct(md).sum();
   const double mean = arm_value_mean(arm);
   return std::sqrt(std::max(0.0, second - mean * mean));
+}
+
+Eigen::VectorXd ProductBelief::best_arm_probabilities() const {
+  const auto& grid = model_->grid();
+  const int k_arms = grid.num_arms();
+  const auto nd = static_cast<Eigen::Index>(grid.num_distributions());
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(k_arms);
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(nd));
+  Eigen::VectorXd values(nd);
+  std::vector<double> below(static_cast<std::size_t>(k_arms)), equal(static_cast<std::size_t>(k_arms));
+  std::vector<double> poly(static_cast<std::size_t>(k_arms) + 1), quotient(static_cast<std::size_t>(k_arms));
+  for (Eigen::Index u = 0; u < utility_.size(); ++u) {
+    if (utility_[u] == 0.0) continue;
+    values.noalias() = grid.distributions() * grid.utilities().row(u).transpose();
+    for (Eigen::Index d = 0; d < nd; ++d) order[static_cast<std::size_t>(d)] = d;
+    std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return values[a] < values[b]; });
+    std::fill(below.begin(), below.end(), 0.0);
+    for (std::size_t g = 0; g < order.size();) {
+      // One group of tied values: [g, end).
+      std::size_t end = g + 1;
+      const double v0 = values[order[g]];
+      while (end < order.size() && values[order[end]] - v0 <= kValueTieTolerance * (1.0 + std::abs(v0))) ++end;
+      for (int k = 0; k < k_arms; ++k) {
+        double e = 0.0;
+        for (std::size_t i = g; i < end; ++i) e += arms_[static_cast<std::size_t>(k)][order[i]];
+        equal[static_cast<std::size_t>(k)] = e;
+      }
+      // poly(x) = prod_j (below_j + equal_j x): coefficient i is the chance
+      // that i arms tie at this value and every other arm is below it.
+      std::fill(poly.begin(), poly.end(), 0.0);
+      poly[0] = 1.0;
+      for (int j = 0; j < k_arms; ++j) {
+        const double l = below[static_cast<std::size_t>(j)], e = equal[static_cast<std::size_t>(j)];
+        for (int i = j + 1; i >= 1; --i) poly[static_cast<std::size_t>(i)] = poly[static_cast<std::size_t>(i)] * l + poly[static_cast<std::size_t>(i - 1)] * e;
+        poly[0] *= l;
+      }
+      for (int k = 0; k < k_arms; ++k) {
+        const double l = below[static_cast<std::size_t>(k)], e = equal[static_cast<std::size_t>(k)];
+        if (e == 0.0) continue;
+        // The others' polynomial, poly / (l + e x), divided in the stable direction.
+        if (l >= e) {
+          double carry = 0.0;
+          for (int i = 0; i < k_arms; ++i) {
+            quotient[static_cast<std::size_t>(i)] = (poly[static_cast<std::size_t>(i)] - e * carry) / l;
+            carry = quotient[static_cast<std::size_t>(i)];
+          }
+        } else {
+          double carry = 0.0;
+          for (int i = k_arms; i >= 1; --i) {
+            quotient[static_cast<std::size_t>(i - 1)] = (poly[static_cast<std::size_t>(i)] - l * carry) / e;
+            carry = quotient[static_cast<std::size_t>(i - 1)];
+          }
+        }
+        // E[1 / (1 + ties among the others)] = sum_i q_i / (i + 1).
+        double share = 0.0;
+        for (int i = 0; i < k_arms; ++i) share += quotient[static_cast<std::size_t>(i)] / (i + 1);
+        out[k] += utility_[u] * e * share;
+      }
+      for (int k = 0; k < k_arms; ++k) below[static_cast<std::size_t>(k)] += equal[static_cast<std::size_t>(k)];
+      g = end;
+    }
+  }
+  return out;
 }
 
 double ProductBelief::probability(const HubState& s) const {

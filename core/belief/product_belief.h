@@ -52,6 +52,14 @@ class ProductBelief {
   Eigen::VectorXd arm_value_means() const;
   // The arm with the highest posterior mean value (lowest index on ties).
   int best_arm() const;
+  // For each arm, the posterior probability that it is a best arm: the
+  // expectation of 1{v_k = max_j v_j} / #{arms attaining the max}, so ties
+  // (arms of equal value, within kValueTieTolerance relative) share and the
+  // probabilities sum to 1. Exact: for each utility vector the arms' values
+  // are independent, and the tie count's generating function is a product of
+  // one linear factor per arm. Time |U| * D * (log D + K^2).
+  Eigen::VectorXd best_arm_probabilities() const;
+  static constexpr double kValueTieTolerance = 1e-9;
 
   // Joint probability of one grid state.
   double probability(const HubState& s) const;

@@ -12,6 +12,13 @@ std::uint64_t hash_name(const std::string& s) {
   return h;
 }
 
+const HubModel& checked(const std::shared_ptr<const HubModel>& model, const PolicyFactory& factory) {
+  if (!model) throw std::invalid_argument("Episode: no model");
+  if (model->selection() != factory.selection())
+    throw std::invalid_argument("Episode: the model's selection mode differs from the policy's");
+  return *model;
+}
+
 }  // namespace
 
 std::uint64_t episode_seed(std::uint64_t master_seed, const std::string& task, int run, Stream stream) {
@@ -22,39 +29,52 @@ int step_code(const HubModel& model, int action, const Observation& obs) {
   return model.is_arm(action) ? action : model.num_arms() + obs.teacher;
 }
 
-EpisodeRecord run_episode(const PolicyFactory& factory, const HubModel& model, const Task& task, std::uint64_t master_seed,
-                          int run, int steps, const std::function<void(const StepTrace&)>& on_step,
-                          const std::function<double()>& clock) {
-  if (model.selection() != factory.selection())
-    throw std::invalid_argument("run_episode: the model's selection mode differs from the policy's");
-  const HubState truth = model.grid().state_of(task);
-  Environment world(model, truth, episode_seed(master_seed, task.name, run, Stream::World));
-  ProductBelief belief(model);
-  const PolicyContext ctx{model, episode_seed(master_seed, task.name, run, Stream::Policy), run, steps,
-                          factory.reads_truth() ? &truth : nullptr, clock};
-  auto policy = factory.make(ctx);
+Episode::Episode(std::shared_ptr<const HubModel> model, const PolicyFactory& factory, const Task& task, std::uint64_t master_seed,
+                 int run, int steps, std::function<double()> clock)
+    : model_(std::move(model)),
+      task_(task),
+      truth_(checked(model_, factory).grid().state_of(task)),
+      world_(*model_, truth_, episode_seed(master_seed, task.name, run, Stream::World)),
+      belief_(*model_),
+      steps_(steps) {
+  if (steps < 0) throw std::invalid_argument("Episode: negative step count");
+  const PolicyContext ctx{*model_, episode_seed(master_seed, task.name, run, Stream::Policy), run, steps,
+                          factory.reads_truth() ? &truth_ : nullptr, std::move(clock)};
+  policy_ = factory.make(ctx);
+  record_.policy = factory.label();
+  record_.task = task.name;
+  record_.run = run;
+  record_.codes.reserve(static_cast<std::size_t>(steps));
+}
 
-  EpisodeRecord rec;
-  rec.policy = factory.label();
-  rec.task = task.name;
-  rec.run = run;
-  rec.codes.reserve(static_cast<std::size_t>(steps));
-  double discount = 1.0;
-  for (int t = 1; t <= steps; ++t) {
-    const int action = policy->act(belief);
-    const StepOutcome out = world.step(action);
-    belief.update(action, out.observation);
-    policy->observe(action, out.observation);
-    discount *= model.discount();  // the paper's convention: gamma^t from t = 1
-    rec.sampled_discounted += discount * out.reward;
-    rec.sampled_undiscounted += out.reward;
-    rec.codes.push_back(step_code(model, action, out.observation));
-    if (on_step) on_step(StepTrace{t, action, out.observation, out.reward, out.expected_reward, &belief});
-  }
-  const Estimates est = policy->estimates(belief);
+const StepTrace& Episode::step() {
+  if (done()) throw std::logic_error("Episode::step: the episode is over");
+  const int action = policy_->act(belief_);
+  const StepOutcome out = world_.step(action);
+  belief_.update(action, out.observation);
+  policy_->observe(action, out.observation);
+  ++t_;
+  discount_ *= model_->discount();  // the paper's convention: gamma^t from t = 1
+  record_.sampled_discounted += discount_ * out.reward;
+  record_.sampled_undiscounted += out.reward;
+  record_.codes.push_back(step_code(*model_, action, out.observation));
+  last_ = StepTrace{t_, action, out.observation, out.reward, out.expected_reward};
+  return last_;
+}
+
+EpisodeRecord Episode::record() const {
+  EpisodeRecord rec = record_;
+  const Estimates est = policy_->estimates(belief_);
   rec.utility_estimate.assign(est.utility.data(), est.utility.data() + est.utility.size());
   rec.arm_value_estimate.assign(est.arm_values.data(), est.arm_values.data() + est.arm_values.size());
   return rec;
+}
+
+EpisodeRecord run_episode(const PolicyFactory& factory, std::shared_ptr<const HubModel> model, const Task& task,
+                          std::uint64_t master_seed, int run, int steps, const std::function<double()>& clock) {
+  Episode episode(std::move(model), factory, task, master_seed, run, steps, clock);
+  while (!episode.done()) episode.step();
+  return episode.record();
 }
 
 }  // namespace hublab

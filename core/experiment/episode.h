@@ -1,5 +1,7 @@
-// One episode: a policy acting in a simulated world for a number of steps,
-// with the exact belief updated after every step.
+// One episode, step by step: a policy acting in a simulated world, with the
+// exact belief updated after every step. The native CLI, the experiment
+// runner, the benchmarks and the WebAssembly module all drive episodes
+// through this one object.
 //
 // Seeds: the master seed, the task's name and the run index fix the episode.
 // The world and the policy draw from separate streams, so the same (seed,
@@ -9,12 +11,13 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "belief/product_belief.h"
 #include "model/environment.h"
-#include "policy/registry.h"
+#include "registry/policy_registry.h"
 
 namespace hublab {
 
@@ -37,24 +40,64 @@ struct EpisodeRecord {
   std::vector<double> arm_value_estimate;
 };
 
-// What one step did, for traces. `belief` is the posterior after the step.
+// What one step did.
 struct StepTrace {
   int t = 0;  // 1-based
   int action = 0;
   Observation observation;
-  double reward = 0.0;
-  double expected_reward = 0.0;
-  const ProductBelief* belief = nullptr;
+  double reward = 0.0;           // what the step earned (the drawn item's utility, or minus the cost)
+  double expected_reward = 0.0;  // the pulled arm's expected utility, or minus the cost
 };
 
 // The code of a step (see EpisodeRecord::codes).
 int step_code(const HubModel& model, int action, const Observation& obs);
 
-// Runs one episode of `steps` steps. `model` must use the factory's selection
-// mode. `on_step`, if set, sees every step; `clock` (seconds), if set, is
-// handed to the policy for wall-clock budgets.
-EpisodeRecord run_episode(const PolicyFactory& factory, const HubModel& model, const Task& task, std::uint64_t master_seed,
-                          int run, int steps, const std::function<void(const StepTrace&)>& on_step = {},
-                          const std::function<double()>& clock = {});
+class Episode {
+ public:
+  // The episode of (master_seed, task, run) with a fresh policy from
+  // `factory`, for `steps` steps. Shares ownership of `model`, which must use
+  // the factory's selection mode (std::invalid_argument otherwise); the
+  // factory is not kept. `clock` (seconds), if set, is handed to the policy
+  // for wall-clock budgets. Throws ScenarioError if the task is off the grid.
+  Episode(std::shared_ptr<const HubModel> model, const PolicyFactory& factory, const Task& task, std::uint64_t master_seed,
+          int run, int steps, std::function<double()> clock = {});
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  bool done() const { return t_ >= steps_; }
+  int t() const { return t_; }  // steps taken so far
+  int steps() const { return steps_; }
+  // Takes the next step: the policy acts, the world answers, the belief and
+  // the policy learn. Throws std::logic_error once done().
+  const StepTrace& step();
+  // The last step (t() >= 1).
+  const StepTrace& last() const { return last_; }
+
+  const ProductBelief& belief() const { return belief_; }
+  const HubModel& model() const { return *model_; }
+  const HubState& truth() const { return truth_; }
+  const Task& task() const { return task_; }
+  // What the policy thought at its last decision.
+  PolicyInsight inspect() const { return policy_->inspect(); }
+  // The record so far, with the policy's current estimates (the final record once done()).
+  EpisodeRecord record() const;
+
+ private:
+  std::shared_ptr<const HubModel> model_;  // first: everything below refers to it
+  Task task_;
+  HubState truth_;
+  Environment world_;
+  ProductBelief belief_;
+  std::unique_ptr<Policy> policy_;
+  int steps_ = 0;
+  int t_ = 0;
+  double discount_ = 1.0;  // gamma^t
+  StepTrace last_;
+  EpisodeRecord record_;
+};
+
+// Runs one episode to the end and returns its record.
+EpisodeRecord run_episode(const PolicyFactory& factory, std::shared_ptr<const HubModel> model, const Task& task,
+                          std::uint64_t master_seed, int run, int steps, const std::function<double()>& clock = {});
 
 }  // namespace hublab

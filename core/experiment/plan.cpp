@@ -1,5 +1,9 @@
 #include "experiment/plan.h"
 
+#include <algorithm>
+#include <map>
+#include <tuple>
+
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
 
@@ -28,6 +32,16 @@ std::vector<EpisodeKey> plan_episodes(const ExperimentConfig& c) {
     for (int r = 0; r < c.runs; ++r)
       for (std::size_t p = 0; p < c.policies.size(); ++p) out.push_back({p, t, r});
   return out;
+}
+
+void sort_in_plan_order(const ExperimentConfig& cfg, std::vector<EpisodeRecord>& records) {
+  using Key = std::tuple<std::string, std::string, int>;
+  std::map<Key, std::size_t> position;
+  const auto plan = plan_episodes(cfg);
+  for (std::size_t i = 0; i < plan.size(); ++i)
+    position[{cfg.policies[plan[i].policy], cfg.tasks[plan[i].task].name, plan[i].run}] = i;
+  auto at = [&](const EpisodeRecord& r) { return position.at({r.policy, r.task, r.run}); };
+  std::sort(records.begin(), records.end(), [&](const EpisodeRecord& a, const EpisodeRecord& b) { return at(a) < at(b); });
 }
 
 nlohmann::json config_to_json(const ExperimentConfig& c) {

@@ -41,6 +41,11 @@ Shard parse_shard(const std::string& text);
 // Every episode of the experiment in plan order: task-major, then run, then policy.
 std::vector<EpisodeKey> plan_episodes(const ExperimentConfig& config);
 
+// Sorts records of `config`'s episodes into plan order, so that summaries do
+// not depend on which thread finished first (floating-point sums are
+// order-sensitive). Throws std::out_of_range for a record outside the plan.
+void sort_in_plan_order(const ExperimentConfig& config, std::vector<EpisodeRecord>& records);
+
 // The configuration as JSON (stored in each results file's first line) and back.
 nlohmann::json config_to_json(const ExperimentConfig& config);
 ExperimentConfig config_from_json(const nlohmann::json& doc);

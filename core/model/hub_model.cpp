@@ -12,11 +12,21 @@ double sigmoid(double x) {
   return e / (1.0 + e);
 }
 
-HubModel::HubModel(const Scenario& scenario, Selection selection)
-    : scenario_(scenario), grid_(scenario), selection_(selection) {
+HubModel::HubModel(Scenario scenario, Selection selection)
+    : scenario_(std::move(scenario)), grid_(scenario_), selection_(selection) {
   double total = 0.0;
-  for (const auto& q : scenario.query_profile) total += q.weight;
-  for (const auto& q : scenario.query_profile) pair_probabilities_.push_back(q.weight / total);
+  for (const auto& q : scenario_.query_profile) total += q.weight;
+  for (const auto& q : scenario_.query_profile) pair_probabilities_.push_back(q.weight / total);
+}
+
+std::string HubModel::observation_text(const Observation& obs) const {
+  const auto& sc = scenario_;
+  if (!obs.is_query()) return sc.items[static_cast<std::size_t>(obs.item)];
+  const auto& q = sc.query_profile[static_cast<std::size_t>(obs.pair)];
+  const int winner = obs.label == 1 ? q.second : q.first;
+  const int loser = obs.label == 1 ? q.first : q.second;
+  return sc.teachers[static_cast<std::size_t>(obs.teacher)].name + ": " + sc.items[static_cast<std::size_t>(winner)] + " > " +
+         sc.items[static_cast<std::size_t>(loser)];
 }
 
 int HubModel::query_action(int teacher) const {

@@ -35,8 +35,9 @@ struct Observation {
 
 class HubModel {
  public:
-  // Keeps a reference to `scenario`, which must outlive the model and be valid.
-  HubModel(const Scenario& scenario, Selection selection);
+  // Copies `scenario`, which must be valid (validate_scenario): the model owns
+  // everything it refers to, so nothing it hands out can dangle.
+  HubModel(Scenario scenario, Selection selection);
 
   const Scenario& scenario() const { return scenario_; }
   const HypothesisGrid& grid() const { return grid_; }
@@ -54,6 +55,9 @@ class HubModel {
   // The action that asks teacher m (specific selection) or the general query.
   int query_action(int teacher) const;
   std::string action_name(int action) const;
+  // An observation in words: the item drawn ("Theory"), or the answer
+  // ("Professor 3: Theory > Benchmark", winner first).
+  std::string observation_text(const Observation& obs) const;
   // Throws ScenarioError(field) unless 0 <= action < num_actions().
   void check_action(int action, const std::string& field) const;
 
@@ -83,7 +87,7 @@ class HubModel {
   double query_pair_probability(int pair) const { return pair_probabilities_[static_cast<std::size_t>(pair)]; }
 
  private:
-  const Scenario& scenario_;
+  Scenario scenario_;
   HypothesisGrid grid_;
   Selection selection_;
   std::vector<double> pair_probabilities_;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "policy/policy.h"
+#include "policy/policy_entry.h"
 #include "random/rng.h"
 
 namespace hublab {
@@ -14,11 +15,13 @@ class RandomPolicy : public Policy {
  public:
   // arms_only: draw among the arms only.
   RandomPolicy(const PolicyContext& ctx, bool arms_only)
-      : num_choices_(arms_only ? ctx.model.num_arms() : ctx.model.num_actions()), rng_(ctx.seed) {}
+      : num_choices_(arms_only ? ctx.model.num_arms() : ctx.model.num_actions()), arms_only_(arms_only), rng_(ctx.seed) {}
   int act(const ProductBelief&) override { return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_choices_))); }
+  PolicyInsight inspect() const override;
 
  private:
   int num_choices_;
+  bool arms_only_;
   Rng rng_;
 };
 
@@ -29,11 +32,16 @@ class OraclePolicy : public Policy {
   int act(const ProductBelief&) override { return best_arm_; }
   // The truth itself: the oracle's estimates are exact.
   Estimates estimates(const ProductBelief& belief) const override;
+  PolicyInsight inspect() const override;
 
  private:
   const HubModel& model_;
   HubState truth_;
   int best_arm_;
 };
+
+PolicyEntry random_policy_entry();       // "random"
+PolicyEntry random_arms_policy_entry();  // "random-arms"
+PolicyEntry oracle_policy_entry();       // "oracle"
 
 }  // namespace hublab

@@ -33,9 +33,31 @@ int MyopicPolicy::act(const ProductBelief& belief) {
   int ties = 0;
   for (double q : q_) ties += q >= best - tolerance;
   auto pick = static_cast<int>(rng_.below(static_cast<std::uint64_t>(ties)));
+  last_action_ = 0;
   for (int a = 0; a < model_.num_actions(); ++a)
-    if (q_[static_cast<std::size_t>(a)] >= best - tolerance && pick-- == 0) return a;
-  return 0;
+    if (q_[static_cast<std::size_t>(a)] >= best - tolerance && pick-- == 0) {
+      last_action_ = a;
+      break;
+    }
+  return last_action_;
+}
+
+PolicyInsight MyopicPolicy::inspect() const {
+  PolicyInsight in;
+  in.kind = "lookahead";
+  if (last_action_ < 0) {
+    in.summary = "values each action by its reward plus the best arm's value after one more observation";
+    return in;
+  }
+  for (int a = 0; a < model_.num_actions(); ++a) in.actions.push_back({a, q_[static_cast<std::size_t>(a)], -1});
+  in.summary = "chose " + model_.action_name(last_action_) + ": highest one-step value of information";
+  return in;
+}
+
+PolicyEntry myopic_policy_entry() {
+  return {"myopic", "one-step value of information on the exact belief (after Barnett et al.)", [](PolicyOptions&, const Scenario&) {
+            return PolicyRecipe{[](const PolicyContext& ctx) { return std::make_unique<MyopicPolicy>(ctx); }};
+          }};
 }
 
 }  // namespace hublab

@@ -12,6 +12,7 @@
 
 #include "belief/history_posteriors.h"
 #include "policy/policy.h"
+#include "policy/policy_entry.h"
 #include "random/rng.h"
 
 namespace hublab {
@@ -21,6 +22,8 @@ class MyopicPolicy : public Policy {
   explicit MyopicPolicy(const PolicyContext& ctx);
   int act(const ProductBelief& belief) override;
   void observe(int, const Observation&) override { ++step_; }
+  // The one-step Q of every action at the last decision.
+  PolicyInsight inspect() const override;
 
  private:
   const HubModel& model_;
@@ -30,6 +33,9 @@ class MyopicPolicy : public Policy {
   std::vector<Observation> outcomes_;
   int steps_ = 0;
   int step_ = 0;
+  int last_action_ = -1;
 };
+
+PolicyEntry myopic_policy_entry();  // "myopic" (no options)
 
 }  // namespace hublab

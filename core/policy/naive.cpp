@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "scenario/scenario_error.h"
+
 namespace hublab {
 
 NaiveData::NaiveData(int num_arms, int num_items)
@@ -130,6 +132,57 @@ Estimates NaivePolicy::estimates(const ProductBelief&) const {
   if (estimated_) return estimates_;
   const double beta = model_.scenario().teachers[static_cast<std::size_t>(options_.teacher)].beta;
   return naive_estimate(data_, model_, beta, options_);
+}
+
+PolicyInsight NaivePolicy::inspect() const {
+  PolicyInsight in;
+  in.kind = "phase";
+  const auto& sc = model_.scenario();
+  if (steps_taken_ < options_.exploration_steps || !estimated_) {
+    in.summary = "exploring at random: step " + std::to_string(std::min(steps_taken_ + 1, options_.exploration_steps)) + " of " +
+                 std::to_string(options_.exploration_steps) + ", asking " + sc.teachers[static_cast<std::size_t>(options_.teacher)].name +
+                 " or pulling an arm";
+    return in;
+  }
+  in.summary = "exploiting " + sc.arms[static_cast<std::size_t>(exploit_arm_)] + ", the best arm of Algorithm 1's estimates";
+  for (int k = 0; k < model_.num_arms(); ++k) in.actions.push_back({k, estimates_.arm_values[k], -1});
+  return in;
+}
+
+namespace {
+
+// The teacher of median rationality (the lower median): the paper's choice of
+// "the intermediate of 3 teachers".
+int median_beta_teacher(const Scenario& sc) {
+  std::vector<int> order(static_cast<std::size_t>(sc.num_teachers()));
+  for (int m = 0; m < sc.num_teachers(); ++m) order[static_cast<std::size_t>(m)] = m;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return sc.teachers[static_cast<std::size_t>(a)].beta < sc.teachers[static_cast<std::size_t>(b)].beta;
+  });
+  return order[(order.size() - 1) / 2];
+}
+
+}  // namespace
+
+PolicyEntry naive_policy_entry() {
+  return {"naive", "Algorithm 1: explore at random for T steps, estimate once, then pull the estimated best arm",
+          [](PolicyOptions& opts, const Scenario& sc) {
+            NaiveOptions o;
+            o.exploration_steps = opts.get_int("T", 50, 0, 100'000'000, "exploration steps");
+            o.teacher = opts.get_teacher("teacher", sc, median_beta_teacher(sc),
+                                         "the teacher asked, by name or 1-based index (default: the one of median beta)");
+            if (!(sc.teachers[static_cast<std::size_t>(o.teacher)].beta > 0.0))
+              throw ScenarioError(opts.field("teacher"), "teacher \"" + sc.teachers[static_cast<std::size_t>(o.teacher)].name +
+                                                             "\" has beta 0: Algorithm 1 divides by beta");
+            o.estimator = opts.get_choice("estimator", "paper", {"paper", "original"},
+                                          "paper: Algorithm 1 as printed; original: the original code's rescaling") == "paper"
+                              ? NaiveEstimator::Paper
+                              : NaiveEstimator::Original;
+            o.eps = opts.get_double("eps", 1e-6, 1e-300, 0.49, "clamp of P^ away from 0 and 1");
+            o.pool = opts.get_bool("pool", false, "emulate the original code's pooling of exploration data across runs (reads the truth)");
+            return PolicyRecipe{[o](const PolicyContext& ctx) { return std::make_unique<NaivePolicy>(ctx, o); },
+                                Selection::Specific, o.pool};
+          }};
 }
 
 }  // namespace hublab

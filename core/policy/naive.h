@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "policy/policy.h"
+#include "policy/policy_entry.h"
 #include "random/rng.h"
 
 namespace hublab {
@@ -56,6 +57,8 @@ class NaivePolicy : public Policy {
   int act(const ProductBelief& belief) override;
   void observe(int action, const Observation& obs) override;
   Estimates estimates(const ProductBelief& belief) const override;
+  // Its phase: exploring (step t of T) or exploiting (the arm and the estimates).
+  PolicyInsight inspect() const override;
 
  private:
   void estimate();
@@ -71,5 +74,8 @@ class NaivePolicy : public Policy {
   Estimates estimates_;
   int exploit_arm_ = 0;
 };
+
+// "naive": options T, teacher (default: the teacher of median beta), estimator, eps, pool.
+PolicyEntry naive_policy_entry();
 
 }  // namespace hublab

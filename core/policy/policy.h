@@ -1,14 +1,17 @@
-// The policy interface every algorithm implements (baselines here, ATS next).
+// The policy interface every algorithm implements (baselines here, ATS in ats/).
 //
 // An episode calls act() once per step with the exact posterior, then
 // observe() with what the step revealed. A policy owns its random stream,
-// seeded from the context: nothing else draws from it.
+// seeded from the context: nothing else draws from it. inspect() shows what
+// the policy thought when it chose its last action, without a downcast.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "belief/product_belief.h"
 #include "model/hub_model.h"
@@ -17,7 +20,7 @@ namespace hublab {
 
 // What a policy may know when it is built.
 struct PolicyContext {
-  const HubModel& model;   // the HUB-POMDP the policy acts in
+  const HubModel& model;   // the HUB-POMDP the policy acts in; outlives the policy
   std::uint64_t seed = 0;  // the seed of the policy's own random stream
   int run = 0;             // 0-based run index of the episode within its task
   int steps = 0;           // the episode's length (planners with a horizon read it)
@@ -35,6 +38,28 @@ struct Estimates {
   Eigen::VectorXd arm_values;  // one expected utility per arm
 };
 
+// One action as the policy valued it at its last decision.
+struct ActionInsight {
+  int action = 0;
+  double value = 0.0;  // planners: Q at the root; myopic: its one-step Q; naive: estimated arm value
+  int visits = -1;     // planners: N at the root; -1 where the policy does not count visits
+};
+
+// What a policy thought when it chose its last action.
+struct PolicyInsight {
+  // "planner" (a search tree), "lookahead" (myopic), "phase" (naive's explore
+  // then exploit), "fixed" (random and oracle: nothing to show).
+  std::string kind = "fixed";
+  std::string summary;                 // one sentence in words, for people
+  std::vector<ActionInsight> actions;  // the actions it valued (empty for "fixed")
+  // Planners only: the actions along the most visited path from the root, the
+  // simulations of the last search and the tree's size after it.
+  std::vector<int> best_path;
+  int tree_queries = 0;
+  std::size_t observation_nodes = 0;
+  std::size_t action_nodes = 0;
+};
+
 class Policy {
  public:
   virtual ~Policy() = default;
@@ -45,6 +70,8 @@ class Policy {
   // The policy's estimates of the utilities and arm values. By default the
   // posterior means.
   virtual Estimates estimates(const ProductBelief& belief) const;
+  // What the policy thought at its last act() (before the first: what it will do).
+  virtual PolicyInsight inspect() const = 0;
 };
 
 // Posterior-mean estimates of a belief.

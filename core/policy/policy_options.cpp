@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 
 #include "scenario/scenario_error.h"
@@ -33,47 +34,80 @@ PolicySpec parse_policy_spec(const std::string& text) {
   return spec;
 }
 
+const char* option_type_name(OptionType type) {
+  switch (type) {
+    case OptionType::Int: return "int";
+    case OptionType::Double: return "double";
+    case OptionType::Bool: return "bool";
+    case OptionType::Choice: return "choice";
+    case OptionType::Teacher: return "teacher";
+  }
+  return "?";
+}
+
+std::string format_number(double x) {
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buf[40];
+  if (x == std::floor(x) && std::abs(x) < 1e15) {
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+    return buf;
+  }
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, x);
+    if (std::strtod(buf, nullptr) == x) break;
+  }
+  return buf;
+}
+
 std::string PolicyOptions::field(const std::string& key) const { return "policy " + spec_.name + "." + key; }
 
-std::string PolicyOptions::get_text(const std::string& key, const std::string& fallback) {
-  used_.insert(key);
-  const auto it = spec_.options.find(key);
-  return it == spec_.options.end() ? fallback : it->second;
+const std::string* PolicyOptions::take(OptionSchema entry) {
+  if (used_.insert(entry.key).second) schema_.push_back(entry);
+  const auto it = spec_.options.find(entry.key);
+  return it == spec_.options.end() ? nullptr : &it->second;
 }
 
 // The option's value parsed by `parse` (which returns false on malformed
 // text) and checked against [min, max], or the fallback when it is absent.
 template <typename T, typename Parse>
-T PolicyOptions::get_number(const std::string& key, T fallback, T min, T max, const char* kind, Parse parse) {
-  const bool present = has(key);
-  const std::string text = get_text(key, "");
-  if (!present) return fallback;
+T PolicyOptions::get_number(OptionSchema entry, T fallback, T min, T max, const char* kind, Parse parse) {
+  entry.min = static_cast<double>(min);
+  entry.max = static_cast<double>(max);
+  entry.default_text = std::isfinite(static_cast<double>(fallback)) ? format_number(static_cast<double>(fallback)) : "";
+  const std::string key = entry.key;
+  const std::string* text = take(std::move(entry));
+  if (!text) return fallback;
   T x{};
-  if (!parse(text, x)) throw ScenarioError(field(key), "\"" + text + "\" is not " + kind);
+  if (!parse(*text, x)) throw ScenarioError(field(key), "\"" + *text + "\" is not " + kind);
   if (x < min || x > max)
-    throw ScenarioError(field(key), "must lie in [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+    throw ScenarioError(field(key), "must lie in [" + format_number(static_cast<double>(min)) + ", " +
+                                        format_number(static_cast<double>(max)) + "]");
   return x;
 }
 
-double PolicyOptions::get_double(const std::string& key, double fallback, double min, double max) {
-  return get_number<double>(key, fallback, min, max, "a finite number", [](const std::string& t, double& x) {
-    char* end = nullptr;
-    x = std::strtod(t.c_str(), &end);
-    return end != t.c_str() && *end == '\0' && std::isfinite(x);
-  });
+double PolicyOptions::get_double(const std::string& key, double fallback, double min, double max, const std::string& help) {
+  return get_number<double>({key, OptionType::Double, "", 0, 0, {}, help}, fallback, min, max, "a finite number",
+                            [](const std::string& t, double& x) {
+                              char* end = nullptr;
+                              x = std::strtod(t.c_str(), &end);
+                              return end != t.c_str() && *end == '\0' && std::isfinite(x);
+                            });
 }
 
-int PolicyOptions::get_int(const std::string& key, int fallback, int min, int max) {
-  return get_number<int>(key, fallback, min, max, "an integer", [](const std::string& t, int& x) {
-    char* end = nullptr;
-    const long v = std::strtol(t.c_str(), &end, 10);
-    x = static_cast<int>(std::clamp<long>(v, INT32_MIN, INT32_MAX));
-    return end != t.c_str() && *end == '\0';
-  });
+int PolicyOptions::get_int(const std::string& key, int fallback, int min, int max, const std::string& help) {
+  return get_number<int>({key, OptionType::Int, "", 0, 0, {}, help}, fallback, min, max, "an integer",
+                         [](const std::string& t, int& x) {
+                           char* end = nullptr;
+                           const long v = std::strtol(t.c_str(), &end, 10);
+                           x = static_cast<int>(std::clamp<long>(v, INT32_MIN, INT32_MAX));
+                           return end != t.c_str() && *end == '\0';
+                         });
 }
 
-std::string PolicyOptions::get_choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) {
-  const std::string v = get_text(key, fallback);
+std::string PolicyOptions::get_choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed,
+                                      const std::string& help) {
+  const std::string* text = take({key, OptionType::Choice, fallback, 0, 0, allowed, help});
+  const std::string v = text ? *text : fallback;
   for (const auto& a : allowed)
     if (a == v) return v;
   std::string list;
@@ -81,16 +115,35 @@ std::string PolicyOptions::get_choice(const std::string& key, const std::string&
   throw ScenarioError(field(key), "\"" + v + "\" is not one of: " + list);
 }
 
-bool PolicyOptions::get_bool(const std::string& key, bool fallback) {
-  const std::string v = get_choice(key, fallback ? "1" : "0", {"0", "1", "false", "true"});
-  return v == "1" || v == "true";
+bool PolicyOptions::get_bool(const std::string& key, bool fallback, const std::string& help) {
+  const std::string* text = take({key, OptionType::Bool, fallback ? "1" : "0", 0, 0, {"0", "1"}, help});
+  if (!text) return fallback;
+  if (*text == "1" || *text == "true") return true;
+  if (*text == "0" || *text == "false") return false;
+  throw ScenarioError(field(key), "\"" + *text + "\" is not one of: 0, 1, false, true");
+}
+
+int PolicyOptions::get_teacher(const std::string& key, const Scenario& sc, int fallback, const std::string& help) {
+  std::vector<std::string> names;
+  for (const auto& t : sc.teachers) names.push_back(t.name);
+  const std::string* text = take({key, OptionType::Teacher, "", 0, 0, names, help});
+  if (!text) return fallback;
+  for (int m = 0; m < sc.num_teachers(); ++m)
+    if (sc.teachers[static_cast<std::size_t>(m)].name == *text) return m;
+  const bool digits = !text->empty() && std::all_of(text->begin(), text->end(), [](char c) { return c >= '0' && c <= '9'; });
+  if (digits && text->size() < 9) {
+    const int m = std::stoi(*text);
+    if (m >= 1 && m <= sc.num_teachers()) return m - 1;
+  }
+  throw ScenarioError(field(key), "\"" + *text + "\" is neither a teacher name nor an index in [1, " +
+                                      std::to_string(sc.num_teachers()) + "]");
 }
 
 void PolicyOptions::finish() const {
   for (const auto& [key, value] : spec_.options)
     if (!used_.count(key)) {
       std::string list;
-      for (const auto& u : used_) list += (list.empty() ? "" : ", ") + u;
+      for (const auto& u : schema_) list += (list.empty() ? "" : ", ") + u.key;
       throw ScenarioError(field(key), "unknown option" + (list.empty() ? std::string(" (this policy takes none)") : " (allowed: " + list + ")"));
     }
 }

@@ -2,7 +2,6 @@
 // Figures and the machine they came from are kept in docs/PERFORMANCE.md.
 #include <benchmark/benchmark.h>
 
-#include "ats/ats_policy.h"
 #include "belief/product_belief.h"
 #include "experiment/episode.h"
 #include "model/environment.h"
@@ -53,7 +52,7 @@ void BM_BeliefUpdateLargeGrid(benchmark::State& state) { belief_updates(state, l
 // Whole 1000-step episodes of a baseline on paper task 1217, belief included.
 void episodes(benchmark::State& state, const char* policy) {
   const Scenario sc = load_preset("paper-recommendation");
-  const HubModel m(sc, Selection::Specific);
+  const auto m = std::make_shared<const HubModel>(sc, Selection::Specific);
   const PolicyFactory f(parse_policy_spec(policy), sc);
   int run = 0;
   for (auto _ : state) benchmark::DoNotOptimize(run_episode(f, m, sc.tasks[0], 1, run++, 1000));
@@ -82,7 +81,7 @@ void ats_search(benchmark::State& state, const char* spec, int warmup_steps) {
   int queries = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(policy->act(belief));
-    queries += dynamic_cast<AtsPolicy&>(*policy).last_search().queries;
+    queries += policy->inspect().tree_queries;
   }
   state.SetItemsProcessed(queries);
 }

@@ -12,6 +12,7 @@
 #include "cli/output_file.h"
 #include "cli/scenario_source.h"
 #include "experiment/plan.h"
+#include "experiment/suites.h"
 #include "experiment/summary.h"
 #include "report/summary_table.h"
 #include "runner/parallel_episodes.h"
@@ -42,39 +43,8 @@ struct ExperimentArgs {
   double memory_limit = 4096;
 };
 
-// The policy lists of the named suites (--suite); --policies overrides them.
-std::vector<std::string> suite_policies(const Scenario& sc, const std::string& suite) {
-  const bool paper = sc.name == "paper-recommendation";
-  const std::string t = paper ? ",teacher=2" : "";
-  if (suite == "main") {
-    if (paper)
-      return {"ats", "ats-general", "naive:T=50,teacher=2", "naive:T=100,teacher=2", "naive:T=200,teacher=2", "random",
-              "random-arms", "ats-posterior", "myopic", "oracle"};
-    return {"ats", "ats-general", "naive", "random", "random-arms", "ats-posterior", "myopic", "oracle"};
-  }
-  if (suite == "baselines")
-    return {"random", "random-arms", "naive:T=50" + t, "naive:T=100" + t, "naive:T=200" + t,
-            "naive:T=50" + t + ",pool=1,estimator=original", "naive:T=100" + t + ",pool=1,estimator=original",
-            "naive:T=200" + t + ",pool=1,estimator=original", "myopic", "oracle"};
-  if (suite == "selection") return {"ats", "ats-general", "ats:gamma=1", "ats-general:gamma=1"};
-  if (suite == "rollouts")
-    return {"ats:rollout=best-arm", "ats:rollout=best-arm-particle", "ats:rollout=random-arm", "ats:rollout=random-action"};
-  throw ScenarioError("--suite", "unknown suite \"" + suite + "\"");
-}
-
 using Key = std::tuple<std::string, std::string, int>;
 Key key_of(const EpisodeRecord& r) { return {r.policy, r.task, r.run}; }
-
-// Sorts records into plan order so that summaries do not depend on which
-// thread finished first (floating-point sums are order-sensitive).
-void sort_in_plan_order(const ExperimentConfig& cfg, std::vector<EpisodeRecord>& records) {
-  std::map<Key, std::size_t> position;
-  const auto plan = plan_episodes(cfg);
-  for (std::size_t i = 0; i < plan.size(); ++i)
-    position[{cfg.policies[plan[i].policy], cfg.tasks[plan[i].task].name, plan[i].run}] = i;
-  std::sort(records.begin(), records.end(),
-            [&](const EpisodeRecord& a, const EpisodeRecord& b) { return position.at(key_of(a)) < position.at(key_of(b)); });
-}
 
 // Writes summary.json and prints the table.
 void summarize_into(const ExperimentConfig& cfg, std::vector<EpisodeRecord> records, const fs::path& dir) {
@@ -243,7 +213,11 @@ void add_experiment_commands(CLI::App& app, Action& action) {
                   "Named policy list: main (every algorithm of the paper, ats-posterior, myopic, oracle), baselines "
                   "(with the original code's naive), selection (specific vs general, section 5.2), rollouts (Appendix B)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"main", "baselines", "selection", "rollouts"}));
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names;
+        for (const auto& suite : list_suites()) names.push_back(suite.name);
+        return names;
+      }()));
   cmd->add_option("-t,--tasks", a.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
   cmd->add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, 1'000'000));
   cmd->add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, 10'000'000));

@@ -1,9 +1,10 @@
 // hublab list | show SCENARIO | validate FILE...
 #include <iostream>
+#include <sstream>
 
 #include "cli/commands.h"
 #include "cli/scenario_source.h"
-#include "policy/registry.h"
+#include "registry/policy_registry.h"
 #include "scenario/grid.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_json.h"
@@ -31,7 +32,11 @@ void add_list_commands(CLI::App& app, Action& action) {
       std::cout << "policies (NAME or NAME:key=value,...):\n";
       for (const auto& p : list_policies()) {
         std::cout << "  " << p.name << "\n      " << p.summary << "\n";
-        if (!p.options_help.empty()) std::cout << "      options: " << p.options_help << "\n";
+        const std::string help = options_help(p);
+        if (help.empty()) continue;
+        std::cout << "      options:\n";
+        std::istringstream lines(help);
+        for (std::string line; std::getline(lines, line);) std::cout << "        " << line << "\n";
       }
       return 0;
     };

@@ -15,8 +15,8 @@ double steady_seconds() {
 void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactory>& factories,
                   const std::vector<EpisodeKey>& todo, int jobs, const std::function<void(const EpisodeRecord&)>& on_done) {
   // The models are read-only after construction and shared by every thread.
-  const HubModel specific(config.scenario, Selection::Specific);
-  const HubModel general(config.scenario, Selection::General);
+  const auto specific = std::make_shared<const HubModel>(config.scenario, Selection::Specific);
+  const auto general = std::make_shared<const HubModel>(config.scenario, Selection::General);
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
@@ -29,9 +29,9 @@ void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactor
       const EpisodeKey& key = todo[i];
       try {
         const PolicyFactory& factory = factories[key.policy];
-        const HubModel& model = factory.selection() == Selection::Specific ? specific : general;
+        const auto& model = factory.selection() == Selection::Specific ? specific : general;
         const EpisodeRecord rec =
-            run_episode(factory, model, config.tasks[key.task], config.seed, key.run, config.steps, {}, steady_seconds);
+            run_episode(factory, model, config.tasks[key.task], config.seed, key.run, config.steps, steady_seconds);
         std::lock_guard<std::mutex> lock(mutex);
         on_done(rec);
       } catch (...) {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "experiment/plan.h"
-#include "policy/registry.h"
+#include "registry/policy_registry.h"
 
 namespace hublab::cli {
 

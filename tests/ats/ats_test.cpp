@@ -12,7 +12,7 @@
 #include "belief/history_posteriors.h"
 #include "experiment/episode.h"
 #include "policy/myopic.h"
-#include "policy/registry.h"
+#include "registry/policy_registry.h"
 #include "scenario/scenario_json.h"
 #include "support/small_scenarios.h"
 
@@ -150,13 +150,18 @@ TEST_CASE("ats-posterior's root values equal the exact expectimax on a tiny HUB"
     ProductBelief b(m);
     b.update_arm(0, 0);  // something learned already: the arms differ
     const int action = policy->act(b);
-    const auto tree = dynamic_cast<AtsPolicy&>(*policy).last_search();
+    const PolicyInsight tree = policy->inspect();
+    CHECK(tree.kind == "planner");
     int best = 0;
-    for (const auto& r : tree.root) {
-      CHECK(r.q == Approx(exact_q(m, b, r.action, 0, depth, sc.steps)).margin(1e-9));
+    for (const auto& r : tree.actions) {
+      CHECK(r.value == Approx(exact_q(m, b, r.action, 0, depth, sc.steps)).margin(1e-9));
+      CHECK(r.visits > 0);
       if (exact_q(m, b, r.action, 0, depth, sc.steps) > exact_q(m, b, best, 0, depth, sc.steps)) best = r.action;
     }
-    CHECK(tree.root.size() == 3);
+    CHECK(tree.actions.size() == 3);
+    CHECK(tree.tree_queries == 30000);
+    CHECK(!tree.best_path.empty());
+    CHECK(tree.best_path.size() <= static_cast<std::size_t>(depth));
     CHECK(action == best);
   }
 }
@@ -200,7 +205,7 @@ TEST_CASE("every ATS variant plays reproducible episodes") {
                            "ats-posterior:queries=200,reuse=1", "ats:queries=200,gamma=1", "myopic"}) {
     INFO(spec);
     const PolicyFactory f(parse_policy_spec(spec), sc);
-    const HubModel m(sc, f.selection());
+    const auto m = std::make_shared<const HubModel>(sc, f.selection());
     const auto a = run_episode(f, m, sc.tasks[0], 4, 0, 25);
     const auto b = run_episode(f, m, sc.tasks[0], 4, 0, 25);
     CHECK(a.codes == b.codes);

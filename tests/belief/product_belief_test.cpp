@@ -3,6 +3,7 @@
 #include "belief/product_belief.h"
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -198,4 +199,66 @@ TEST_CASE("the belief stays exact and small on a grid far beyond joint enumerati
   const HubState truth = m.grid().state_of(sc.tasks[0]);
   CHECK(b.map_state().arms == truth.arms);
   CHECK(b.best_arm() == m.grid().best_arm(truth));
+}
+
+namespace {
+
+// P(arm k is best) by enumerating every joint state (any number of arms):
+// a tie among n arms gives each of them 1/n, ties judged as the belief does.
+std::vector<double> brute_best_arm(const ProductBelief& b) {
+  const auto& g = b.model().grid();
+  const int k_arms = g.num_arms();
+  const auto nd = static_cast<std::uint32_t>(g.num_distributions());
+  std::vector<double> out(static_cast<std::size_t>(k_arms), 0.0);
+  for (std::uint32_t u = 0; u < g.num_utility_vectors(); ++u) {
+    std::vector<std::uint32_t> d(static_cast<std::size_t>(k_arms), 0);
+    for (;;) {
+      double w = b.utility_weights()[u];
+      std::vector<double> v(static_cast<std::size_t>(k_arms));
+      for (int k = 0; k < k_arms; ++k) {
+        w *= b.arm_weights(k)[d[static_cast<std::size_t>(k)]];
+        v[static_cast<std::size_t>(k)] = g.utilities().row(u).dot(g.distributions().row(d[static_cast<std::size_t>(k)]));
+      }
+      const double top = *std::max_element(v.begin(), v.end());
+      int ties = 0;
+      for (double x : v) ties += top - x <= ProductBelief::kValueTieTolerance * (1.0 + std::abs(top));
+      for (int k = 0; k < k_arms; ++k)
+        if (top - v[static_cast<std::size_t>(k)] <= ProductBelief::kValueTieTolerance * (1.0 + std::abs(top)))
+          out[static_cast<std::size_t>(k)] += w / ties;
+      int k = 0;
+      while (k < k_arms && ++d[static_cast<std::size_t>(k)] == nd) d[static_cast<std::size_t>(k++)] = 0;
+      if (k == k_arms) break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the probability that each arm is best equals brute-force enumeration, ties shared") {
+  // Four arms on a coarse grid: many exact ties (equal distributions, equal values).
+  const Scenario four = parse_scenario(R"({
+    "items": ["a", "b", "c"], "arms": ["w", "x", "y", "z"],
+    "teachers": [{"beta": 1.0}, {"beta": 0.0}],
+    "grid": {"utility_levels": [[0, 1], [0, 1, 2], [1, 2]], "arm_resolution": 2},
+    "truth": {"utility": [1, 0, 2], "arms": [[0.5, 0, 0.5], [0, 1, 0], [1, 0, 0], [0, 0.5, 0.5]]}
+  })");
+  for (const Scenario& sc : {four, testing::irregular_scenario()}) {
+    const HubModel m(sc, Selection::Specific);
+    const HubState truth = m.grid().state_of(sc.tasks[0]);
+    Environment env(m, truth, 5);
+    Rng pick(6);
+    ProductBelief b(m);
+    for (int t = 0; t <= 60; ++t) {
+      if (t % 15 == 0) {
+        INFO(sc.name << " after " << t << " steps");
+        const Eigen::VectorXd p = b.best_arm_probabilities();
+        const std::vector<double> want = brute_best_arm(b);
+        for (int k = 0; k < m.num_arms(); ++k) CHECK(p[k] == Approx(want[static_cast<std::size_t>(k)]).margin(1e-12));
+        CHECK(p.sum() == Approx(1.0).margin(1e-12));
+      }
+      const int a = static_cast<int>(pick.below(static_cast<std::uint64_t>(m.num_actions())));
+      b.update(a, env.step(a).observation);
+    }
+  }
 }

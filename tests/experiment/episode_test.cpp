@@ -10,7 +10,7 @@ using namespace hublab;
 
 TEST_CASE("seed and task and run fixes an episode and anything else changes it") {
   const Scenario sc = load_preset("paper-recommendation");
-  const HubModel m(sc, Selection::Specific);
+  const auto m = std::make_shared<const HubModel>(sc, Selection::Specific);
   const PolicyFactory f(parse_policy_spec("random"), sc);
   const auto a = run_episode(f, m, sc.tasks[0], 1, 0, 200);
   const auto b = run_episode(f, m, sc.tasks[0], 1, 0, 200);
@@ -22,26 +22,63 @@ TEST_CASE("seed and task and run fixes an episode and anything else changes it")
   CHECK(a.codes.size() == 200);
 }
 
-TEST_CASE("an episode's trace callback sees every step with the updated belief") {
+TEST_CASE("an episode steps one at a time, with the belief updated and the record kept") {
   const Scenario sc = load_preset("fruit");
-  const HubModel m(sc, Selection::Specific);
+  const auto m = std::make_shared<const HubModel>(sc, Selection::Specific);
   const PolicyFactory f(parse_policy_spec("random"), sc);
-  int steps = 0;
-  double expected_sum = 0.0;
-  const auto rec = run_episode(f, m, sc.tasks[0], 3, 0, 50, [&](const StepTrace& s) {
-    ++steps;
-    CHECK(s.t == steps);
-    CHECK(s.belief != nullptr);
-    expected_sum += s.expected_reward;
-    CHECK(step_code(m, s.action, s.observation) == (m.is_arm(s.action) ? s.action : 2 + s.observation.teacher));
-  });
-  CHECK(steps == 50);
+  Episode episode(m, f, sc.tasks[0], 3, 0, 50);
+  ProductBelief mirror(*m);  // the same updates, made here
+  double discounted = 0.0, gamma_t = 1.0;
+  while (!episode.done()) {
+    const StepTrace& s = episode.step();
+    CHECK(s.t == episode.t());
+    mirror.update(s.action, s.observation);
+    CHECK(episode.belief().utility_weights() == mirror.utility_weights());
+    CHECK(step_code(*m, s.action, s.observation) == (m->is_arm(s.action) ? s.action : 2 + s.observation.teacher));
+    gamma_t *= m->discount();
+    discounted += gamma_t * s.reward;
+  }
+  CHECK(episode.t() == 50);
+  CHECK_THROWS_AS(episode.step(), std::logic_error);
+  const EpisodeRecord rec = episode.record();
+  CHECK(rec.codes.size() == 50);
+  CHECK(rec.sampled_discounted == Approx(discounted).margin(1e-12));
   CHECK(rec.utility_estimate.size() == 2);
+  CHECK(rec.utility_estimate[0] == Approx(episode.belief().mean_utility()[0]).margin(1e-15));
+}
+
+TEST_CASE("stepping an episode and running it whole give the same record, for every policy") {
+  const Scenario sc = load_preset("paper-recommendation");
+  for (const auto& info : list_policies(sc)) {
+    const std::string spec = info.name.rfind("ats", 0) == 0 ? info.name + ":queries=100" : info.name;
+    INFO(spec);
+    const PolicyFactory f(parse_policy_spec(spec), sc);
+    const auto m = std::make_shared<const HubModel>(sc, f.selection());
+    Episode e(m, f, sc.tasks[2], 7, 1, 40);
+    std::vector<int> codes;
+    while (!e.done()) codes.push_back(step_code(*m, e.step().action, e.last().observation));
+    const EpisodeRecord whole = run_episode(f, m, sc.tasks[2], 7, 1, 40);
+    CHECK(whole.codes == codes);
+    CHECK(record_to_json(whole) == record_to_json(e.record()));
+  }
+}
+
+TEST_CASE("an episode owns what it needs: the scenario and factory may go away") {
+  std::unique_ptr<Episode> e;
+  {
+    const Scenario sc = load_preset("fruit");
+    const PolicyFactory f(parse_policy_spec("ats-posterior:queries=50"), sc);
+    e = std::make_unique<Episode>(std::make_shared<const HubModel>(sc, f.selection()), f, sc.tasks[0], 1, 0, 5);
+  }
+  while (!e->done()) e->step();
+  CHECK(e->inspect().kind == "planner");
+  CHECK(e->inspect().tree_queries == 50);
+  CHECK(e->model().scenario().name == "fruit");
 }
 
 TEST_CASE("a model of the wrong selection mode is refused") {
   const Scenario sc = load_preset("fruit");
-  const HubModel general(sc, Selection::General);
+  const auto general = std::make_shared<const HubModel>(sc, Selection::General);
   const PolicyFactory f(parse_policy_spec("random"), sc);
   CHECK_THROWS(run_episode(f, general, sc.tasks[0], 1, 0, 5));
 }
@@ -69,7 +106,7 @@ TEST_CASE("shards partition the plan and configs and records round-trip through 
   const auto back = config_from_json(nlohmann::json::parse(config_to_json(c).dump()));
   CHECK(config_to_json(back) == config_to_json(c));
   const PolicyFactory f(parse_policy_spec("naive:T=5"), c.scenario);
-  const HubModel m(c.scenario, Selection::Specific);
+  const auto m = std::make_shared<const HubModel>(c.scenario, Selection::Specific);
   const EpisodeRecord r = run_episode(f, m, c.tasks[0], 1, 2, 10);
   const EpisodeRecord r2 = record_from_json(nlohmann::json::parse(record_to_json(r).dump()));
   CHECK(r2.codes == r.codes);
