@@ -11,6 +11,7 @@ add_library(hublab_core STATIC
   model/hub_model.cpp
   model/environment.cpp
   belief/product_belief.cpp
+  belief/belief_summary.cpp
   belief/history_posteriors.cpp
   policy/policy.cpp
   policy/policy_options.cpp
@@ -26,6 +27,9 @@ add_library(hublab_core STATIC
   experiment/suites.cpp
   experiment/summary.cpp
   experiment/plan.cpp
+  api/session_config.cpp
+  api/episode_session.cpp
+  api/catalog.cpp
 )
 target_include_directories(hublab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hublab_core PUBLIC Eigen3::Eigen hublab_vendor)

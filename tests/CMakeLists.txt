@@ -19,6 +19,7 @@ add_executable(hublab_core_tests
   experiment/episode_test.cpp
   planner/pomcpow_test.cpp
   ats/ats_test.cpp
+  api/episode_session_test.cpp
 )
 target_include_directories(hublab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hublab_core_tests PRIVATE hublab_core hublab_test_main)

@@ -9,28 +9,24 @@ std::vector<double> to_vector(const Eigen::VectorXd& v) { return std::vector<dou
 
 }  // namespace
 
-nlohmann::ordered_json step_to_json(const HubModel& model, const StepTrace& s, const ProductBelief& b) {
+nlohmann::ordered_json step_to_json(const HubModel& model, const StepTrace& s, const BeliefSummary& b) {
   nlohmann::ordered_json j{{"t", s.t},
                            {"action", s.action},
                            {"action_name", model.action_name(s.action)},
                            {"observation", model.observation_text(s.observation)},
                            {"reward", s.reward},
                            {"expected_reward", s.expected_reward},
-                           {"belief_entropy", b.entropy()},
-                           {"belief_best_arm", b.best_arm()}};
+                           {"belief_entropy", b.entropy},
+                           {"belief_best_arm", b.best_arm}};
   if (s.observation.is_query())
     j["query"] = {{"pair", s.observation.pair}, {"label", s.observation.label}, {"teacher", s.observation.teacher}};
   else
     j["item"] = s.observation.item;
-  j["mean_utility"] = to_vector(b.mean_utility());
-  std::vector<double> means, sds;
-  for (int k = 0; k < model.num_arms(); ++k) {
-    means.push_back(b.arm_value_mean(k));
-    sds.push_back(b.arm_value_sd(k));
-  }
-  j["arm_value_mean"] = means;
-  j["arm_value_sd"] = sds;
-  j["arm_best_probability"] = to_vector(b.best_arm_probabilities());
+  j["mean_utility"] = to_vector(b.mean_utility);
+  j["utility_sd"] = to_vector(b.utility_sd);
+  j["arm_value_mean"] = to_vector(b.arm_value_mean);
+  j["arm_value_sd"] = to_vector(b.arm_value_sd);
+  j["arm_best_probability"] = to_vector(b.arm_best_probability);
   return j;
 }
 
@@ -49,15 +45,14 @@ std::string trace_csv_header(const HubModel& model) {
   return out;
 }
 
-std::string trace_csv_row(const HubModel& model, const StepTrace& s, const ProductBelief& b) {
+std::string trace_csv_row(const HubModel& model, const StepTrace& s, const BeliefSummary& b) {
   std::ostringstream out;
   out.precision(10);
-  const Eigen::VectorXd mu = b.mean_utility();
   out << s.t << "," << csv_field(model.action_name(s.action)) << "," << csv_field(model.observation_text(s.observation)) << ","
-      << s.reward << "," << s.expected_reward << "," << b.entropy() << ","
-      << csv_field(model.scenario().arms[static_cast<std::size_t>(b.best_arm())]);
-  for (Eigen::Index i = 0; i < mu.size(); ++i) out << "," << mu[i];
-  for (int k = 0; k < model.num_arms(); ++k) out << "," << b.arm_value_mean(k) << "," << b.arm_value_sd(k);
+      << s.reward << "," << s.expected_reward << "," << b.entropy << ","
+      << csv_field(model.scenario().arms[static_cast<std::size_t>(b.best_arm)]);
+  for (Eigen::Index i = 0; i < b.mean_utility.size(); ++i) out << "," << b.mean_utility[i];
+  for (int k = 0; k < model.num_arms(); ++k) out << "," << b.arm_value_mean[k] << "," << b.arm_value_sd[k];
   return out.str();
 }
 

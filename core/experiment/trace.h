@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "belief/product_belief.h"
+#include "belief/belief_summary.h"
 #include "experiment/episode.h"
 
 namespace hublab {
@@ -15,11 +15,11 @@ namespace hublab {
 // and as indices), reward, expected reward, and the belief after the step:
 // entropy, best arm, mean utilities, arm value means and sds, and the
 // probability that each arm is best.
-nlohmann::ordered_json step_to_json(const HubModel& model, const StepTrace& step, const ProductBelief& belief);
+nlohmann::ordered_json step_to_json(const HubModel& model, const StepTrace& step, const BeliefSummary& belief);
 
 // The CSV trace: its header line and one row per step (no newline at the end).
 std::string trace_csv_header(const HubModel& model);
-std::string trace_csv_row(const HubModel& model, const StepTrace& step, const ProductBelief& belief);
+std::string trace_csv_row(const HubModel& model, const StepTrace& step, const BeliefSummary& belief);
 // A CSV field, quoted when it holds a comma, a quote or a newline.
 std::string csv_field(const std::string& text);
 

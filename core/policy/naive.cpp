@@ -94,6 +94,7 @@ NaivePolicy::NaivePolicy(const PolicyContext& ctx, const NaiveOptions& options)
 }
 
 int NaivePolicy::act(const ProductBelief&) {
+  last_act_step_ = steps_taken_ + 1;
   if (steps_taken_ < options_.exploration_steps) {
     const bool pull = rng_.below(2) == 0;
     if (pull) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(model_.num_arms())));
@@ -138,10 +139,11 @@ PolicyInsight NaivePolicy::inspect() const {
   PolicyInsight in;
   in.kind = "phase";
   const auto& sc = model_.scenario();
-  if (steps_taken_ < options_.exploration_steps || !estimated_) {
-    in.summary = "exploring at random: step " + std::to_string(std::min(steps_taken_ + 1, options_.exploration_steps)) + " of " +
-                 std::to_string(options_.exploration_steps) + ", asking " + sc.teachers[static_cast<std::size_t>(options_.teacher)].name +
-                 " or pulling an arm";
+  // The phase of the last decision (before the first one: of the next).
+  const int step = std::max(last_act_step_, 1);
+  if (step <= options_.exploration_steps) {
+    in.summary = "exploring at random: step " + std::to_string(step) + " of " + std::to_string(options_.exploration_steps) +
+                 ", asking " + sc.teachers[static_cast<std::size_t>(options_.teacher)].name + " or pulling an arm";
     return in;
   }
   in.summary = "exploiting " + sc.arms[static_cast<std::size_t>(exploit_arm_)] + ", the best arm of Algorithm 1's estimates";

@@ -68,6 +68,7 @@ class NaivePolicy : public Policy {
   Rng rng_;
   NaiveData data_;
   int steps_taken_ = 0;
+  int last_act_step_ = 0;  // 1-based step of the last act(), 0 before the first
   int run_ = 0;
   const HubState* truth_ = nullptr;
   bool estimated_ = false;

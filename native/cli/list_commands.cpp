@@ -2,6 +2,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "api/catalog.h"
 #include "cli/commands.h"
 #include "cli/scenario_source.h"
 #include "registry/policy_registry.h"
@@ -63,10 +64,7 @@ void add_list_commands(CLI::App& app, Action& action) {
     action = [] {
       for (const auto& f : files) {
         const Scenario sc = load_scenario(f, limits_from(validate_limit));
-        const HypothesisGrid grid(sc);
-        std::cout << f << ": ok (" << sc.items.size() << " items, " << sc.arms.size() << " arms, " << sc.teachers.size()
-                  << " teachers, " << grid.num_utility_vectors() << " utility vectors x " << grid.num_distributions()
-                  << " distributions per arm, " << sc.tasks.size() << " tasks)\n";
+        std::cout << f << ": ok (" << scenario_facts_text(sc) << ")\n";
       }
       return 0;
     };

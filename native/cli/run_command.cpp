@@ -44,7 +44,8 @@ int run(const RunArgs& a) {
   Episode episode(model, factory, task, a.seed, a.run, steps, steady_seconds);
   while (!episode.done()) {
     const StepTrace& s = episode.step();
-    out << (csv ? trace_csv_row(*model, s, episode.belief()) : step_to_json(*model, s, episode.belief()).dump()) << "\n";
+    const BeliefSummary b = summarize_belief(episode.belief());
+    out << (csv ? trace_csv_row(*model, s, b) : step_to_json(*model, s, b).dump()) << "\n";
   }
   const EpisodeRecord rec = episode.record();
   if (file) file->commit();

@@ -1,0 +1,70 @@
+#include "api/catalog.h"
+
+#include <cmath>
+
+#include "experiment/suites.h"
+#include "registry/policy_registry.h"
+#include "scenario/grid.h"
+#include "scenario/presets.h"
+#include "scenario/scenario_error.h"
+#include "scenario/scenario_json.h"
+
+namespace hublab {
+
+nlohmann::ordered_json presets_json() {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& p : list_presets()) out.push_back({{"name", p.name}, {"summary", p.summary}});
+  return out;
+}
+
+nlohmann::ordered_json scenario_facts(const Scenario& sc) {
+  const HypothesisGrid grid(sc);
+  return {{"items", sc.num_items()},
+          {"arms", sc.num_arms()},
+          {"teachers", sc.num_teachers()},
+          {"utility_vectors", grid.num_utility_vectors()},
+          {"distributions_per_arm", grid.num_distributions()},
+          {"tasks", sc.tasks.size()},
+          {"belief_bytes", belief_memory_bytes(sc)}};
+}
+
+std::string scenario_facts_text(const Scenario& sc) {
+  const auto f = scenario_facts(sc);
+  return f["items"].dump() + " items, " + f["arms"].dump() + " arms, " + f["teachers"].dump() + " teachers, " +
+         f["utility_vectors"].dump() + " utility vectors x " + f["distributions_per_arm"].dump() + " distributions per arm, " +
+         f["tasks"].dump() + " tasks";
+}
+
+nlohmann::ordered_json check_scenario_text(const std::string& text, const ValidationLimits& limits) {
+  try {
+    const Scenario sc = parse_scenario(text, limits);
+    return {{"ok", true}, {"facts", scenario_facts(sc)}, {"scenario", scenario_to_json(sc)}};
+  } catch (const ScenarioError& e) {
+    return {{"ok", false}, {"field", e.field()}, {"reason", e.reason()}, {"message", e.what()}};
+  }
+}
+
+nlohmann::ordered_json policies_json(const Scenario& sc) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& p : list_policies(sc)) {
+    nlohmann::ordered_json options = nlohmann::ordered_json::array();
+    for (const auto& o : p.options) {
+      nlohmann::ordered_json j{{"key", o.key}, {"type", option_type_name(o.type)}, {"default", o.default_text}};
+      if (std::isfinite(o.min)) j["min"] = o.min;
+      if (std::isfinite(o.max)) j["max"] = o.max;
+      if (!o.choices.empty()) j["choices"] = o.choices;
+      j["help"] = o.help;
+      options.push_back(j);
+    }
+    out.push_back({{"name", p.name}, {"summary", p.summary}, {"reads_truth", p.reads_truth}, {"options", options}});
+  }
+  return out;
+}
+
+nlohmann::ordered_json suites_json(const Scenario& sc) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const auto& s : list_suites()) out.push_back({{"name", s.name}, {"summary", s.summary}, {"policies", suite_policies(sc, s.name)}});
+  return out;
+}
+
+}  // namespace hublab
