@@ -34,3 +34,11 @@ add_library(hublab_core STATIC
 target_include_directories(hublab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hublab_core PUBLIC Eigen3::Eigen hublab_vendor)
 target_compile_features(hublab_core PUBLIC cxx_std_20)
+# Same seed, same trace natively and in wasm needs the same floating-point
+# results, hence the same order of operations. Eigen's SSE2 kernels sum in a
+# different order than its scalar code, which is all Emscripten can compile
+# here (Eigen 3.4's SSE headers hold x86 inline assembly), and rounding
+# differences do flip near-tied decisions (the ATS best-arm rollout). So Eigen
+# runs scalar everywhere: PUBLIC, because code that includes Eigen must agree
+# with the library on it. The cost is measured in docs/PERFORMANCE.md.
+target_compile_definitions(hublab_core PUBLIC EIGEN_DONT_VECTORIZE)

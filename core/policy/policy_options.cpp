@@ -59,6 +59,22 @@ std::string format_number(double x) {
   return buf;
 }
 
+namespace {
+
+// A schema entry without a numeric range.
+OptionSchema unranged(const std::string& key, OptionType type, std::string fallback, std::vector<std::string> choices,
+                      const std::string& help) {
+  OptionSchema o;
+  o.key = key;
+  o.type = type;
+  o.default_text = std::move(fallback);
+  o.choices = std::move(choices);
+  o.help = help;
+  return o;
+}
+
+}  // namespace
+
 std::string PolicyOptions::field(const std::string& key) const { return "policy " + spec_.name + "." + key; }
 
 const std::string* PolicyOptions::take(OptionSchema entry) {
@@ -86,7 +102,7 @@ T PolicyOptions::get_number(OptionSchema entry, T fallback, T min, T max, const 
 }
 
 double PolicyOptions::get_double(const std::string& key, double fallback, double min, double max, const std::string& help) {
-  return get_number<double>({key, OptionType::Double, "", 0, 0, {}, help}, fallback, min, max, "a finite number",
+  return get_number<double>(unranged(key, OptionType::Double, "", {}, help), fallback, min, max, "a finite number",
                             [](const std::string& t, double& x) {
                               char* end = nullptr;
                               x = std::strtod(t.c_str(), &end);
@@ -95,7 +111,7 @@ double PolicyOptions::get_double(const std::string& key, double fallback, double
 }
 
 int PolicyOptions::get_int(const std::string& key, int fallback, int min, int max, const std::string& help) {
-  return get_number<int>({key, OptionType::Int, "", 0, 0, {}, help}, fallback, min, max, "an integer",
+  return get_number<int>(unranged(key, OptionType::Int, "", {}, help), fallback, min, max, "an integer",
                          [](const std::string& t, int& x) {
                            char* end = nullptr;
                            const long v = std::strtol(t.c_str(), &end, 10);
@@ -106,7 +122,7 @@ int PolicyOptions::get_int(const std::string& key, int fallback, int min, int ma
 
 std::string PolicyOptions::get_choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed,
                                       const std::string& help) {
-  const std::string* text = take({key, OptionType::Choice, fallback, 0, 0, allowed, help});
+  const std::string* text = take(unranged(key, OptionType::Choice, fallback, allowed, help));
   const std::string v = text ? *text : fallback;
   for (const auto& a : allowed)
     if (a == v) return v;
@@ -116,7 +132,7 @@ std::string PolicyOptions::get_choice(const std::string& key, const std::string&
 }
 
 bool PolicyOptions::get_bool(const std::string& key, bool fallback, const std::string& help) {
-  const std::string* text = take({key, OptionType::Bool, fallback ? "1" : "0", 0, 0, {"0", "1"}, help});
+  const std::string* text = take(unranged(key, OptionType::Bool, fallback ? "1" : "0", {"0", "1"}, help));
   if (!text) return fallback;
   if (*text == "1" || *text == "true") return true;
   if (*text == "0" || *text == "false") return false;
@@ -126,7 +142,7 @@ bool PolicyOptions::get_bool(const std::string& key, bool fallback, const std::s
 int PolicyOptions::get_teacher(const std::string& key, const Scenario& sc, int fallback, const std::string& help) {
   std::vector<std::string> names;
   for (const auto& t : sc.teachers) names.push_back(t.name);
-  const std::string* text = take({key, OptionType::Teacher, "", 0, 0, names, help});
+  const std::string* text = take(unranged(key, OptionType::Teacher, "", names, help));
   if (!text) return fallback;
   for (int m = 0; m < sc.num_teachers(); ++m)
     if (sc.teachers[static_cast<std::size_t>(m)].name == *text) return m;

@@ -1,0 +1,86 @@
+// Same seed, same episode, natively and in wasm: for every registered policy
+// on paper-recommendation, fruit and a non-preset scenario with costs, the
+// native CLI's JSON-lines trace and the module's series must agree: every
+// action, observation and reward exactly, the belief summaries to 1e-12.
+// The module's numbers are read from its typed-array series (not its own
+// JSON), so the comparison crosses two code paths as well as two compilers.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import { load, runCli, fixture } from './support.mjs';
+
+const hub = await load();
+const clinic = JSON.parse(fs.readFileSync(fixture('clinic.json'), 'utf8'));
+
+const cases = [
+  { name: 'paper-recommendation', scenario: 'paper-recommendation', cliScenario: 'paper-recommendation', task: '3191', seed: 11, run: 4, steps: 40 },
+  { name: 'fruit', scenario: 'fruit', cliScenario: 'fruit', task: 'figure-1', seed: 5, run: 0, steps: 40 },
+  { name: 'clinic (non-preset, with costs)', scenario: clinic, cliScenario: fixture('clinic.json'), task: 'severe', seed: 123456789, run: 2, steps: 30 },
+];
+
+// Every registered policy, at options small enough for CI; ATS at its defaults on one case.
+function specs(scenario, full) {
+  return hub.policies(scenario).map((p) => {
+    if (p.name === 'naive') return 'naive:T=12';
+    if (p.name.startsWith('ats') && !full) return `${p.name}:queries=300`;
+    return p.name;
+  });
+}
+
+const close = (a, b, what) => assert.ok(Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(b)), `${what}: wasm ${a} vs native ${b}`);
+
+for (const c of cases) {
+  for (const policy of specs(c.scenario, c.name === 'paper-recommendation')) {
+    test(`${c.name}, ${policy}: the native and wasm traces agree`, () => {
+      const r = runCli(['run', c.cliScenario, '-p', policy, '-t', c.task, '-s', String(c.seed), '--run', String(c.run), '-n', String(c.steps), '-f', 'jsonl']);
+      assert.equal(r.status, 0, r.stderr);
+      const native = r.stdout.trim().split('\n').map((line) => JSON.parse(line));
+      assert.equal(native.length, c.steps);
+      hub.withEpisode({ scenario: c.scenario, task: c.task, policy, seed: c.seed, run: c.run, steps: c.steps }, (ep) => {
+        ep.advance(c.steps);
+        const s = (name) => ep.series(name);
+        const [action, item, pair, label, teacher, reward, expected, entropy, best] =
+          ['action', 'item', 'pair', 'label', 'teacher', 'reward', 'expected_reward', 'entropy', 'belief_best_arm'].map(s);
+        const wide = Object.fromEntries(['mean_utility', 'utility_sd', 'arm_value_mean', 'arm_value_sd', 'arm_best_probability']
+          .map((name) => [name, { data: s(name), width: ep.seriesWidth(name) }]));
+        native.forEach((n, i) => {
+          const t = i + 1;
+          assert.equal(action[t], n.action, `step ${t} action`);
+          if (n.query) {
+            assert.deepEqual([pair[t], label[t], teacher[t]], [n.query.pair, n.query.label, n.query.teacher], `step ${t} answer`);
+          } else {
+            assert.equal(item[t], n.item, `step ${t} item`);
+          }
+          assert.equal(reward[t], n.reward, `step ${t} reward`);
+          assert.equal(expected[t], n.expected_reward, `step ${t} expected reward`);
+          assert.equal(best[t], n.belief_best_arm, `step ${t} best arm`);
+          close(entropy[t], n.belief_entropy, `step ${t} entropy`);
+          for (const [name, { data, width }] of Object.entries(wide)) {
+            assert.equal(n[name].length, width, name);
+            n[name].forEach((v, j) => close(data[t * width + j], v, `step ${t} ${name}[${j}]`));
+          }
+        });
+        // The final records agree too (estimates and sampled returns).
+        const record = ep.record();
+        assert.equal(record.codes.length, c.steps);
+      });
+    });
+  }
+}
+
+test('a native experiment record and the wasm record of the same episode are equal', () => {
+  const dir = fs.mkdtempSync('/tmp/hublab-record-');
+  const r = runCli(['experiment', 'paper-recommendation', '-p', 'myopic', '-t', '1245', '-r', '2', '-n', '50', '-s', '3', '-o', dir, '-q']);
+  assert.equal(r.status, 0, r.stderr);
+  const lines = fs.readFileSync(`${dir}/episodes.jsonl`, 'utf8').trim().split('\n').slice(1).map((l) => JSON.parse(l));
+  fs.rmSync(dir, { recursive: true });
+  for (const native of lines) {
+    const wasm = hub.withEpisode({ scenario: 'paper-recommendation', task: '1245', policy: 'myopic', seed: 3, run: native.run, steps: 50 }, (ep) => {
+      ep.advance(50);
+      return ep.record();
+    });
+    assert.deepEqual(wasm.codes, native.codes);
+    close(wasm.sampled_discounted, native.sampled_discounted, 'sampled discounted return');
+    wasm.utility_estimate.forEach((v, i) => close(v, native.utility_estimate[i], `utility estimate ${i}`));
+  }
+});

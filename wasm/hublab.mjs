@@ -1,0 +1,145 @@
+// hublab in JavaScript: a thin wrapper over the WebAssembly module that
+// returns plain JS values (objects, arrays, typed arrays) and throws real
+// Errors. One artifact serves a page, a module Worker and node:
+//
+//   import { loadHublab } from './hublab.mjs';
+//   const hub = await loadHublab();              // node: loadHublab({wasmBinary})
+//   hub.withEpisode({scenario: 'paper-recommendation', task: '1217',
+//                    policy: 'ats-posterior', seed: 1}, (ep) => {
+//     ep.advance(100);
+//     console.log(ep.series('arm_best_probability'));  // Float64Array, (t+1) x arms
+//   });
+//
+// Memory: an Episode holds C++ memory until free() is called. withEpisode()
+// frees it for you; an Episode is also a disposable (`using ep = ...` where the
+// runtime has explicit resource management), and one that is garbage
+// collected unfreed is freed then (FinalizationRegistry), which is a safety
+// net, not a plan: free episodes you are done with.
+import createHublabCore from './hublab-core.mjs';
+
+// The version of the wrapper and module (also written into exports).
+export const VERSION = '0.1.0';
+
+// Errors from the module: the message names the field ("policy naive.T: must lie in [0, 100000000]").
+export class HublabError extends Error {
+  constructor(message) {
+    super(message);
+    this.name = 'HublabError';
+    const colon = message.indexOf(': ');
+    this.field = colon > 0 ? message.slice(0, colon) : '';
+  }
+}
+
+function unwrap(result) {
+  if (result !== null && typeof result === 'object' && 'hublabError' in result) throw new HublabError(result.hublabError);
+  return result;
+}
+
+const json = (result) => JSON.parse(unwrap(result));
+
+// A scenario argument: a preset name, or a scenario object or its JSON text.
+function scenarioText(scenario) {
+  if (typeof scenario === 'string') return scenario;
+  if (scenario !== null && typeof scenario === 'object') return JSON.stringify(scenario);
+  throw new HublabError('scenario: must be a preset name, a scenario object or its JSON text');
+}
+
+const finalizer = typeof FinalizationRegistry === 'function' ? new FinalizationRegistry((native) => native.delete()) : null;
+
+export class Episode {
+  #native;
+  #info = null;
+
+  constructor(native) {
+    this.#native = native;
+    finalizer?.register(this, native, this);
+  }
+
+  #live() {
+    if (!this.#native) throw new HublabError('episode: already freed');
+    return this.#native;
+  }
+
+  // Takes up to n more steps (default 1); returns how many it took.
+  advance(n = 1) { return unwrap(this.#live().advance(n)); }
+  get t() { return unwrap(this.#live().t()); }
+  get steps() { return unwrap(this.#live().steps()); }
+  get done() { return unwrap(this.#live().done()); }
+  // The episode's facts: scenario, task, policy, action names, truth, steps.
+  get info() { return (this.#info ??= json(this.#live().info())); }
+  // Rows [from, to) of a named series (Int32Array or Float64Array, row-major),
+  // one row per time t = 0..this.t (row 0: the start). See seriesNames().
+  series(name, from = 0, to = this.t + 1) { return unwrap(this.#live().series(name, from, to)); }
+  seriesWidth(name) { return unwrap(this.#live().seriesWidth(name)); }
+  // What the policy thought at step t's decision (1 <= t <= this.t).
+  insight(t = this.t) { return json(this.#live().insight(t)); }
+  // Step t as the CLI's JSON lines trace writes it.
+  step(t = this.t) { return json(this.#live().step(t)); }
+  // The whole trace so far, as `hublab run` writes it: 'csv' or 'jsonl'.
+  trace(format = 'csv') { return unwrap(this.#live().trace(format)); }
+  // The episode's record, as an experiment's results file stores it.
+  record() { return json(this.#live().record()); }
+
+  get freed() { return this.#native === null; }
+  free() {
+    if (!this.#native) return;
+    finalizer?.unregister(this);
+    this.#native.delete();
+    this.#native = null;
+  }
+  [Symbol.dispose ?? Symbol.for('Symbol.dispose')]() { this.free(); }
+}
+
+export class Hublab {
+  #m;
+  constructor(module) { this.#m = module; }
+
+  // [{name, summary}] of the built-in scenarios.
+  presets() { return json(this.#m.presets()); }
+  // A preset as a scenario object (every field explicit).
+  presetScenario(name) { return JSON.parse(unwrap(this.#m.presetJson(name))); }
+  // Checks a scenario (object or JSON text): {ok: true, facts, scenario} or
+  // {ok: false, field, reason, message}. Never throws for a bad scenario.
+  checkScenario(scenario, { memoryLimitMiB = 1024 } = {}) {
+    return json(this.#m.checkScenario(typeof scenario === 'string' ? scenario : JSON.stringify(scenario), memoryLimitMiB));
+  }
+  // Every policy with its option schema, for a scenario (preset name or object).
+  policies(scenario = 'fruit') { return json(this.#m.policies(scenarioText(scenario))); }
+  // The experiment suites' policy lists, for a scenario.
+  suites(scenario = 'fruit') { return json(this.#m.suites(scenarioText(scenario))); }
+  // The names of the series an Episode offers.
+  seriesNames() { return json(this.#m.seriesNames()); }
+  // Bytes of C++ heap in use (for leak checks).
+  heapBytesInUse() { return this.#m.heapBytesInUse(); }
+
+  // Opens an episode: config = {scenario, task, policy, seed, run, steps,
+  // memory_limit_mib} (scenario: a preset name or a scenario object). Throws
+  // a HublabError naming the field on bad input. Free it when done.
+  openEpisode(config) {
+    if (config === null || typeof config !== 'object') throw new HublabError('config: must be an object');
+    const native = new this.#m.Session();
+    try {
+      unwrap(native.open(JSON.stringify(config)));
+    } catch (error) {
+      native.delete();
+      throw error;
+    }
+    return new Episode(native);
+  }
+
+  // Opens an episode, runs fn(episode) and frees it, whatever fn does; returns fn's result.
+  withEpisode(config, fn) {
+    const episode = this.openEpisode(config);
+    try {
+      return fn(episode);
+    } finally {
+      episode.free();
+    }
+  }
+}
+
+// Loads the module. `options` go to the Emscripten factory; in node pass
+// {wasmBinary: <the bytes of hublab-core.wasm>} (node's fetch cannot read files).
+export async function loadHublab(options = {}) {
+  return new Hublab(await createHublabCore(options));
+}
