@@ -1,6 +1,11 @@
 # hublab: Hidden Utility Bandits and Active Teacher Selection.
 # One C++ core (core/) that builds natively and under Emscripten; the native
-# command-line program (native/) and the Catch2 suites (tests/).
+# command-line program (native/), the WebAssembly module (wasm/) and the
+# Catch2 suites (tests/).
+#
+# Used from another CMake project, hublab is the target hublab::core, either
+# installed (find_package(hublab)) or as a subdirectory / FetchContent
+# (add_subdirectory: the tools and tests are then off unless asked for).
 cmake_minimum_required(VERSION 3.20)
 project(hublab VERSION 0.1.0 LANGUAGES CXX)
 
@@ -8,12 +13,14 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE)
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
 option(HUBLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(HUBLAB_BUILD_TESTS "Build the Catch2 suites" ON)
+option(HUBLAB_BUILD_TESTS "Build the Catch2 suites" ${PROJECT_IS_TOP_LEVEL})
+option(HUBLAB_BUILD_TOOLS "Build the hublab program and benchmarks (native) or the wasm module (Emscripten)" ${PROJECT_IS_TOP_LEVEL})
+option(HUBLAB_INSTALL "Generate the install rules (headers, library, hublabConfig.cmake)" ${PROJECT_IS_TOP_LEVEL})
 
 include(cmake/Dependencies.cmake)
 
@@ -23,18 +30,28 @@ if(HUBLAB_SANITIZE)
 endif()
 
 if(EMSCRIPTEN)
-  # C++ exceptions must be enabled at compile and link time, or catch never catches.
-  add_compile_options(-fexceptions)
-  add_link_options(-fexceptions -sALLOW_MEMORY_GROWTH=1 -sASSERTIONS=0)
+  # C++ exceptions must be enabled at compile and link time, or catch never
+  # catches. WebAssembly's own exception handling (-fwasm-exceptions), not
+  # Emscripten's JS emulation (-fexceptions): the emulation routes every call
+  # that may throw past a destructor through a JS trampoline, which made the
+  # planner's loops run at half the native speed. Chromium >= 95 and node >= 17
+  # support it.
+  add_compile_options(-fwasm-exceptions)
+  add_link_options(-fwasm-exceptions -sALLOW_MEMORY_GROWTH=1 -sASSERTIONS=0)
 else()
   add_compile_options(-Wall -Wextra -Wpedantic)
 endif()
 
 add_subdirectory(core)
-if(EMSCRIPTEN)
-  add_subdirectory(wasm)
-else()
-  add_subdirectory(native)
+if(HUBLAB_BUILD_TOOLS)
+  if(EMSCRIPTEN)
+    add_subdirectory(wasm)
+  else()
+    add_subdirectory(native)
+  endif()
+endif()
+if(HUBLAB_INSTALL)
+  include(cmake/Install.cmake)
 endif()
 if(HUBLAB_BUILD_TESTS)
   enable_testing()

@@ -31,8 +31,19 @@ add_library(hublab_core STATIC
   api/episode_session.cpp
   api/catalog.cpp
 )
-target_include_directories(hublab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hublab_core PUBLIC Eigen3::Eigen hublab_vendor)
+add_library(hublab::core ALIAS hublab_core)
+set_target_properties(hublab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME hublab)
+# Headers are included by their folder ("belief/product_belief.h"); installed
+# they live under include/hublab, which is on the path too, so a user may
+# write <hublab/api/episode_session.h> or the umbrella <hublab/hublab.h>.
+target_include_directories(hublab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                              $<INSTALL_INTERFACE:include/hublab> $<INSTALL_INTERFACE:include>)
+target_link_libraries(hublab_core PUBLIC Eigen3::Eigen)
+if(EMSCRIPTEN)
+  target_link_libraries(hublab_core PUBLIC $<BUILD_INTERFACE:hublab_vendor>)
+else()
+  target_link_libraries(hublab_core PUBLIC nlohmann_json::nlohmann_json)
+endif()
 target_compile_features(hublab_core PUBLIC cxx_std_20)
 # Same seed, same trace natively and in wasm needs the same floating-point
 # results, hence the same order of operations. Eigen's SSE2 kernels sum in a

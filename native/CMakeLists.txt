@@ -5,6 +5,7 @@ add_library(hublab_native STATIC
   cli/output_file.cpp
   cli/list_commands.cpp
   cli/run_command.cpp
+  cli/bench_command.cpp
   cli/experiment_commands.cpp
   runner/results_file.cpp
   runner/progress.cpp

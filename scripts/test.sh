@@ -19,4 +19,16 @@ for flavour in native asan wasm; do
 done
 echo "== wasm module: node tests"
 HUBLAB_CLI=build/native/native/hublab HUBLAB_WASM_DIR=build/wasm/wasm node --test tests/wasm/
-echo "== all suites passed (native, asan+ubsan, wasm, wasm module)"
+echo "== hublab as a library: examples/define-a-hub against the installed package and via add_subdirectory"
+rm -rf build/install build/example-installed build/example-subdir
+cmake --install build/native --prefix build/install >/dev/null
+cmake -S examples/define-a-hub -B build/example-installed -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=$PWD/build/install" >/dev/null
+cmake --build build/example-installed
+build/example-installed/define_a_hub >build/example-installed/output.txt
+cmake -S examples/define-a-hub -B build/example-subdir -G Ninja -DCMAKE_BUILD_TYPE=Release "-DHUBLAB_SOURCE_DIR=$PWD" >/dev/null
+cmake --build build/example-subdir -j "$(nproc)"
+build/example-subdir/define_a_hub >build/example-subdir/output.txt
+tail -3 build/example-installed/output.txt
+grep -q '^best arm: ' build/example-installed/output.txt
+cmp build/example-installed/output.txt build/example-subdir/output.txt
+echo "== all suites passed (native, asan+ubsan, wasm, wasm module, library example)"

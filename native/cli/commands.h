@@ -14,6 +14,7 @@ using Action = std::function<int()>;
 
 void add_list_commands(CLI::App& app, Action& action);        // list, show, validate
 void add_run_command(CLI::App& app, Action& action);          // run
+void add_bench_command(CLI::App& app, Action& action);        // bench
 void add_experiment_commands(CLI::App& app, Action& action);  // experiment, merge
 
 // --memory-limit, shared by every command that loads a scenario (MiB).

@@ -1,0 +1,30 @@
+// hublab, all of it in one include: #include <hublab/hublab.h>.
+//
+// Where to start:
+//   scenario/scenario.h        a HUB as data (or scenario/scenario_json.h, presets.h)
+//   experiment/episode.h       Episode: a policy in a simulated world, step by step
+//   registry/policy_registry.h PolicyFactory: any policy by its specification ("ats-posterior:queries=500")
+//   belief/product_belief.h    the exact posterior; belief/belief_summary.h what to print of it
+//   api/episode_session.h      the front ends' API (JSON configuration, named series)
+//   planner/pomcpow.h          POMCPOW for any generative POMDP
+#pragma once
+
+#include "api/catalog.h"
+#include "api/episode_session.h"
+#include "api/session_config.h"
+#include "belief/belief_summary.h"
+#include "belief/product_belief.h"
+#include "experiment/episode.h"
+#include "experiment/plan.h"
+#include "experiment/suites.h"
+#include "experiment/summary.h"
+#include "experiment/trace.h"
+#include "model/hub_model.h"
+#include "planner/pomcpow.h"
+#include "registry/policy_registry.h"
+#include "scenario/presets.h"
+#include "scenario/scenario.h"
+#include "scenario/scenario_error.h"
+#include "scenario/scenario_json.h"
+#include "scenario/task_select.h"
+#include "scenario/validate.h"

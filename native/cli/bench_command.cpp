@@ -1,0 +1,55 @@
+// hublab bench SCENARIO -p POLICY: how fast one episode's decisions are, as
+// the same workload the wasm module's benchmark (scripts/bench-wasm.mjs) runs,
+// so the two can be compared in one run. Prints one JSON line.
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "api/episode_session.h"
+#include "cli/commands.h"
+#include "runner/parallel_episodes.h"
+
+namespace hublab::cli {
+namespace {
+
+struct BenchArgs {
+  std::string scenario = "paper-recommendation";
+  std::string policy = "ats-posterior";
+  std::string task = "1217";
+  std::uint64_t seed = 1;
+  int warmup = 5;
+  int steps = 200;
+};
+
+int bench(const BenchArgs& a) {
+  const nlohmann::json config{{"scenario", a.scenario}, {"task", a.task}, {"policy", a.policy}, {"seed", a.seed},
+                              {"steps", a.warmup + a.steps}};
+  EpisodeSession session(parse_session_config(config.dump()));
+  session.advance(a.warmup);  // first-time allocations and tables, as in the wasm run
+  const double start = steady_seconds();
+  session.advance(a.steps);
+  const double seconds = steady_seconds() - start;
+  long long queries = 0;
+  for (int q : session.integer_series("tree_queries", a.warmup + 1, a.warmup + a.steps + 1)) queries += q;
+  std::cout << nlohmann::json{{"policy", a.policy}, {"steps", a.steps}, {"seconds", seconds}, {"tree_queries", queries},
+                              {"queries_per_second", seconds > 0 ? static_cast<double>(queries) / seconds : 0.0},
+                              {"steps_per_second", seconds > 0 ? a.steps / seconds : 0.0}}
+                   .dump()
+            << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, Action& action) {
+  static BenchArgs a;
+  auto* cmd = app.add_subcommand("bench", "Time the decisions of one episode (tree queries/s); the wasm benchmark runs the same");
+  cmd->add_option("scenario", a.scenario, "Preset name (or scenario JSON text)")->capture_default_str();
+  cmd->add_option("-p,--policy", a.policy, "Policy specification")->capture_default_str();
+  cmd->add_option("-t,--task", a.task, "Task")->capture_default_str();
+  cmd->add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->check(CLI::Range(0.0, 9007199254740992.0));
+  cmd->add_option("--warmup", a.warmup, "Untimed steps first")->capture_default_str()->check(CLI::Range(0, 1'000'000));
+  cmd->add_option("-n,--steps", a.steps, "Timed steps")->capture_default_str()->check(CLI::Range(1, 1'000'000));
+  cmd->callback([&action] { action = [] { return bench(a); }; });
+}
+
+}  // namespace hublab::cli

@@ -1,0 +1,87 @@
+#!/usr/bin/env node
+// WebAssembly against native, side by side in one run: the same episode's
+// decisions (paper-recommendation, task 1217, seed 1: identical trees, so
+// identical query counts) timed in this node process through the wasm module
+// and by the native CLI's `hublab bench`, alternating, REPS times each. Prints
+// tree queries/s (median of the repetitions) and the wasm/native ratio, then
+// the module's size raw and gzipped. Run by scripts/bench-wasm.sh.
+//   node scripts/bench-wasm.mjs [--steps N] [--reps R]
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { spawnSync } from 'node:child_process';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const wasmDir = process.env.HUBLAB_WASM_DIR ?? path.join(root, 'build/wasm/wasm');
+const cli = process.env.HUBLAB_CLI ?? path.join(root, 'build/native/native/hublab');
+const arg = (name, fallback) => {
+  const i = process.argv.indexOf(name);
+  return i > 0 ? Number(process.argv[i + 1]) : fallback;
+};
+const steps = arg('--steps', 200), reps = arg('--reps', 3), warmup = 5;
+const policies = ['ats', 'ats-posterior', 'ats-posterior:reuse=0'];
+
+const { loadHublab } = await import(pathToFileURL(path.join(wasmDir, 'hublab.mjs')).href);
+const hub = await loadHublab({ wasmBinary: fs.readFileSync(path.join(wasmDir, 'hublab-core.wasm')) });
+
+// V8 runs new wasm code in its baseline tier and swaps in optimized code only
+// for calls that start after the optimizing compiler is done, so a long call
+// made early runs slow throughout. Exercise the policy for a while first (a
+// page does the same by planning in short slices).
+function warmUp(policy, ms = 400) {
+  hub.withEpisode({ scenario: 'paper-recommendation', task: '1245', policy, seed: 99, steps: 100000 }, (ep) => {
+    const until = performance.now() + ms;
+    while (performance.now() < until && !ep.done) ep.advance(1);
+  });
+}
+
+function wasmRun(policy) {
+  return hub.withEpisode({ scenario: 'paper-recommendation', task: '1217', policy, seed: 1, steps: warmup + steps }, (ep) => {
+    ep.advance(warmup);
+    const start = performance.now();
+    ep.advance(steps);
+    const seconds = (performance.now() - start) / 1000;
+    const queries = ep.series('tree_queries', warmup + 1).reduce((a, b) => a + b, 0);
+    return { seconds, queries, qps: queries / seconds };
+  });
+}
+
+function nativeRun(policy) {
+  const r = spawnSync(cli, ['bench', 'paper-recommendation', '-p', policy, '-t', '1217', '-s', '1', '--warmup', String(warmup), '-n', String(steps)], { encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`hublab bench failed: ${r.stderr}`);
+  const j = JSON.parse(r.stdout);
+  return { seconds: j.seconds, queries: j.tree_queries, qps: j.queries_per_second };
+}
+
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const fmt = (x) => (x >= 1e6 ? `${(x / 1e6).toFixed(2)} M` : `${(x / 1e3).toFixed(0)} k`);
+
+console.log(`| policy (paper-recommendation, task 1217, ${steps} steps after ${warmup}) | native queries/s | wasm queries/s | wasm / native |`);
+console.log('|---|---|---|---|');
+for (const policy of policies) {
+  const native = [], wasm = [];
+  warmUp(policy);
+  for (let r = 0; r < reps; r++) {
+    native.push(nativeRun(policy));
+    wasm.push(wasmRun(policy));
+  }
+  if (native[0].queries !== wasm[0].queries) throw new Error(`${policy}: ${native[0].queries} native queries vs ${wasm[0].queries} in wasm`);
+  const n = median(native.map((x) => x.qps)), w = median(wasm.map((x) => x.qps));
+  console.log(`| ${policy} | ${fmt(n)} | ${fmt(w)} | ${(w / n).toFixed(2)} |`);
+}
+
+const size = (file) => {
+  const bytes = fs.readFileSync(path.join(wasmDir, file));
+  return { raw: bytes.length, gzip: zlib.gzipSync(bytes, { level: 9 }).length };
+};
+const files = ['hublab-core.wasm', 'hublab-core.mjs', 'hublab.mjs'];
+console.log('\n| file | bytes | gzipped |\n|---|---|---|');
+let raw = 0, gz = 0;
+for (const f of files) {
+  const s = size(f);
+  raw += s.raw;
+  gz += s.gzip;
+  console.log(`| ${f} | ${s.raw.toLocaleString('en')} | ${s.gzip.toLocaleString('en')} |`);
+}
+console.log(`| total | ${raw.toLocaleString('en')} | ${gz.toLocaleString('en')} |`);
