@@ -37,6 +37,10 @@ if(EMSCRIPTEN)
   # planner's loops run at half the native speed. Chromium >= 95 and node >= 17
   # support it.
   add_compile_options(-fwasm-exceptions)
+  # wasm SIMD lets clang vectorise element-wise loops as g++ does natively;
+  # it reorders no floating-point sum, so results stay bit-identical (tested
+  # by tests/wasm/native_equals_wasm.test.mjs).
+  add_compile_options(-msimd128)
   add_link_options(-fwasm-exceptions -sALLOW_MEMORY_GROWTH=1 -sASSERTIONS=0)
 else()
   add_compile_options(-Wall -Wextra -Wpedantic)

@@ -3,8 +3,10 @@
 // decisions (paper-recommendation, task 1217, seed 1: identical trees, so
 // identical query counts) timed in this node process through the wasm module
 // and by the native CLI's `hublab bench`, alternating, REPS times each. Prints
-// tree queries/s (median of the repetitions) and the wasm/native ratio, then
-// the module's size raw and gzipped. Run by scripts/bench-wasm.sh.
+// tree queries/s (median of the repetitions) and the wasm/native ratio (the
+// median of the ratios of each native/wasm pair, which keeps it meaningful when
+// the machine's speed drifts), then the module's size raw and gzipped. Run by
+// scripts/bench-wasm.sh.
 //   node scripts/bench-wasm.mjs [--steps N] [--reps R]
 import fs from 'node:fs';
 import path from 'node:path';
@@ -19,7 +21,7 @@ const arg = (name, fallback) => {
   const i = process.argv.indexOf(name);
   return i > 0 ? Number(process.argv[i + 1]) : fallback;
 };
-const steps = arg('--steps', 200), reps = arg('--reps', 3), warmup = 5;
+const steps = arg('--steps', 200), reps = arg('--reps', 5), warmup = 5;
 const policies = ['ats', 'ats-posterior', 'ats-posterior:reuse=0'];
 
 const { loadHublab } = await import(pathToFileURL(path.join(wasmDir, 'hublab.mjs')).href);
@@ -68,7 +70,8 @@ for (const policy of policies) {
   }
   if (native[0].queries !== wasm[0].queries) throw new Error(`${policy}: ${native[0].queries} native queries vs ${wasm[0].queries} in wasm`);
   const n = median(native.map((x) => x.qps)), w = median(wasm.map((x) => x.qps));
-  console.log(`| ${policy} | ${fmt(n)} | ${fmt(w)} | ${(w / n).toFixed(2)} |`);
+  const ratio = median(wasm.map((x, i) => x.qps / native[i].qps));
+  console.log(`| ${policy} | ${fmt(n)} | ${fmt(w)} | ${ratio.toFixed(2)} |`);
 }
 
 const size = (file) => {
