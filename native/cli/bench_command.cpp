@@ -6,6 +6,8 @@
 
 #include "api/episode_session.h"
 #include "cli/commands.h"
+#include "cli/scenario_source.h"
+#include "scenario/scenario_json.h"
 #include "runner/parallel_episodes.h"
 
 namespace hublab::cli {
@@ -18,11 +20,13 @@ struct BenchArgs {
   std::uint64_t seed = 1;
   int warmup = 5;
   int steps = 200;
+  double memory_limit = 4096;
 };
 
 int bench(const BenchArgs& a) {
-  const nlohmann::json config{{"scenario", a.scenario}, {"task", a.task}, {"policy", a.policy}, {"seed", a.seed},
-                              {"steps", a.warmup + a.steps}};
+  const Scenario sc = load_scenario(a.scenario, limits_from(a.memory_limit));
+  const nlohmann::json config{{"scenario", scenario_to_json(sc)}, {"task", a.task}, {"policy", a.policy}, {"seed", a.seed},
+                              {"steps", a.warmup + a.steps}, {"memory_limit_mib", a.memory_limit}};
   EpisodeSession session(parse_session_config(config.dump()));
   session.advance(a.warmup);  // first-time allocations and tables, as in the wasm run
   const double start = steady_seconds();
@@ -43,12 +47,13 @@ int bench(const BenchArgs& a) {
 void add_bench_command(CLI::App& app, Action& action) {
   static BenchArgs a;
   auto* cmd = app.add_subcommand("bench", "Time the decisions of one episode (tree queries/s); the wasm benchmark runs the same");
-  cmd->add_option("scenario", a.scenario, "Preset name (or scenario JSON text)")->capture_default_str();
+  cmd->add_option("scenario", a.scenario, "Preset name or scenario file")->capture_default_str();
   cmd->add_option("-p,--policy", a.policy, "Policy specification")->capture_default_str();
   cmd->add_option("-t,--task", a.task, "Task")->capture_default_str();
   cmd->add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->check(CLI::Range(0.0, 9007199254740992.0));
   cmd->add_option("--warmup", a.warmup, "Untimed steps first")->capture_default_str()->check(CLI::Range(0, 1'000'000));
   cmd->add_option("-n,--steps", a.steps, "Timed steps")->capture_default_str()->check(CLI::Range(1, 1'000'000));
+  add_memory_limit_option(*cmd, a.memory_limit);
   cmd->callback([&action] { action = [] { return bench(a); }; });
 }
 

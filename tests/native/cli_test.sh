@@ -29,6 +29,12 @@ cd "$work" || exit 1
 # --- listing and showing
 "$hublab" list | grep -q "paper-recommendation" && ok || fail "list shows the presets"
 "$hublab" show fruit >fruit.json && "$hublab" validate fruit.json | grep -q "ok" && ok || fail "show output validates"
+# the option schemas, as the getters describe them
+"$hublab" list | grep -q "T=50 (int in \[0, 100000000\]): exploration steps" && ok || fail "list shows naive's options with types and ranges"
+"$hublab" list | grep -q "queries=500 (int" && ok || fail "list shows ats-posterior's own defaults"
+# the bench command: one JSON line with the rate
+"$hublab" bench fruit -p ats:queries=50 -t figure-1 --warmup 1 -n 3 | grep -q '"tree_queries":150' && ok || fail "bench counts the tree queries of the timed steps"
+expect_error 2 "policy ats.depth" -- "$hublab" bench fruit -p ats:depth=0
 
 # --- bad input: exit 2, the field named, nothing written
 expect_error 2 "neither a preset" -- "$hublab" run no-such-scenario
