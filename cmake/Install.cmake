@@ -11,6 +11,7 @@ install(TARGETS hublab_core EXPORT hublabTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/core/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hublab
         FILES_MATCHING PATTERN "*.h")
+install(FILES ${PROJECT_BINARY_DIR}/core/generated/api/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hublab/api)
 if(NOT HUBLAB_BUILD_TOOLS AND EMSCRIPTEN)
   message(STATUS "hublab: installing the core for Emscripten")
 endif()

@@ -31,12 +31,14 @@ add_library(hublab_core STATIC
   api/episode_session.cpp
   api/catalog.cpp
 )
+configure_file(api/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/api/version.h @ONLY)
 add_library(hublab::core ALIAS hublab_core)
 set_target_properties(hublab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME hublab)
 # Headers are included by their folder ("belief/product_belief.h"); installed
 # they live under include/hublab, which is on the path too, so a user may
 # write <hublab/api/episode_session.h> or the umbrella <hublab/hublab.h>.
 target_include_directories(hublab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                              $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
                                               $<INSTALL_INTERFACE:include/hublab> $<INSTALL_INTERFACE:include>)
 target_link_libraries(hublab_core PUBLIC Eigen3::Eigen)
 if(EMSCRIPTEN)

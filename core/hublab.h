@@ -12,6 +12,7 @@
 #include "api/catalog.h"
 #include "api/episode_session.h"
 #include "api/session_config.h"
+#include "api/version.h"
 #include "belief/belief_summary.h"
 #include "belief/product_belief.h"
 #include "experiment/episode.h"

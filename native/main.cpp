@@ -2,12 +2,14 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "api/version.h"
 #include "cli/commands.h"
 #include "scenario/scenario_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hublab: Hidden Utility Bandits and Active Teacher Selection"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("hublab ") + hublab::kVersion);
   hublab::cli::Action action;
   hublab::cli::add_list_commands(app, action);
   hublab::cli::add_run_command(app, action);
@@ -18,6 +20,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     std::cerr << "hublab: error: " << e.what() << "\n(run `hublab --help` for usage)\n";

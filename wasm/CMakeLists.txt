@@ -12,5 +12,6 @@ target_link_options(hublab_wasm PRIVATE
   -sENVIRONMENT=web,worker
   -sALLOW_MEMORY_GROWTH=1 -sFILESYSTEM=0)
 add_custom_command(TARGET hublab_wasm POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/hublab.mjs ${CMAKE_CURRENT_BINARY_DIR}/hublab.mjs
-  COMMENT "Copying the JS wrapper beside the module")
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/hublab.mjs ${CMAKE_CURRENT_SOURCE_DIR}/hublab.d.ts
+          ${CMAKE_CURRENT_BINARY_DIR}
+  COMMENT "Copying the JS wrapper and its types beside the module")

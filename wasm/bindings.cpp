@@ -18,6 +18,7 @@
 
 #include "api/catalog.h"
 #include "api/episode_session.h"
+#include "api/version.h"
 #include "policy/policy_options.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
@@ -94,6 +95,9 @@ class Session {
   }
   val info() { return guarded([&] { return val(get().info().dump()); }); }
   val insight(val t) { return guarded([&] { return val(get().insight(int_arg(t, "t", 0, 2e9)).dump()); }); }
+  val events(val from, val to) {
+    return guarded([&] { return val(get().events(int_arg(from, "from", 0, 2e9), int_arg(to, "to", 0, 2e9)).dump()); });
+  }
   val step(val t) { return guarded([&] { return val(get().step_json(int_arg(t, "t", 0, 2e9)).dump()); }); }
   val trace(val format) { return guarded([&] { return val(get().trace_text(string_arg(format, "format"))); }); }
   val record() { return guarded([&] { return val(get().record().dump()); }); }
@@ -123,6 +127,8 @@ val seriesNames() {
     return val(names.dump());
   });
 }
+std::string version() { return hublab::kVersion; }
+
 // Bytes the C++ heap has handed out and not taken back: for leak tests.
 double heapBytesInUse() { return static_cast<double>(mallinfo().uordblks); }
 
@@ -136,6 +142,7 @@ EMSCRIPTEN_BINDINGS(hublab) {
   emscripten::function("suites", &suites);
   emscripten::function("seriesNames", &seriesNames);
   emscripten::function("heapBytesInUse", &heapBytesInUse);
+  emscripten::function("version", &version);
   emscripten::class_<Session>("Session")
       .constructor<>()
       .function("open", &Session::open)
@@ -147,6 +154,7 @@ EMSCRIPTEN_BINDINGS(hublab) {
       .function("series", &Session::series)
       .function("info", &Session::info)
       .function("insight", &Session::insight)
+      .function("events", &Session::events)
       .function("step", &Session::step)
       .function("trace", &Session::trace)
       .function("record", &Session::record);

@@ -17,9 +17,6 @@
 // net, not a plan: free episodes you are done with.
 import createHublabCore from './hublab-core.mjs';
 
-// The version of the wrapper and module (also written into exports).
-export const VERSION = '0.1.0';
-
 // Errors from the module: the message names the field ("policy naive.T: must lie in [0, 100000000]").
 export class HublabError extends Error {
   constructor(message) {
@@ -73,6 +70,8 @@ export class Episode {
   seriesWidth(name) { return unwrap(this.#live().seriesWidth(name)); }
   // What the policy thought at step t's decision (1 <= t <= this.t).
   insight(t = this.t) { return json(this.#live().insight(t)); }
+  // Steps [from, to) in words, for a log: [{t, action, action_name, observation, reward}].
+  events(from = 1, to = this.t + 1) { return json(this.#live().events(from, to)); }
   // Step t as the CLI's JSON lines trace writes it.
   step(t = this.t) { return json(this.#live().step(t)); }
   // The whole trace so far, as `hublab run` writes it: 'csv' or 'jsonl'.
@@ -94,6 +93,8 @@ export class Hublab {
   #m;
   constructor(module) { this.#m = module; }
 
+  // hublab's version (also in every Episode's info and in exports).
+  get version() { return this.#m.version(); }
   // [{name, summary}] of the built-in scenarios.
   presets() { return json(this.#m.presets()); }
   // A preset as a scenario object (every field explicit).

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "api/version.h"
 #include "experiment/plan.h"
 #include "experiment/trace.h"
 #include "scenario/scenario_error.h"
@@ -153,7 +154,8 @@ nlohmann::ordered_json EpisodeSession::info() const {
   const Eigen::VectorXd u = grid.utilities().row(truth.utility).transpose();
   nlohmann::ordered_json levels = nlohmann::ordered_json::array();
   for (int i = 0; i < grid.num_items(); ++i) levels.push_back(grid.levels(i));
-  return {{"scenario", scenario_to_json(sc)},
+  return {{"hublab_version", kVersion},
+          {"scenario", scenario_to_json(sc)},
           {"task", episode_->task().name},
           {"policy", policy_label_},
           {"selection", model_->selection() == Selection::Specific ? "specific" : "general"},
@@ -176,6 +178,18 @@ nlohmann::ordered_json EpisodeSession::info() const {
 nlohmann::ordered_json EpisodeSession::insight(int t) const {
   check_step(t, "insight");
   return insight_to_json(*model_, insights_[static_cast<std::size_t>(t)]);
+}
+
+nlohmann::ordered_json EpisodeSession::events(int from, int to) const {
+  to = std::min(to, t() + 1);
+  if (from < 1 || from > to) throw ScenarioError("events", "bad range [" + std::to_string(from) + ", " + std::to_string(to) + ")");
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (int t = from; t < to; ++t) {
+    const StepTrace& s = steps_[static_cast<std::size_t>(t)];
+    out.push_back({{"t", t}, {"action", s.action}, {"action_name", model_->action_name(s.action)},
+                   {"observation", model_->observation_text(s.observation)}, {"reward", s.reward}});
+  }
+  return out;
 }
 
 nlohmann::ordered_json EpisodeSession::step_json(int t) const {

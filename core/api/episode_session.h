@@ -52,6 +52,9 @@ class EpisodeSession {
   nlohmann::ordered_json info() const;
   // What the policy thought before the action of step t (1 <= t <= t()).
   nlohmann::ordered_json insight(int t) const;
+  // Steps [from, to) (1-based, to clamped to t() + 1) in words, for logs:
+  // [{"t", "action", "action_name", "observation", "reward"}].
+  nlohmann::ordered_json events(int from, int to) const;
   // Step t (1 <= t <= t()) as `hublab run -f jsonl` writes it.
   nlohmann::ordered_json step_json(int t) const;
   // The whole trace so far as `hublab run` writes it: CSV or JSON lines.

@@ -29,6 +29,7 @@ cd "$work" || exit 1
 # --- listing and showing
 "$hublab" list | grep -q "paper-recommendation" && ok || fail "list shows the presets"
 "$hublab" show fruit >fruit.json && "$hublab" validate fruit.json | grep -q "ok" && ok || fail "show output validates"
+"$hublab" --version | grep -q "^hublab [0-9]*\.[0-9]*\.[0-9]*$" && ok || fail "--version prints the version"
 # the option schemas, as the getters describe them
 "$hublab" list | grep -q "T=50 (int in \[0, 100000000\]): exploration steps" && ok || fail "list shows naive's options with types and ranges"
 "$hublab" list | grep -q "queries=500 (int" && ok || fail "list shows ats-posterior's own defaults"

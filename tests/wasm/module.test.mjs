@@ -52,6 +52,12 @@ test('an episode steps n at a time and reads back typed arrays of one row per ti
     assert.equal(ep.info.truth.best_arm, 0);
     assert.deepEqual(ep.info.actions, ['pull ICLR', 'pull ICML', 'pull AAAI', 'ask Professor 1', 'ask Professor 2', 'ask Professor 3']);
     assert.equal(ep.step(1).t, 1);
+    const events = ep.events(1, 4);
+    assert.equal(events.length, 3);
+    assert.equal(events[0].action_name, ep.info.actions[actions[1]]);
+    assert.equal(typeof events[0].observation, 'string');
+    assert.equal(ep.info.hublab_version, hub.version);
+    assert.match(hub.version, /^\d+\.\d+\.\d+$/);
     assert.equal(ep.trace('jsonl').trim().split('\n').length, 25);
     assert.equal(ep.trace('csv').trim().split('\n').length, 26);
     assert.equal(ep.record().codes.length, 25);
