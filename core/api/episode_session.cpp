@@ -21,38 +21,58 @@ void append(std::vector<double>& out, const Eigen::VectorXd& v) { out.insert(out
 
 }  // namespace
 
+// Column indices, in the order of kIntegerSeries and kDoubleSeries.
+enum IntegerColumn { kAction, kItem, kPair, kLabel, kTeacher, kCode, kBestArm, kTreeQueries };
+enum DoubleColumn { kReward, kExpected, kDiscounted, kEntropy, kMeanUtility, kUtilitySd, kMarginals, kArmMean, kArmSd, kArmBest };
+
 EpisodeSession::EpisodeSession(const SessionConfig& c) {
   const PolicyFactory factory(parse_policy_spec(c.policy), c.scenario);
   model_ = std::make_shared<const HubModel>(c.scenario, factory.selection());
   policy_label_ = factory.label();
   episode_ = std::make_unique<Episode>(model_, factory, c.task, c.seed, c.run, c.steps);
+  const auto& grid = model_->grid();
+  int levels = 0;
+  for (int i = 0; i < grid.num_items(); ++i) levels += static_cast<int>(grid.levels(i).size());
+  const std::vector<int> widths = {1, 1, 1, 1, grid.num_items(), grid.num_items(), levels, grid.num_arms(), grid.num_arms(), grid.num_arms()};
   const auto reserve = static_cast<std::size_t>(std::min(c.steps, 100'000)) + 1;
-  steps_.reserve(reserve);
-  beliefs_.reserve(reserve);
-  insights_.reserve(reserve);
-  discounted_.reserve(reserve);
-  StepTrace start;
-  start.action = -1;
-  steps_.push_back(start);
-  discounted_.push_back(0.0);
-  insights_.push_back(episode_->inspect());
-  beliefs_.push_back(summarize_belief(episode_->belief()));
+  for (const auto& name : kIntegerSeries) integers_.push_back({name, 1, {}});
+  for (std::size_t i = 0; i < kDoubleSeries.size(); ++i) doubles_.push_back({kDoubleSeries[i], widths[i], {}});
+  for (auto& col : integers_) col.data.reserve(reserve);
+  for (auto& col : doubles_) col.data.reserve(reserve * static_cast<std::size_t>(col.width));
+  insights_.resize(static_cast<std::size_t>(std::min(c.steps, kKeptInsights - 1)) + 1);
+  remember(nullptr);
 }
 
-void EpisodeSession::remember() {
-  const StepTrace& s = episode_->last();
-  steps_.push_back(s);
-  gamma_t_ *= model_->discount();  // gamma^t from t = 1, as the paper's returns
-  discounted_.push_back(discounted_.back() + gamma_t_ * s.expected_reward);
-  insights_.push_back(episode_->inspect());
-  beliefs_.push_back(summarize_belief(episode_->belief()));
+void EpisodeSession::remember(const StepTrace* s) {
+  const Observation none;
+  const Observation& o = s ? s->observation : none;
+  const PolicyInsight insight = episode_->inspect();
+  const BeliefSummary b = summarize_belief(episode_->belief());
+  const int ints[] = {s ? s->action : -1, o.item, o.pair, o.label, o.teacher, s ? step_code(*model_, s->action, o) : -1,
+                      b.best_arm, s ? insight.tree_queries : 0};
+  for (std::size_t i = 0; i < integers_.size(); ++i) integers_[i].data.push_back(ints[i]);
+  double discounted = 0.0;
+  if (s) {
+    gamma_t_ *= model_->discount();  // gamma^t from t = 1, as the paper's returns
+    discounted = doubles_[kDiscounted].data.back() + gamma_t_ * s->expected_reward;
+  }
+  doubles_[kReward].data.push_back(s ? s->reward : 0.0);
+  doubles_[kExpected].data.push_back(s ? s->expected_reward : 0.0);
+  doubles_[kDiscounted].data.push_back(discounted);
+  doubles_[kEntropy].data.push_back(b.entropy);
+  append(doubles_[kMeanUtility].data, b.mean_utility);
+  append(doubles_[kUtilitySd].data, b.utility_sd);
+  for (const auto& m : b.item_marginals) append(doubles_[kMarginals].data, m);
+  append(doubles_[kArmMean].data, b.arm_value_mean);
+  append(doubles_[kArmSd].data, b.arm_value_sd);
+  append(doubles_[kArmBest].data, b.arm_best_probability);
+  if (s) insights_[static_cast<std::size_t>(s->t) % insights_.size()] = insight;
 }
 
 int EpisodeSession::advance(int n) {
   int taken = 0;
   while (taken < n && !episode_->done()) {
-    episode_->step();
-    remember();
+    remember(&episode_->step());
     ++taken;
   }
   return taken;
@@ -71,71 +91,82 @@ bool EpisodeSession::is_integer_series(const std::string& name) {
   return std::find(kIntegerSeries.begin(), kIntegerSeries.end(), name) != kIntegerSeries.end();
 }
 
+const EpisodeSession::Column<int>* EpisodeSession::integer_column(const std::string& name) const {
+  for (const auto& c : integers_)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+const EpisodeSession::Column<double>* EpisodeSession::double_column(const std::string& name) const {
+  for (const auto& c : doubles_)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
 int EpisodeSession::series_width(const std::string& name) const {
-  const auto& grid = model_->grid();
-  if (name == "mean_utility" || name == "utility_sd") return grid.num_items();
-  if (name == "item_marginals") {
-    int w = 0;
-    for (int i = 0; i < grid.num_items(); ++i) w += static_cast<int>(grid.levels(i).size());
-    return w;
-  }
-  if (name == "arm_value_mean" || name == "arm_value_sd" || name == "arm_best_probability") return grid.num_arms();
-  const auto& all = series_names();
-  if (std::find(all.begin(), all.end(), name) == all.end()) {
-    std::string list;
-    for (const auto& n : all) list += (list.empty() ? "" : ", ") + n;
-    throw ScenarioError("series", "unknown series \"" + name + "\" (known: " + list + ")");
-  }
-  return 1;
+  if (const auto* c = integer_column(name)) return c->width;
+  if (const auto* c = double_column(name)) return c->width;
+  std::string list;
+  for (const auto& n : series_names()) list += (list.empty() ? "" : ", ") + n;
+  throw ScenarioError("series", "unknown series \"" + name + "\" (known: " + list + ")");
+}
+
+template <class T>
+std::vector<T> EpisodeSession::rows(const Column<T>& column, int from, int to) {
+  const int n = static_cast<int>(column.data.size()) / column.width;
+  to = std::min(to, n);
+  if (from < 0 || from > to) throw ScenarioError("series", "bad range [" + std::to_string(from) + ", " + std::to_string(to) + ")");
+  const auto w = static_cast<std::size_t>(column.width);
+  return std::vector<T>(column.data.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(from) * w),
+                        column.data.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(to) * w));
 }
 
 std::vector<int> EpisodeSession::integer_series(const std::string& name, int from, int to) const {
   series_width(name);
-  if (!is_integer_series(name)) throw ScenarioError("series", "\"" + name + "\" holds doubles, not integers");
-  to = std::min(to, t() + 1);
-  if (from < 0 || from > to) throw ScenarioError("series", "bad range [" + std::to_string(from) + ", " + std::to_string(to) + ")");
-  std::vector<int> out;
-  out.reserve(static_cast<std::size_t>(to - from));
-  for (int t = from; t < to; ++t) {
-    const StepTrace& s = steps_[static_cast<std::size_t>(t)];
-    const Observation& o = s.observation;
-    const bool start = t == 0;
-    int v = -1;
-    if (name == "action") v = start ? -1 : s.action;
-    else if (name == "item") v = o.item;
-    else if (name == "pair") v = o.pair;
-    else if (name == "label") v = o.label;
-    else if (name == "teacher") v = o.teacher;
-    else if (name == "code") v = start ? -1 : step_code(*model_, s.action, o);
-    else if (name == "belief_best_arm") v = beliefs_[static_cast<std::size_t>(t)].best_arm;
-    else if (name == "tree_queries") v = start ? 0 : insights_[static_cast<std::size_t>(t)].tree_queries;
-    out.push_back(v);
-  }
-  return out;
+  const auto* c = integer_column(name);
+  if (!c) throw ScenarioError("series", "\"" + name + "\" holds doubles, not integers");
+  return rows(*c, from, to);
 }
 
 std::vector<double> EpisodeSession::double_series(const std::string& name, int from, int to) const {
-  const int width = series_width(name);
-  if (is_integer_series(name)) throw ScenarioError("series", "\"" + name + "\" holds integers, not doubles");
-  to = std::min(to, t() + 1);
-  if (from < 0 || from > to) throw ScenarioError("series", "bad range [" + std::to_string(from) + ", " + std::to_string(to) + ")");
-  std::vector<double> out;
-  out.reserve(static_cast<std::size_t>(to - from) * static_cast<std::size_t>(width));
-  for (int t = from; t < to; ++t) {
-    const auto i = static_cast<std::size_t>(t);
-    const BeliefSummary& b = beliefs_[i];
-    if (name == "reward") out.push_back(steps_[i].reward);
-    else if (name == "expected_reward") out.push_back(steps_[i].expected_reward);
-    else if (name == "discounted_return") out.push_back(discounted_[i]);
-    else if (name == "entropy") out.push_back(b.entropy);
-    else if (name == "mean_utility") append(out, b.mean_utility);
-    else if (name == "utility_sd") append(out, b.utility_sd);
-    else if (name == "item_marginals") for (const auto& m : b.item_marginals) append(out, m);
-    else if (name == "arm_value_mean") append(out, b.arm_value_mean);
-    else if (name == "arm_value_sd") append(out, b.arm_value_sd);
-    else if (name == "arm_best_probability") append(out, b.arm_best_probability);
+  series_width(name);
+  const auto* c = double_column(name);
+  if (!c) throw ScenarioError("series", "\"" + name + "\" holds integers, not doubles");
+  return rows(*c, from, to);
+}
+
+StepTrace EpisodeSession::step_at(int t) const {
+  const auto i = static_cast<std::size_t>(t);
+  StepTrace s;
+  s.t = t;
+  s.action = integers_[kAction].data[i];
+  s.observation = {integers_[kItem].data[i], integers_[kPair].data[i], integers_[kLabel].data[i], integers_[kTeacher].data[i]};
+  s.reward = doubles_[kReward].data[i];
+  s.expected_reward = doubles_[kExpected].data[i];
+  return s;
+}
+
+BeliefSummary EpisodeSession::belief_at(int t) const {
+  auto row = [&](DoubleColumn c) {
+    const Column<double>& col = doubles_[static_cast<std::size_t>(c)];
+    return Eigen::Map<const Eigen::VectorXd>(col.data.data() + static_cast<std::size_t>(t) * static_cast<std::size_t>(col.width), col.width);
+  };
+  BeliefSummary b;
+  b.entropy = doubles_[kEntropy].data[static_cast<std::size_t>(t)];
+  b.best_arm = integers_[kBestArm].data[static_cast<std::size_t>(t)];
+  b.mean_utility = row(kMeanUtility);
+  b.utility_sd = row(kUtilitySd);
+  b.arm_value_mean = row(kArmMean);
+  b.arm_value_sd = row(kArmSd);
+  b.arm_best_probability = row(kArmBest);
+  const Eigen::VectorXd all = row(kMarginals);
+  Eigen::Index at = 0;
+  for (int i = 0; i < model_->grid().num_items(); ++i) {
+    const auto n = static_cast<Eigen::Index>(model_->grid().levels(i).size());
+    b.item_marginals.push_back(all.segment(at, n));
+    at += n;
   }
-  return out;
+  return b;
 }
 
 void EpisodeSession::check_step(int t, const char* what) const {
@@ -177,7 +208,10 @@ nlohmann::ordered_json EpisodeSession::info() const {
 
 nlohmann::ordered_json EpisodeSession::insight(int t) const {
   check_step(t, "insight");
-  return insight_to_json(*model_, insights_[static_cast<std::size_t>(t)]);
+  if (t <= this->t() - static_cast<int>(insights_.size()))
+    throw ScenarioError("insight", "step " + std::to_string(t) + " is older than the last " + std::to_string(insights_.size()) +
+                                       " steps, whose insight is kept");
+  return insight_to_json(*model_, insights_[static_cast<std::size_t>(t) % insights_.size()]);
 }
 
 nlohmann::ordered_json EpisodeSession::events(int from, int to) const {
@@ -185,7 +219,7 @@ nlohmann::ordered_json EpisodeSession::events(int from, int to) const {
   if (from < 1 || from > to) throw ScenarioError("events", "bad range [" + std::to_string(from) + ", " + std::to_string(to) + ")");
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (int t = from; t < to; ++t) {
-    const StepTrace& s = steps_[static_cast<std::size_t>(t)];
+    const StepTrace s = step_at(t);
     out.push_back({{"t", t}, {"action", s.action}, {"action_name", model_->action_name(s.action)},
                    {"observation", model_->observation_text(s.observation)}, {"reward", s.reward}});
   }
@@ -194,7 +228,7 @@ nlohmann::ordered_json EpisodeSession::events(int from, int to) const {
 
 nlohmann::ordered_json EpisodeSession::step_json(int t) const {
   check_step(t, "step");
-  return step_to_json(*model_, steps_[static_cast<std::size_t>(t)], beliefs_[static_cast<std::size_t>(t)]);
+  return step_to_json(*model_, step_at(t), belief_at(t));
 }
 
 std::string EpisodeSession::trace_text(const std::string& format) const {
@@ -202,8 +236,9 @@ std::string EpisodeSession::trace_text(const std::string& format) const {
   std::ostringstream out;
   if (format == "csv") out << trace_csv_header(*model_) << "\n";
   for (int t = 1; t <= this->t(); ++t) {
-    const auto i = static_cast<std::size_t>(t);
-    out << (format == "csv" ? trace_csv_row(*model_, steps_[i], beliefs_[i]) : step_to_json(*model_, steps_[i], beliefs_[i]).dump()) << "\n";
+    const StepTrace s = step_at(t);
+    const BeliefSummary b = belief_at(t);
+    out << (format == "csv" ? trace_csv_row(*model_, s, b) : step_to_json(*model_, s, b).dump()) << "\n";
   }
   return out.str();
 }

@@ -5,6 +5,10 @@
 //
 // It owns everything (scenario, model, world, belief, policy, history): no
 // reference it hands out depends on an object the caller could free first.
+// The history is kept as flat columns, a few dozen numbers per step for a
+// small HUB (1 + 2N + sum of level counts + 3K doubles and 8 integers), and
+// the policy's insight for the last kKeptInsights steps only, so a long
+// episode's memory grows by little more than its series.
 //
 // Series (by name; width = numbers per row):
 //   integers:  action, item, pair, label, teacher (-1 where not applicable),
@@ -50,7 +54,8 @@ class EpisodeSession {
   // The episode's facts as JSON: scenario (as the file format), task, policy,
   // action names, the truth (utilities, arm values, best arm) and the steps.
   nlohmann::ordered_json info() const;
-  // What the policy thought before the action of step t (1 <= t <= t()).
+  // What the policy thought before the action of step t (1 <= t <= t(), and
+  // among the last kKeptInsights steps).
   nlohmann::ordered_json insight(int t) const;
   // Steps [from, to) (1-based, to clamped to t() + 1) in words, for logs:
   // [{"t", "action", "action_name", "observation", "reward"}].
@@ -64,17 +69,31 @@ class EpisodeSession {
 
   const Episode& episode() const { return *episode_; }
 
+  static constexpr int kKeptInsights = 10'000;
+
  private:
+  // A named series: `width` numbers per row, rows t = 0..t().
+  template <class T>
+  struct Column {
+    std::string name;
+    int width = 1;
+    std::vector<T> data;
+  };
   void check_step(int t, const char* what) const;
-  void remember();  // appends the row of the current t
+  void remember(const StepTrace* step);  // appends the row of the current t (null: the start)
+  StepTrace step_at(int t) const;
+  BeliefSummary belief_at(int t) const;
+  const Column<int>* integer_column(const std::string& name) const;
+  const Column<double>* double_column(const std::string& name) const;
+  template <class T>
+  static std::vector<T> rows(const Column<T>& column, int from, int to);
 
   std::shared_ptr<const HubModel> model_;
   std::string policy_label_;
   std::unique_ptr<Episode> episode_;
-  std::vector<StepTrace> steps_;          // [t], steps_[0] is a placeholder for the start
-  std::vector<BeliefSummary> beliefs_;    // [t]
-  std::vector<PolicyInsight> insights_;   // [t]: at step t's decision (insights_[0] unused)
-  std::vector<double> discounted_;        // [t]
+  std::vector<Column<int>> integers_;    // in kIntegerSeries order
+  std::vector<Column<double>> doubles_;  // in kDoubleSeries order
+  std::vector<PolicyInsight> insights_;  // ring of the last kKeptInsights decisions, by t % kKeptInsights
   double gamma_t_ = 1.0;
 };
 

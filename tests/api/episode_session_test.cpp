@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "api/catalog.h"
+#include "experiment/trace.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
 
@@ -101,4 +102,33 @@ TEST_CASE("the catalog reports presets, checks scenarios without throwing, and l
   CHECK(policies[2]["options"][0]["key"] == "T");
   CHECK(policies[2]["options"][0]["max"] == 100'000'000);
   CHECK(suites_json(sc)[0]["policies"].size() == 10);
+}
+
+TEST_CASE("a session's trace, rebuilt from its columns, equals the trace of the episode it drove") {
+  const std::string config = R"({"scenario": "paper-recommendation", "task": "3191", "policy": "ats:queries=100", "seed": 2, "run": 1, "steps": 20})";
+  EpisodeSession s(parse_session_config(config));
+  s.advance(20);
+  const SessionConfig c = parse_session_config(config);
+  const PolicyFactory f(parse_policy_spec(c.policy), c.scenario);
+  Episode e(std::make_shared<const HubModel>(c.scenario, f.selection()), f, c.task, c.seed, c.run, c.steps);
+  std::string jsonl;
+  while (!e.done()) {
+    const StepTrace& step = e.step();  // before the belief is read: one call per statement
+    jsonl += step_to_json(e.model(), step, summarize_belief(e.belief())).dump() + "\n";
+  }
+  CHECK(s.trace_text("jsonl") == jsonl);
+  // Step 7 alone is the trace's seventh line.
+  std::size_t at = 0;
+  for (int line = 1; line < 7; ++line) at = jsonl.find('\n', at) + 1;
+  CHECK(s.step_json(7).dump() == jsonl.substr(at, jsonl.find('\n', at) - at));
+}
+
+TEST_CASE("a long session keeps every series but only the last insights") {
+  EpisodeSession s(parse_session_config(R"({"scenario": "fruit", "policy": "random", "steps": 12000})"));
+  s.advance(12000);
+  CHECK(s.integer_series("action", 0, 20000).size() == 12001);
+  CHECK(s.insight(12000)["kind"] == "fixed");
+  CHECK(s.insight(12000 - EpisodeSession::kKeptInsights + 1)["kind"] == "fixed");
+  CHECK_THROWS_WITH(s.insight(12000 - EpisodeSession::kKeptInsights), Catch::Contains("whose insight is kept"));
+  CHECK(s.events(11998, 20000).size() == 3);
 }
