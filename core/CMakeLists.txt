@@ -36,8 +36,13 @@ add_library(hublab::core ALIAS hublab_core)
 set_target_properties(hublab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME hublab)
 # Headers are included by their folder ("belief/product_belief.h"); installed
 # they live under include/hublab, which is on the path too, so a user may
-# write <hublab/api/episode_session.h> or the umbrella <hublab/hublab.h>.
+# write <hublab/api/episode_session.h> or the umbrella <hublab/hublab.h>. In a
+# build tree (add_subdirectory, FetchContent) a link include/hublab -> core/
+# gives the same spelling.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/include)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include/hublab SYMBOLIC)
 target_include_directories(hublab_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                              $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
                                               $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
                                               $<INSTALL_INTERFACE:include/hublab> $<INSTALL_INTERFACE:include>)
 target_link_libraries(hublab_core PUBLIC Eigen3::Eigen)
