@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <memory>
+#include <new>
 #include <string>
 
 #include "api/catalog.h"
@@ -34,6 +35,8 @@ val guarded(F&& body) {
   std::string message;
   try {
     return body();
+  } catch (const std::bad_alloc&) {
+    message = "memory: out of memory (the module's heap is at most 2 GiB): choose a smaller grid or fewer steps";
   } catch (const std::exception& e) {
     message = e.what();
   } catch (...) {

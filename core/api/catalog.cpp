@@ -1,10 +1,10 @@
 #include "api/catalog.h"
 
 #include <cmath>
+#include <new>
 
 #include "experiment/suites.h"
 #include "registry/policy_registry.h"
-#include "scenario/grid.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
@@ -18,12 +18,16 @@ nlohmann::ordered_json presets_json() {
 }
 
 nlohmann::ordered_json scenario_facts(const Scenario& sc) {
-  const HypothesisGrid grid(sc);
+  // From the counts alone: building the grid's tables could need more memory than there is.
+  double utility_vectors = 1.0;
+  for (const auto& levels : sc.utility_levels) utility_vectors *= static_cast<double>(levels.size());
+  const double distributions = sc.arm_distributions.empty() ? simplex_grid_size(sc.num_items(), sc.arm_resolution)
+                                                            : static_cast<double>(sc.arm_distributions.size());
   return {{"items", sc.num_items()},
           {"arms", sc.num_arms()},
           {"teachers", sc.num_teachers()},
-          {"utility_vectors", grid.num_utility_vectors()},
-          {"distributions_per_arm", grid.num_distributions()},
+          {"utility_vectors", utility_vectors},
+          {"distributions_per_arm", distributions},
           {"tasks", sc.tasks.size()},
           {"belief_bytes", belief_memory_bytes(sc)}};
 }
@@ -41,6 +45,9 @@ nlohmann::ordered_json check_scenario_text(const std::string& text, const Valida
     return {{"ok", true}, {"facts", scenario_facts(sc)}, {"scenario", scenario_to_json(sc)}};
   } catch (const ScenarioError& e) {
     return {{"ok", false}, {"field", e.field()}, {"reason", e.reason()}, {"message", e.what()}};
+  } catch (const std::bad_alloc&) {
+    const std::string reason = "out of memory while checking the scenario: the grid is too large for this machine";
+    return {{"ok", false}, {"field", "grid"}, {"reason", reason}, {"message", "grid: " + reason}};
   }
 }
 

@@ -123,6 +123,18 @@ test('bad input from JS gives an Error with the message the CLI prints', () => {
   });
 });
 
+test('a grid beyond the module's memory is an Error, not an abort, and the module goes on working', () => {
+  const big = { items: ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h'], arms: ['x'], teachers: [{ beta: 1 }],
+    grid: { utility_levels: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9], arm_resolution: 1 } };  // 10^8 utility vectors
+  const checked = hub.checkScenario(big, { memoryLimitMiB: 1 << 20 });
+  assert.equal(checked.ok, false);
+  assert.equal(checked.field, 'grid');
+  const before = hub.heapBytesInUse();
+  assert.throws(() => hub.openEpisode({ scenario: big, task: 1, memory_limit_mib: 1 << 20 }), /^HublabError: memory: out of memory/);
+  assert.ok(hub.heapBytesInUse() - before <= 4096, 'the failed allocation left nothing behind');
+  assert.equal(hub.withEpisode({ scenario: 'fruit', steps: 3 }, (ep) => ep.advance(3)), 3);
+});
+
 test('a freed episode refuses use, and freeing twice is harmless', () => {
   const ep = hub.openEpisode({ scenario: 'fruit' });
   ep.advance(2);
