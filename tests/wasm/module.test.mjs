@@ -123,7 +123,7 @@ test('bad input from JS gives an Error with the message the CLI prints', () => {
   });
 });
 
-test('a grid beyond the module's memory is an Error, not an abort, and the module goes on working', () => {
+test("a grid beyond the module's memory is an Error, not an abort, and the module goes on working", () => {
   const big = { items: ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h'], arms: ['x'], teachers: [{ beta: 1 }],
     grid: { utility_levels: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9], arm_resolution: 1 } };  // 10^8 utility vectors
   const checked = hub.checkScenario(big, { memoryLimitMiB: 1 << 20 });
