@@ -4,7 +4,10 @@
 #   2. AddressSanitizer + UBSan: the same suites, which must run clean;
 #   3. WebAssembly: core/ and its suite compiled by Emscripten, run under node;
 #      then the module's own tests under node (tests/wasm: bindings, bad input,
-#      leaks, and native == wasm traces against the native CLI of step 1).
+#      leaks, and native == wasm traces against the native CLI of step 1);
+#   4. the explorer page (web/) built into web/dist and used in Debian's
+#      Chromium through playwright-core (tests/web), screenshots in build/web-screens;
+#   5. examples/define-a-hub against the installed package and via add_subdirectory.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -19,6 +22,9 @@ for flavour in native asan wasm; do
 done
 echo "== wasm module: node tests"
 HUBLAB_CLI=build/native/native/hublab HUBLAB_WASM_DIR=build/wasm/wasm node --test tests/wasm/
+echo "== the explorer in Chromium (playwright-core): tests/web"
+HUBLAB_REBUILD_WASM=0 bash scripts/build-web.sh
+HUBLAB_CLI=build/native/native/hublab node --test tests/web/
 echo "== hublab as a library: examples/define-a-hub against the installed package and via add_subdirectory"
 rm -rf build/install build/example-installed build/example-subdir
 cmake --install build/native --prefix build/install >/dev/null
@@ -31,4 +37,4 @@ build/example-subdir/define_a_hub >build/example-subdir/output.txt
 tail -3 build/example-installed/output.txt
 grep -q '^best arm: ' build/example-installed/output.txt
 cmp build/example-installed/output.txt build/example-subdir/output.txt
-echo "== all suites passed (native, asan+ubsan, wasm, wasm module, library example)"
+echo "== all suites passed (native, asan+ubsan, wasm, wasm module, explorer, library example)"
