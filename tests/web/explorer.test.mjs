@@ -71,10 +71,16 @@ function nativeReturn(policy, steps) {
 test('playing ATS against naive for 300 steps updates every view and matches the native CLI', async () => {
   const query = '?scenario=paper-recommendation&task=1217&policy=ats-posterior&policy=naive:T=50,teacher=2&seed=1&steps=300';
   const { page, errors } = await openPage(query);
+  // Playwright installs its selector engine in the page on the first locator
+  // call, itself a long task: let that happen before counting.
+  await page.getByTestId('play').waitFor();
+  await page.waitForTimeout(100);
   const before = await page.evaluate(() => window.__longTasks.length);
   await page.getByTestId('play').click();
   await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Done'), null, { timeout: 120000 });
   await page.waitForTimeout(200);  // the last frame
+  // Read before the screenshot, whose own layout and paint would count as a long task.
+  const longTasks = await page.evaluate((n) => window.__longTasks.slice(n), before);
   await page.screenshot({ path: path.join(shots, 'explorer-desktop.png'), fullPage: true });
   const board = await page.$$eval('#scoreboard tbody tr', (rows) => rows.map((r) => ({
     policy: r.dataset.policy, t: Number(r.children[1].textContent), ret: Number(r.querySelector('[data-testid=return]').textContent) })));
@@ -89,7 +95,6 @@ test('playing ATS against naive for 300 steps updates every view and matches the
   assert.ok(await page.$$eval('#insight tbody tr', (r) => r.length) >= 2, 'the planner view shows the root actions');
   assert.match(await page.getByTestId('insight-summary').textContent(), /simulations/);
   for (const id of ['plot-reward', 'plot-best', 'plot-entropy']) assert.equal(await page.$$eval(`#${id} canvas`, (c) => c.length), 1, id);
-  const longTasks = await page.evaluate((n) => window.__longTasks.slice(n), before);
   assert.deepEqual(longTasks.filter((d) => d > 50), [], 'no long task over 50 ms on the main thread while playing');
   assert.deepEqual(errors, []);
   await page.close();

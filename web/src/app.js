@@ -102,6 +102,8 @@ function setUpPlots() {
   plots.entropy = makePlot($('plot-entropy'), labels.filter((l) => l !== 'oracle').map((l, i) => line(l, i)), 'nats');
   plots.best = makePlot($('plot-best'), info.arms.map((a, i) => ({ label: a, stroke: ARM_COLORS[i % ARM_COLORS.length], width: 2 })), 'P(best)');
   $('caption-best').textContent = `Probability that each arm is best, under ${labels[0]}'s belief`;
+  // The row of t = 0 (the prior) arrives with the 'opened' report; drawing it now
+  // pays uPlot's first-draw costs (fonts, axes) before Play, not during it.
 }
 
 function restart() {
@@ -163,7 +165,16 @@ function scheduleDraw() {
   requestAnimationFrame(draw);
 }
 
+// The longest main-thread handling of a message and of a frame, in ms (read by the browser tests).
+window.__hublabTimings = { progress: 0, draw: 0 };
+
 function draw() {
+  const start = performance.now();
+  drawFrame();
+  window.__hublabTimings.draw = Math.max(window.__hublabTimings.draw, performance.now() - start);
+}
+
+function drawFrame() {
   drawPending = false;
   // Every episode advances in lockstep, so all arrays have the same length.
   const x = data[0].t;
@@ -206,7 +217,12 @@ worker.onmessage = ({ data: message }) => {
       restart();
       break;
     case 'opened': onOpened(message); break;
-    case 'progress': onProgress(message); break;
+    case 'progress': {
+      const start = performance.now();
+      onProgress(message);
+      window.__hublabTimings.progress = Math.max(window.__hublabTimings.progress, performance.now() - start);
+      break;
+    }
     case 'error': status(message.message, true); playing = false; $('play').textContent = 'Play'; break;
     default: break;
   }

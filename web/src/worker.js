@@ -123,7 +123,19 @@ self.onmessage = ({ data }) => {
   }
 };
 
+// V8 first runs wasm in a baseline tier and compiles optimised code in the
+// background once functions are hot; done while the page is still loading,
+// that compile neither slows the first episodes nor competes with the page's
+// own thread when the user presses Play.
+function warmUp(ms) {
+  hub.withEpisode({ scenario: 'paper-recommendation', task: '1245', policy: 'ats-posterior', seed: 99, steps: 100000 }, (ep) => {
+    const until = performance.now() + ms;
+    while (performance.now() < until) ep.advance(1);
+  });
+}
+
 loadHublab().then((h) => {
   hub = h;
+  warmUp(250);
   post({ type: 'ready', version: hub.version, presets: hub.presets(), policies: hub.policies('paper-recommendation') });
 }, (error) => post({ type: 'error', message: `the WebAssembly module did not load: ${error}`, field: 'module' }));
