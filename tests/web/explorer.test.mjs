@@ -94,7 +94,7 @@ test('playing ATS against naive for 300 steps updates every view and matches the
   assert.match(await page.$eval('#log li', (l) => l.textContent), /^(pull .*: got |ask .*: .* > )/);
   assert.ok(await page.$$eval('#insight tbody tr', (r) => r.length) >= 2, 'the planner view shows the root actions');
   assert.match(await page.getByTestId('insight-summary').textContent(), /simulations/);
-  for (const id of ['plot-reward', 'plot-best', 'plot-entropy']) assert.equal(await page.$$eval(`#${id} canvas`, (c) => c.length), 1, id);
+  for (const id of ['plot-reward', 'plot-best', 'plot-entropy', 'plot-items', 'plot-teachers']) assert.equal(await page.$$eval(`#${id} canvas`, (c) => c.length), 1, id);
   assert.deepEqual(longTasks.filter((d) => d > 50), [], 'no long task over 50 ms on the main thread while playing');
   assert.deepEqual(errors, []);
   await page.close();

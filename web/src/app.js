@@ -89,11 +89,24 @@ function fillTasks(scenario) {
   $('task').value = config.task;
 }
 
-function makePlot(el, series, yLabel) {
+function makePlot(el, series, yLabel, extra = {}) {
   el.replaceChildren();
   const width = Math.max(280, el.clientWidth || 420);
   return new uPlot({ width, height: 220, scales: { x: { time: false } }, axes: [{ label: 't' }, { label: yLabel }],
-    series: [{ label: 't' }, ...series] }, [[]].concat(series.map(() => [])), el);
+    series: [{ label: 't' }, ...series], ...extra }, [[]].concat(series.map(() => [])), el);
+}
+
+// Per item three series (mean, mean + sd, mean - sd, the last two drawn as a band) and the truth.
+function itemSeries() {
+  const out = [];
+  info.items.forEach((item, i) => {
+    const color = ARM_COLORS[(i + 3) % ARM_COLORS.length];
+    out.push({ label: item, stroke: color, width: 2 },
+      { label: `${item} +sd`, stroke: color, width: 0, show: true, points: { show: false } },
+      { label: `${item} -sd`, stroke: color, width: 0, show: true, points: { show: false } },
+      { label: `${item} true`, stroke: color, width: 1, dash: [4, 4] });
+  });
+  return out;
 }
 
 function setUpPlots() {
@@ -101,6 +114,19 @@ function setUpPlots() {
   plots.reward = makePlot($('plot-reward'), labels.map((l, i) => line(l, i, l === 'oracle' ? [6, 4] : undefined)), 'return');
   plots.entropy = makePlot($('plot-entropy'), labels.filter((l) => l !== 'oracle').map((l, i) => line(l, i)), 'nats');
   plots.best = makePlot($('plot-best'), info.arms.map((a, i) => ({ label: a, stroke: ARM_COLORS[i % ARM_COLORS.length], width: 2 })), 'P(best)');
+  const bands = info.items.map((_, i) => ({ series: [1 + 4 * i + 1, 1 + 4 * i + 2], fill: `${ARM_COLORS[(i + 3) % ARM_COLORS.length]}33` }));
+  // Four series per item would crowd a legend: the caption names the items in their colours.
+  plots.items = makePlot($('plot-items'), itemSeries(), 'utility', { bands, legend: { show: false } });
+  plots.teachers = makePlot($('plot-teachers'), info.teachers.map((name, i) => ({ label: name, stroke: ARM_COLORS[(i + 5) % ARM_COLORS.length], width: 2 })), 'queries');
+  const caption = $('caption-items');
+  caption.textContent = `Posterior mean utility of each item under ${labels[0]}'s belief, +-1 sd (dashed: the truth): `;
+  info.items.forEach((item, i) => {
+    const swatch = document.createElement('span');
+    swatch.style.color = ARM_COLORS[(i + 3) % ARM_COLORS.length];
+    swatch.textContent = `\u25A0 ${item} `;
+    caption.append(swatch);
+  });
+  $('caption-teachers').textContent = `Queries ${labels[0]} sent to each teacher so far`;
   $('caption-best').textContent = `Probability that each arm is best, under ${labels[0]}'s belief`;
   // The row of t = 0 (the prior) arrives with the 'opened' report; drawing it now
   // pays uPlot's first-draw costs (fonts, axes) before Play, not during it.
@@ -117,7 +143,8 @@ function restart() {
 function onOpened(message) {
   info = message.info;
   labels = message.labels;
-  data = labels.map(() => ({ t: [], reward: [], entropy: [], best: info.arms.map(() => []), queries: 0 }));
+  data = labels.map(() => ({ t: [], reward: [], entropy: [], best: info.arms.map(() => []), queries: 0,
+    items: info.items.map(() => ({ mean: [], hi: [], lo: [] })), teachers: info.teachers.map(() => []), asked: info.teachers.map(() => 0) }));
   fillTasks(info.scenario);
   setUpPlots();
   $('log').replaceChildren();
@@ -134,7 +161,19 @@ function onProgress(message) {
       d.reward.push(p.rows.discounted_return[r]);
       d.entropy.push(p.rows.entropy[r]);
       for (let a = 0; a < k; a++) d.best[a].push(p.rows.arm_best_probability[r * k + a]);
-      if (p.rows.code[r] >= k) d.queries++;
+      const n_items = info.items.length;
+      for (let j = 0; j < n_items; j++) {
+        const mean = p.rows.mean_utility[r * n_items + j], sd = p.rows.utility_sd[r * n_items + j];
+        d.items[j].mean.push(mean);
+        d.items[j].hi.push(mean + sd);
+        d.items[j].lo.push(mean - sd);
+      }
+      const code = p.rows.code[r];
+      if (code >= k) {
+        d.queries++;
+        d.asked[code - k]++;
+      }
+      d.asked.forEach((count, m) => d.teachers[m].push(count));
     }
     d.insight = p.insight ?? d.insight;
     if (i === 0) appendLog(p.events);
@@ -159,10 +198,15 @@ function appendLog(events) {
   while (log.children.length > 200) log.lastChild.remove();
 }
 
+// At most one frame every DRAW_MS: five plots and the tables redrawn at 60 Hz
+// would keep the page's thread busy for nothing a person can see.
+const DRAW_MS = 100;
+let lastDraw = 0;
 function scheduleDraw() {
   if (drawPending) return;
   drawPending = true;
-  requestAnimationFrame(draw);
+  const wait = Math.max(0, DRAW_MS - (performance.now() - lastDraw));
+  setTimeout(() => requestAnimationFrame(draw), wait);
 }
 
 // The longest main-thread handling of a message and of a frame, in ms (read by the browser tests).
@@ -170,6 +214,7 @@ window.__hublabTimings = { progress: 0, draw: 0 };
 
 function draw() {
   const start = performance.now();
+  lastDraw = start;
   drawFrame();
   window.__hublabTimings.draw = Math.max(window.__hublabTimings.draw, performance.now() - start);
 }
@@ -181,6 +226,8 @@ function drawFrame() {
   plots.reward.setData([x, ...data.map((d) => d.reward)]);
   plots.entropy.setData([x, ...data.filter((_, i) => labels[i] !== 'oracle').map((d) => d.entropy)]);
   plots.best.setData([x, ...data[0].best]);
+  plots.items.setData([x, ...data[0].items.flatMap((it, j) => [it.mean, it.hi, it.lo, x.map(() => info.truth.utility[j])])]);
+  plots.teachers.setData([x, ...data[0].teachers]);
   const body = $('scoreboard').tBodies[0];
   body.replaceChildren(...labels.map((l, i) => {
     const d = data[i];
