@@ -1,6 +1,8 @@
 // hublab bench SCENARIO -p POLICY: how fast one episode's decisions are, as
 // the same workload the wasm module's benchmark (scripts/bench-wasm.mjs) runs,
-// so the two can be compared in one run. Prints one JSON line.
+// so the two can be compared in one run. It steps an EpisodeSession, as the
+// module does: the per-step belief summary and insight are timed too, on both
+// sides alike. Prints one JSON line.
 #include <iostream>
 #include <nlohmann/json.hpp>
 
