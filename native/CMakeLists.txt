@@ -1,5 +1,23 @@
 # The native side: the `hublab` command-line program (I/O, threads, clocks
 # live here, not in core/) and its benchmarks.
+# The self-contained report.html that `hublab experiment` writes is the web
+# report page with its scripts inlined, uPlot included (from web/node_modules:
+# scripts/setup.sh runs npm ci).
+set(HUBLAB_WEB_DIR "${PROJECT_SOURCE_DIR}/web")
+set(report_sources "${HUBLAB_WEB_DIR}/src/report.html" "${HUBLAB_WEB_DIR}/src/report.js" "${HUBLAB_WEB_DIR}/src/explorer.css"
+  "${HUBLAB_WEB_DIR}/src/page.css" "${HUBLAB_WEB_DIR}/node_modules/uplot/dist/uPlot.iife.min.js" "${HUBLAB_WEB_DIR}/node_modules/uplot/dist/uPlot.min.css")
+foreach(f ${report_sources})
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "hublab: ${f} is missing; run scripts/setup.sh (it runs npm ci in web/) before configuring")
+  endif()
+endforeach()
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/report_template.cpp
+  COMMAND ${CMAKE_COMMAND} -DWEB=${HUBLAB_WEB_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/report_template.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedReport.cmake
+  DEPENDS ${report_sources} ${PROJECT_SOURCE_DIR}/cmake/EmbedReport.cmake
+  COMMENT "Inlining the report page into report_template.cpp")
+
 add_library(hublab_native STATIC
   cli/scenario_source.cpp
   cli/output_file.cpp
@@ -12,6 +30,8 @@ add_library(hublab_native STATIC
   runner/parallel_episodes.cpp
   report/paper_reference.cpp
   report/summary_table.cpp
+  report/report_html.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/report_template.cpp
 )
 target_include_directories(hublab_native PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hublab_native PUBLIC hublab_core CLI11::CLI11 Threads::Threads)

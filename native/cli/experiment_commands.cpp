@@ -14,6 +14,8 @@
 #include "experiment/plan.h"
 #include "experiment/suites.h"
 #include "experiment/summary.h"
+#include "api/version.h"
+#include "report/report_html.h"
 #include "report/summary_table.h"
 #include "runner/parallel_episodes.h"
 #include "runner/progress.h"
@@ -46,18 +48,21 @@ struct ExperimentArgs {
 using Key = std::tuple<std::string, std::string, int>;
 Key key_of(const EpisodeRecord& r) { return {r.policy, r.task, r.run}; }
 
-// Writes summary.json and prints the table.
+// Writes summary.json, table.md and report.html (the figures, self-contained) and prints the table.
 void summarize_into(const ExperimentConfig& cfg, std::vector<EpisodeRecord> records, const fs::path& dir) {
   sort_in_plan_order(cfg, records);
   const ExperimentSummary summary = summarize(cfg.scenario, cfg.tasks, cfg.policies, cfg.steps, records);
   nlohmann::json doc = summary_to_json(summary, cfg.scenario);
   doc["config"] = {{"runs", cfg.runs}, {"seed", cfg.seed}, {"policies", cfg.policies}};
+  doc["hublab_version"] = kVersion;
   write_file_atomically((dir / "summary.json").string(), doc.dump(1) + "\n");
+  write_file_atomically((dir / "report.html").string(), report_html(doc));
   std::ostringstream markdown;
   print_summary_table(markdown, summary, cfg.scenario, TableFormat::Markdown);
   write_file_atomically((dir / "table.md").string(), markdown.str());
   print_summary_table(std::cout, summary, cfg.scenario);
-  std::cout << "\nsummary: " << (dir / "summary.json").string() << ", table: " << (dir / "table.md").string() << "\n";
+  std::cout << "\nsummary: " << (dir / "summary.json").string() << ", table: " << (dir / "table.md").string()
+            << ", report: " << (dir / "report.html").string() << "\n";
 }
 
 std::vector<PolicyFactory> factories_for(const ExperimentConfig& cfg) {

@@ -1,129 +1,131 @@
-// The explorer in a real browser (Debian's Chromium, driven by playwright-core
-// from web/node_modules; never a downloaded browser), used as a person would:
-// it loads with no console errors, plays ATS against naive for 300 steps with
-// every plot, the log and the planner view updating, shows the same numbers as
-// the native CLI, keeps the main thread free of long tasks while playing, and
-// takes screenshots at desktop and phone widths (build/web-screens/).
+// The explorer page in a real browser, used as a person would: it loads with
+// no console errors, plays ATS against naive for 300 steps with every plot,
+// the log and the planner view updating, shows the same numbers as the native
+// CLI, keeps the main thread free of long tasks while playing, is played by
+// keyboard alone at a phone width, and a shared URL reproduces its run.
+// Screenshots at desktop and phone widths go to build/web-screens/.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
-import http from 'node:http';
-import path from 'node:path';
-import { spawnSync } from 'node:child_process';
-import { fileURLToPath, pathToFileURL } from 'node:url';
+import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, shot } from './support.mjs';
 
-const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const dist = process.env.HUBLAB_WEB_DIST ?? path.join(root, 'web/dist');
-const cli = process.env.HUBLAB_CLI ?? path.join(root, 'build/native/native/hublab');
-const shots = path.join(root, 'build/web-screens');
-const { chromium } = await import(pathToFileURL(path.join(root, 'web/node_modules/playwright-core/index.mjs')).href);
+let env;
+before(async () => { env = await startBrowser(); });
+after(async () => { await env?.close(); });
 
-const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.mjs': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm', '.png': 'image/png' };
-let server, base, browser;
-
-before(async () => {
-  server = http.createServer((req, res) => {
-    const file = path.join(dist, decodeURIComponent(new URL(req.url, 'http://x').pathname).replace(/\/$/, '/index.html'));
-    if (!file.startsWith(dist) || !fs.existsSync(file)) { res.writeHead(404); res.end(); return; }
-    res.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream' });
-    fs.createReadStream(file).pipe(res);
-  });
-  await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
-  base = `http://127.0.0.1:${server.address().port}`;
-  fs.mkdirSync(shots, { recursive: true });
-  browser = await chromium.launch({
-    executablePath: '/usr/bin/chromium',
-    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-      '--disable-component-update', '--disable-sync'],
-  });
-});
-
-after(async () => {
-  await browser?.close();
-  server?.close();
-});
-
-// A page at `query`, with its console errors and long tasks collected.
-async function openPage(query, viewport = { width: 1280, height: 800 }) {
-  const page = await browser.newPage({ viewport });
-  const errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.addInitScript(() => {
-    window.__longTasks = [];
-    new PerformanceObserver((list) => { for (const e of list.getEntries()) window.__longTasks.push(e.duration); })
-      .observe({ type: 'longtask', buffered: true });
-  });
-  await page.goto(`${base}/index.html${query}`);
-  await page.waitForFunction(() => document.getElementById('status').textContent.includes('Press Play'), null, { timeout: 30000 });
-  return { page, errors };
-}
-
-// The discounted return of the native CLI's episode at its last step.
-function nativeReturn(policy, steps) {
-  const r = spawnSync(cli, ['run', 'paper-recommendation', '-p', policy, '-t', '1217', '-s', '1', '-n', String(steps), '-f', 'jsonl'], { encoding: 'utf8' });
-  assert.equal(r.status, 0, r.stderr);
-  let g = 1, sum = 0;
-  for (const line of r.stdout.trim().split('\n')) { g *= 0.99; sum += g * JSON.parse(line).expected_reward; }
-  return sum;
+async function openExplorer(query, options) {
+  const p = await newPage(env.browser, options);
+  await p.page.goto(`${env.base}/index.html${query}`);
+  await waitForStatus(p.page, /Press Play/, { timeout: 30000 });
+  return p;
 }
 
 test('playing ATS against naive for 300 steps updates every view and matches the native CLI', async () => {
-  const query = '?scenario=paper-recommendation&task=1217&policy=ats-posterior&policy=naive:T=50,teacher=2&seed=1&steps=300';
-  const { page, errors } = await openPage(query);
+  const { page, errors, close } = await openExplorer('?scenario=paper-recommendation&task=1217&policy=ats-posterior&policy=naive:T=50,teacher=2&seed=1&steps=300');
   // Playwright installs its selector engine in the page on the first locator
   // call, itself a long task: let that happen before counting.
-  await page.getByTestId('play').waitFor();
+  await page.locator('[data-role=play]').waitFor();
   await page.waitForTimeout(100);
   const before = await page.evaluate(() => window.__longTasks.length);
-  await page.getByTestId('play').click();
-  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Done'), null, { timeout: 120000 });
-  await page.waitForTimeout(200);  // the last frame
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/, { timeout: 120000 });
+  await page.waitForTimeout(250);  // the last frame
   // Read before the screenshot, whose own layout and paint would count as a long task.
   const longTasks = await page.evaluate((n) => window.__longTasks.slice(n), before);
-  await page.screenshot({ path: path.join(shots, 'explorer-desktop.png'), fullPage: true });
-  const board = await page.$$eval('#scoreboard tbody tr', (rows) => rows.map((r) => ({
-    policy: r.dataset.policy, t: Number(r.children[1].textContent), ret: Number(r.querySelector('[data-testid=return]').textContent) })));
+  await page.screenshot({ path: shot('explorer-desktop.png'), fullPage: true });
+  const board = await scoreboard(page);
   assert.deepEqual(board.map((b) => b.policy), ['ats-posterior', 'naive:T=50,teacher=2', 'oracle']);
   for (const b of board) {
     assert.equal(b.t, 300, `${b.policy} reached step 300`);
-    assert.ok(Math.abs(b.ret - nativeReturn(b.policy, 300)) < 0.0005 + 1e-9, `${b.policy}: page ${b.ret}, native ${nativeReturn(b.policy, 300)}`);
+    const native = nativeReturn({ policy: b.policy, steps: 300 });
+    assert.ok(Math.abs(b.ret - native) < 0.0005 + 1e-9, `${b.policy}: page ${b.ret}, native ${native}`);
   }
   assert.ok(board[0].ret > board[1].ret, 'ATS earns more than naive on this task');
-  assert.ok(await page.$$eval('#log li', (l) => l.length) >= 100, 'the log lists the steps');
-  assert.match(await page.$eval('#log li', (l) => l.textContent), /^(pull .*: got |ask .*: .* > )/);
-  assert.ok(await page.$$eval('#insight tbody tr', (r) => r.length) >= 2, 'the planner view shows the root actions');
-  assert.match(await page.getByTestId('insight-summary').textContent(), /simulations/);
-  for (const id of ['plot-reward', 'plot-best', 'plot-entropy', 'plot-items', 'plot-teachers']) assert.equal(await page.$$eval(`#${id} canvas`, (c) => c.length), 1, id);
+  assert.ok(await page.$$eval('[data-role=log] li', (l) => l.length) >= 100, 'the log lists the steps');
+  assert.match(await page.$eval('[data-role=log] li', (l) => l.textContent), /^(pull .*: got |ask .*: .* > )/);
+  assert.ok(await page.$$eval('[data-role=insight] tbody tr', (r) => r.length) >= 2, 'the planner view shows the root actions');
+  assert.match(await page.locator('[data-role=insight-summary]').textContent(), /At step 300, ats-posterior .*simulations/);
+  for (const key of ['reward', 'regret', 'best', 'entropy', 'items', 'teachers']) {
+    assert.equal(await page.$$eval(`[data-plot=${key}] canvas`, (c) => c.length), 1, key);
+    assert.match(await page.locator(`[data-plot=${key}] [data-role=summary]`).textContent(), /t = 300/, `${key} has a text summary`);
+    assert.ok(await page.$$eval(`[data-plot=${key}] [data-role=table] tbody tr`, (r) => r.length) >= 10, `${key} has a data table`);
+  }
+  // Regret is the oracle's return minus the policy's.
+  const regret = await page.locator('[data-plot=regret] [data-role=summary]').textContent();
+  assert.match(regret, new RegExp(`ats-posterior ${(board[2].ret - board[0].ret).toFixed(3).replace('.', '\\.')}`));
   assert.deepEqual(longTasks.filter((d) => d > 50), [], 'no long task over 50 ms on the main thread while playing');
   assert.deepEqual(errors, []);
-  await page.close();
+  await close();
 });
 
-test('the page works at a phone width, and a shared URL reproduces the run', async () => {
+test('keyboard only at a phone width: Space plays, the data cursor reads a plot; a shared URL reproduces the run', async () => {
   const query = '?scenario=paper-recommendation&task=3191&policy=myopic&seed=7&steps=40';
-  const { page, errors } = await openPage(query, { width: 390, height: 844 });
-  await page.keyboard.press('Space');  // keyboard-only play
-  await page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Done'), null, { timeout: 60000 });
-  await page.waitForTimeout(200);
-  const first = await page.$eval('#scoreboard [data-testid=return]', (c) => c.textContent);
-  await page.screenshot({ path: path.join(shots, 'explorer-phone.png'), fullPage: true });
+  const first = await openExplorer(query, { viewport: { width: 390, height: 844 } });
+  const { page } = first;
+  await page.keyboard.press('Space');
+  await waitForStatus(page, /^Done/);
+  await page.waitForTimeout(250);
+  const board = await scoreboard(page);
+  assert.equal(board[0].t, 40);
+  // Tab to the reward plot, then arrows move the cursor, whose readout is the legend.
+  await page.locator('[data-plot=reward] [data-role=plot]').focus();
+  await page.keyboard.press('Home');
+  for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowRight');
+  await page.waitForTimeout(150);
+  assert.equal(await page.locator('[data-role=scrub-value]').textContent(), 't = 10');
+  const legend = await page.$$eval('[data-plot=reward] .u-legend .u-series', (rows) => rows.map((r) => r.textContent));
+  const at10 = nativeReturn({ task: '3191', policy: 'myopic', seed: 7, steps: 40, upTo: 10 });
+  assert.ok(legend.some((l) => l.includes('myopic') && Math.abs(Number(l.split(/\s+/).pop().replace(/[^0-9.-]/g, '')) - at10) < 0.01), `legend ${legend} shows ${at10}`);
+  await page.keyboard.press('End');
+  await page.screenshot({ path: shot('explorer-phone.png'), fullPage: true });
+  const width = await page.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(width <= 390, `no horizontal scrolling at a phone width (${width} px)`);
   const url = page.url();
   assert.match(url, /seed=7/);
-  const again = await openPage(new URL(url).search, { width: 390, height: 844 });
-  await again.page.getByTestId('play').click();
-  await again.page.waitForFunction(() => document.getElementById('status').textContent.startsWith('Done'), null, { timeout: 60000 });
-  await again.page.waitForTimeout(200);
-  assert.equal(await again.page.$eval('#scoreboard [data-testid=return]', (c) => c.textContent), first);
-  assert.deepEqual(errors.concat(again.errors), []);
-  await page.close();
-  await again.page.close();
+  const again = await openExplorer(new URL(url).search, { viewport: { width: 390, height: 844 } });
+  await again.page.locator('[data-role=play]').click();
+  await waitForStatus(again.page, /^Done/);
+  await again.page.waitForTimeout(250);
+  assert.deepEqual((await scoreboard(again.page)).map((b) => b.text), board.map((b) => b.text));
+  assert.deepEqual(first.errors.concat(again.errors), []);
+  await first.close();
+  await again.close();
+});
+
+test('scrubbing back through a finished run shows that step everywhere, planner view included', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=paper-recommendation&task=1217&policies=ats-posterior&seed=2&steps=60');
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  const scrub = page.locator('[data-role=scrub]');
+  await scrub.focus();
+  await scrub.evaluate((el) => { el.value = '25'; el.dispatchEvent(new Event('input', { bubbles: true })); });
+  await page.waitForFunction(() => /At step 25,/.test(document.querySelector('[data-role=insight-summary]').textContent));
+  const board = await scoreboard(page);
+  assert.equal(board[0].t, 25);
+  const native = nativeReturn({ policy: 'ats-posterior', seed: 2, steps: 60, upTo: 25 });
+  assert.ok(Math.abs(board[0].ret - native) < 0.0005 + 1e-9, `at t = 25: page ${board[0].ret}, native ${native}`);
+  assert.equal(await page.$eval('[data-role=log] li.hx-current', (li) => li.value), 25);
+  await page.locator('[data-role=live]').click();
+  assert.equal((await scoreboard(page))[0].t, 60);
+  assert.deepEqual(errors, []);
+  await close();
 });
 
 test('a bad policy option in the URL shows the field error', async () => {
-  const page = await browser.newPage();
-  await page.goto(`${base}/index.html?scenario=fruit&policy=naive:T=-5`);
-  await page.waitForFunction(() => document.getElementById('status').classList.contains('error'), null, { timeout: 30000 });
-  assert.match(await page.getByTestId('status').textContent(), /^policy naive\.T: must lie in \[0, 100000000\]/);
-  await page.close();
+  const { page, close } = await newPage(env.browser);
+  await page.goto(`${env.base}/index.html?scenario=fruit&policy=naive:T=-5`);
+  await page.waitForFunction(() => document.querySelector('[data-role=status]').classList.contains('hx-error'), null, { timeout: 30000 });
+  assert.match(await page.locator('[data-role=status]').textContent(), /^policy naive\.T: must lie in \[0, 100000000\]/);
+  await close();
+});
+
+test('URL values out of range are clamped and said so', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&steps=999999&seed=-3&speed=warp');
+  const notice = await page.locator('[data-role=notice]').textContent();
+  assert.match(notice, /steps: must be <= 100000; using 100000/);
+  assert.match(notice, /seed: must be >= 0; using 0/);
+  assert.match(notice, /speed: must be one of 10, 50, 200, max; using max/);
+  assert.equal(await page.locator('[data-role=steps]').inputValue(), '100000');
+  assert.match(page.url(), /steps=100000/);
+  assert.deepEqual(errors, []);
+  await close();
 });

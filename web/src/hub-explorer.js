@@ -1,0 +1,72 @@
+// <hub-explorer>: the explorer as one element in anyone's page.
+//
+//   <script type="module" src=".../hub-explorer.js"></script>
+//   <hub-explorer scenario="fruit" policies="ats-posterior; myopic" steps="200" hide="editor,share"></hub-explorer>
+//
+// Attributes are the explorer's URL parameters (lib/params.js, docs/EMBEDDING.md), plus `label` (names
+// the widget for screen readers) and `version` (the hublab version the snippet was made for: a
+// different one loaded shows a notice). Nothing loads until the element comes near the viewport:
+// then its code, uPlot and, for the first widget, the worker with the WebAssembly module, which
+// every widget on the page shares. Autoplay never happens under prefers-reduced-motion.
+const here = new URL('./', import.meta.url);
+
+function addStyles() {
+  if (document.querySelector('link[data-hub-explorer]')) return;
+  for (const file of ['vendor/uPlot.min.css', 'explorer.css']) {
+    const link = document.createElement('link');
+    link.rel = 'stylesheet';
+    link.href = new URL(file, here).href;
+    link.dataset.hubExplorer = '';
+    document.head.append(link);
+  }
+}
+
+class HubExplorerElement extends HTMLElement {
+  #observer = null;
+  #view = null;
+  #started = false;
+
+  connectedCallback() {
+    if (this.#started) return;
+    if (!this.hasChildNodes()) {
+      const placeholder = document.createElement('p');
+      placeholder.className = 'hub-explorer-placeholder';
+      placeholder.textContent = `${this.getAttribute('label') ?? 'hublab explorer'}: loads when scrolled into view.`;
+      this.append(placeholder);
+    }
+    this.#observer = new IntersectionObserver((entries) => {
+      if (entries.some((e) => e.isIntersecting)) this.#start();
+    }, { rootMargin: '200px 0px' });
+    this.#observer.observe(this);
+  }
+
+  disconnectedCallback() {
+    this.#observer?.disconnect();
+    this.#view?.destroy();
+    this.#view = null;
+    this.#started = false;
+  }
+
+  // The view, once started (for scripts and tests).
+  get view() { return this.#view; }
+
+  async #start() {
+    if (this.#started) return;
+    this.#started = true;
+    this.#observer.disconnect();
+    addStyles();
+    const [{ mountExplorer }, { readAttributes }] = await Promise.all([import('./lib/explorer.js'), import('./lib/params.js')]);
+    const { config, problems } = readAttributes(this);
+    const root = document.createElement('div');
+    root.className = 'hx-compact';
+    root.setAttribute('role', 'region');
+    root.setAttribute('aria-label', this.getAttribute('label') ?? 'hublab explorer');
+    this.replaceChildren(root);
+    this.#view = await mountExplorer(root, config, { problems, title: this.getAttribute('label') ?? 'hublab explorer', baseUrl: here.href });
+    const wanted = this.getAttribute('version');
+    if (wanted && wanted !== this.#view.version) this.#view.notice(`This widget was made for hublab ${wanted}; the page loaded ${this.#view.version}.`);
+    this.dispatchEvent(new CustomEvent('hub-explorer-ready', { bubbles: true }));
+  }
+}
+
+if (!customElements.get('hub-explorer')) customElements.define('hub-explorer', HubExplorerElement);

@@ -1,0 +1,78 @@
+// The explorer's figures: uPlot charts with hover readouts (uPlot's live
+// legend), a keyboard data cursor (focus a plot, then arrow keys, Home, End),
+// a one-line text summary and a data table for screen readers and print.
+import uPlot from '../vendor/uPlot.esm.js';
+
+export const POLICY_COLORS = ['#2457c5', '#d9480f', '#2b8a3e', '#862e9c', '#6c757d'];   // the oracle last
+export const SERIES_COLORS = ['#0b7285', '#e67700', '#a61e4d', '#5c940d', '#364fc7', '#862e9c', '#c92a2a', '#495057'];
+const TABLE_ROWS = 11;
+
+export class Figure {
+  // el: the figure's element with [data-role=plot|summary|table] inside;
+  // onCursor(index) is called when the keyboard moves the cursor.
+  constructor(el, { series, yLabel, bands, legend = true, onCursor }) {
+    this.el = el;
+    this.series = series;
+    this.plotEl = el.querySelector('[data-role=plot]');
+    this.plotEl.replaceChildren();
+    this.columns = [];
+    const width = Math.max(260, this.plotEl.clientWidth || 420);
+    this.plot = new uPlot({
+      width, height: 210, scales: { x: { time: false } }, legend: { show: legend, live: true },
+      axes: [{ label: 't', stroke: 'currentColor', grid: { stroke: '#8884' } }, { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
+      series: [{ label: 't' }, ...series], bands,
+    }, [[]].concat(series.map(() => [])), this.plotEl);
+    this.resize = new ResizeObserver(() => {
+      const w = this.plotEl.clientWidth;
+      if (w > 0 && Math.abs(w - this.plot.width) > 2) this.plot.setSize({ width: w, height: 210 });
+    });
+    this.resize.observe(this.plotEl);
+    this.plotEl.tabIndex = 0;
+    this.plotEl.setAttribute('role', 'img');
+    this.plotEl.addEventListener('keydown', (e) => {
+      const n = this.plot.data[0].length;
+      if (!n) return;
+      const now = this.plot.cursor.idx ?? n - 1;
+      const next = { ArrowLeft: now - 1, ArrowRight: now + 1, Home: 0, End: n - 1, PageDown: now + 10, PageUp: now - 10 }[e.key];
+      if (next === undefined) return;
+      e.preventDefault();
+      onCursor?.(Math.max(0, Math.min(n - 1, next)));
+    });
+  }
+
+  // data: [x, ...one array per series]; tableColumns: indices into series for the table.
+  setData(data, { summary, tableColumns } = {}) {
+    this.plot.setData(data);
+    this.data = data;
+    if (summary !== undefined) {
+      this.el.querySelector('[data-role=summary]').textContent = summary;
+      this.plotEl.setAttribute('aria-label', summary);
+    }
+    this.tableColumns = tableColumns ?? this.series.map((_, i) => i);
+  }
+
+  // The data table, rebuilt on demand (when opened, paused, finished or printed): TABLE_ROWS rows evenly spread.
+  fillTable() {
+    const table = this.el.querySelector('[data-role=table]');
+    if (!table || !this.data) return;
+    const x = this.data[0];
+    const cols = this.tableColumns;
+    const head = `<tr><th scope="col">t</th>${cols.map((c) => `<th scope="col">${escapeHtml(this.series[c].label)}</th>`).join('')}</tr>`;
+    const picks = x.length <= TABLE_ROWS ? [...x.keys()] : [...Array(TABLE_ROWS).keys()].map((k) => Math.round((k * (x.length - 1)) / (TABLE_ROWS - 1)));
+    const rows = picks.map((i) => `<tr><th scope="row">${x[i]}</th>${cols.map((c) => `<td class="num">${fmt(this.data[c + 1][i])}</td>`).join('')}</tr>`);
+    table.innerHTML = `<thead>${head}</thead><tbody>${rows.join('')}</tbody>`;
+  }
+
+  // Shows the cursor (and the legend's readout) at row `index`, or hides it (null).
+  setCursor(index) {
+    const u = this.plot;
+    if (index === null || !u.data[0].length) { u.setCursor({ left: -10, top: -10 }); return; }
+    const x = u.data[0][Math.min(index, u.data[0].length - 1)];
+    u.setCursor({ left: u.valToPos(x, 'x'), top: u.bbox.height / devicePixelRatio / 2 });
+  }
+
+  destroy() { this.resize.disconnect(); this.plot.destroy(); }
+}
+
+export const fmt = (v) => (v === null || v === undefined || Number.isNaN(v) ? '' : Number.isInteger(v) ? String(v) : Math.abs(v) >= 100 ? v.toFixed(1) : v.toFixed(3));
+export const escapeHtml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');

@@ -1,0 +1,111 @@
+// The explorer's markup: one template for the page, the widget and the
+// embed. Parts carry data-part (the names `hide=` takes) and plots data-plot
+// (the names `plots=` takes); the code finds everything through them, never
+// by id, so several views live on one page.
+
+const FIGURES = {
+  reward: 'Cumulative discounted expected reward (dashed: the oracle)',
+  regret: 'Regret: the oracle\'s discounted return minus each policy\'s',
+  best: 'Probability that each arm is best',
+  entropy: 'Belief entropy (nats)',
+  items: 'Posterior mean utility of each item, +-1 sd (dashed: the truth)',
+  teachers: 'Queries to each teacher so far',
+};
+
+const figure = (key) => `
+  <figure data-plot="${key}">
+    <figcaption data-role="caption">${FIGURES[key]}</figcaption>
+    <div data-role="plot" class="hx-plot"></div>
+    <p data-role="summary" class="hx-summary" aria-live="off"></p>
+    <details class="hx-table"><summary>Data table</summary><table data-role="table"></table></details>
+  </figure>`;
+
+export function viewHtml({ title = 'hublab explorer' } = {}) {
+  return `
+  <div class="hx-about" data-part="about">
+    <details>
+      <summary>What am I looking at?</summary>
+      <p>An agent learns what people value from <em>teachers</em> who differ in how reliable (rationality &beta;) and
+      how costly they are. Each step it either <em>pulls an arm</em>, earning an item whose utility it never sees, or
+      <em>pays a teacher</em> to say which of two items is better. Every policy here runs on the same world with the same
+      seed; the oracle knows the world and is the best possible line. The planners (ATS) look ahead to decide
+      <em>when</em> to ask and <em>whom</em>; the planner view shows their reasons.
+      From <a href="https://arxiv.org/abs/2310.15288" target="_blank" rel="noopener">Freedman et al., <i>Active Teacher
+      Selection for Reward Learning</i></a>; computed by hublab's C++ core compiled to WebAssembly, in your browser.</p>
+    </details>
+  </div>
+  <div class="hx-layout">
+    <section class="hx-controls" aria-label="${title}: configuration">
+      <label data-part="scenario">Scenario <select data-role="scenario"></select></label>
+      <div data-part="task" class="hx-row">
+        <label>Task <select data-role="task"></select></label>
+        <button type="button" data-role="random-world" class="hx-secondary" title="A world drawn from the scenario's grid">Random world</button>
+      </div>
+      <details data-part="editor" class="hx-editor">
+        <summary>Edit the scenario</summary>
+        <div data-role="form" class="hx-form"></div>
+        <label>Scenario JSON (the format of hublab's docs/SCENARIO_FORMAT.md)
+          <textarea data-role="json" rows="10" spellcheck="false" aria-describedby=""></textarea></label>
+        <p data-role="json-check" class="hx-check" aria-live="polite"></p>
+        <button type="button" data-role="apply">Apply</button>
+      </details>
+      <fieldset data-part="policies"><legend>Policies (1 to 4; the oracle always runs)</legend><div data-role="policies"></div></fieldset>
+      <label data-part="seed">Seed <input data-role="seed" type="number" min="0" step="1" inputmode="numeric"></label>
+      <label data-part="steps">Steps <input data-role="steps" type="number" min="1" max="100000" step="1" inputmode="numeric"></label>
+      <label data-part="speed">Speed <select data-role="speed">
+        <option value="10">10 steps/s</option><option value="50">50 steps/s</option>
+        <option value="200">200 steps/s</option><option value="max">as fast as possible</option></select></label>
+      <div data-part="mode" class="hx-row">
+        <label>Runs <select data-role="mode"><option value="single">one seed, live</option><option value="seeds">many seeds: mean, 95% band</option></select></label>
+        <label>Seeds <input data-role="seeds" type="number" min="2" max="500" step="1"></label>
+        <label class="hx-check-label"><input data-role="turbo" type="checkbox"> Turbo (draw at the end)</label>
+      </div>
+      <div class="hx-buttons">
+        <button type="button" data-role="play" aria-keyshortcuts="Space">Play</button>
+        <button type="button" data-role="step" aria-keyshortcuts="ArrowRight">Step</button>
+        <button type="button" data-role="reset" aria-keyshortcuts="R">Reset</button>
+        <button type="button" data-role="reseed" aria-keyshortcuts="N">New seed</button>
+        <button type="button" data-role="cancel" class="hx-secondary" title="Stop the computation now (restarts the worker)">Cancel</button>
+      </div>
+      <p data-role="status" role="status" class="hx-status">Loading the WebAssembly module...</p>
+      <p data-role="notice" class="hx-notice" hidden></p>
+      <div data-part="export" class="hx-buttons" role="group" aria-label="Export the run">
+        <button type="button" data-role="export" data-format="csv" class="hx-secondary">Export CSV</button>
+        <button type="button" data-role="export" data-format="jsonl" class="hx-secondary">Export JSON lines</button>
+        <button type="button" data-role="export" data-format="json" class="hx-secondary">Export records</button>
+      </div>
+      <div data-part="share" class="hx-share">
+        <div class="hx-buttons">
+          <button type="button" data-role="copy-link" class="hx-secondary">Copy link</button>
+          <button type="button" data-role="copy-embed" class="hx-secondary">Copy embed code</button>
+        </div>
+        <textarea data-role="embed-code" rows="5" readonly hidden aria-label="Embed code"></textarea>
+      </div>
+    </section>
+    <section class="hx-results" aria-label="${title}: results">
+      <table data-part="scoreboard" data-role="scoreboard" class="hx-scoreboard">
+        <caption>Discounted return so far</caption>
+        <thead><tr><th scope="col">policy</th><th scope="col" class="num">t</th><th scope="col" class="num">discounted return</th><th scope="col" class="num">queries</th></tr></thead><tbody></tbody>
+      </table>
+      <label data-part="scrub" class="hx-scrub">Step shown <input data-role="scrub" type="range" min="0" max="0" value="0" step="1">
+        <output data-role="scrub-value">live</output> <button type="button" data-role="live" class="hx-secondary">Follow</button></label>
+      ${Object.keys(FIGURES).map(figure).join('')}
+      <figure data-plot="seeds" hidden>
+        <figcaption data-role="caption">Mean cumulative discounted reward over seeds, with 95% confidence bands</figcaption>
+        <div data-role="plot" class="hx-plot"></div>
+        <p data-role="summary" class="hx-summary"></p>
+        <details class="hx-table"><summary>Data table</summary><table data-role="table"></table></details>
+      </figure>
+      <section data-part="planner" class="hx-planner" aria-label="Inside the planner">
+        <h2 data-role="planner-title">Inside the first policy</h2>
+        <p data-role="insight-summary"></p>
+        <table data-role="insight"><thead><tr><th scope="col">action</th><th scope="col" class="num">value (Q)</th><th scope="col" class="num">visits</th></tr></thead><tbody></tbody></table>
+        <p data-role="insight-path"></p>
+      </section>
+      <section data-part="log" class="hx-log" aria-label="What happened">
+        <h2>What happened (first policy)</h2>
+        <ol data-role="log" reversed></ol>
+      </section>
+    </section>
+  </div>`;
+}

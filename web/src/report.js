@@ -1,0 +1,159 @@
+// The report view of a native experiment: the paper's figures and table drawn
+// from the summary.json that `hublab experiment` writes (return curves,
+// best-arm frequency, query rate, teacher split, L2 errors, paired
+// differences). A classic script over uPlot's global build, so that the same
+// file also runs inlined: `hublab experiment` writes report.html, this page
+// with uPlot, the styles and the summary inside, one self-contained file.
+//
+// Where the summary comes from: an inlined <script id="hublab-summary">, else
+// ?summary=URL, else a file the reader drops or picks.
+(function () {
+  'use strict';
+  const COLORS = ['#2457c5', '#d9480f', '#2b8a3e', '#862e9c', '#0b7285', '#e67700', '#a61e4d', '#5c940d', '#364fc7', '#c92a2a', '#495057'];
+  const $ = (s) => document.querySelector(s);
+  const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+  const num = (v, d = 3) => (v === undefined || v === null || !Number.isFinite(v) ? '' : Math.abs(v) >= 100 ? v.toFixed(1) : v.toFixed(d));
+  const plots = [];
+
+  function status(text, error) {
+    const el = $('#report-status');
+    el.textContent = text;
+    el.classList.toggle('hx-error', !!error);
+  }
+
+  // Checks the fields the view reads, naming the first one missing.
+  function check(s) {
+    if (!s || typeof s !== 'object') throw new Error('the file is not a JSON object');
+    for (const key of ['scenario', 'steps', 'policies', 'step_codes']) if (!(key in s)) throw new Error(`summary.${key}: is required (is this a summary.json from hublab experiment?)`);
+    for (const [name, p] of Object.entries(s.policies)) {
+      for (const key of ['metrics', 'curves', 'teacher_share']) if (!(key in p)) throw new Error(`summary.policies["${name}"].${key}: is required`);
+    }
+  }
+
+  function figure(title, id) {
+    const f = document.createElement('figure');
+    f.innerHTML = `<figcaption>${esc(title)}</figcaption><div class="hx-plot" id="${id}"></div>`;
+    $('#report-figures').append(f);
+    return f.querySelector('.hx-plot');
+  }
+
+  function linePlot(el, x, series, yLabel) {
+    const u = new uPlot({
+      width: Math.max(280, el.clientWidth || 480), height: 240, scales: { x: { time: false } },
+      axes: [{ label: 't', stroke: 'currentColor', grid: { stroke: '#8884' } }, { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
+      series: [{ label: 't' }, ...series.map((s, i) => ({ label: s.label, stroke: COLORS[i % COLORS.length], width: 2, dash: s.label === 'oracle' ? [6, 4] : undefined }))],
+    }, [x, ...series.map((s) => s.values)], el);
+    plots.push([u, el]);
+  }
+
+  function barPlot(el, names, values, lo, hi, yLabel) {
+    const x = names.map((_, i) => i);
+    const u = new uPlot({
+      width: Math.max(280, el.clientWidth || 480), height: 240, scales: { x: { time: false, range: [-0.6, names.length - 0.4] } },
+      axes: [{ values: (_, ticks) => ticks.map((t) => names[t] ?? ''), splits: () => x, stroke: 'currentColor', grid: { show: false } },
+        { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
+      series: [{ label: 'policy', value: (_, i) => names[i] ?? '' },
+        { label: 'median', stroke: COLORS[0], fill: `${COLORS[0]}88`, paths: uPlot.paths.bars({ size: [0.6, 80] }), points: { show: false } },
+        { label: '25%', stroke: '#888', paths: () => null, points: { show: true, size: 6 } },
+        { label: '75%', stroke: '#888', paths: () => null, points: { show: true, size: 6 } }],
+    }, [x, values, lo, hi], el);
+    plots.push([u, el]);
+  }
+
+  // The first `labels` columns are names (left-aligned), the rest numbers.
+  function table(caption, head, rows, labels = 1) {
+    const t = document.createElement('table');
+    t.innerHTML = `<caption>${esc(caption)}</caption><thead><tr>${head.map((h) => `<th scope="col">${esc(h)}</th>`).join('')}</tr></thead>` +
+      `<tbody>${rows.map((r) => `<tr>${r.map((c, i) => (i === 0 ? `<th scope="row">${esc(c)}</th>` : i < labels ? `<td>${esc(c)}</td>` : `<td class="num">${esc(c)}</td>`)).join('')}</tr>`).join('')}</tbody>`;
+    $('#report-tables').append(t);
+  }
+
+  // The per-step rates as the paper drew them (a trailing 10-step mean), when asked.
+  function smooth(values) {
+    if (!$('#report-smooth')?.checked) return values;
+    const out = [];
+    let sum = 0;
+    values.forEach((v, i) => { sum += v; if (i >= 10) sum -= values[i - 10]; out.push(sum / Math.min(i + 1, 10)); });
+    return out;
+  }
+
+  let current = null;
+  function render(s, source) {
+    current = [s, source];
+    check(s);
+    for (const [u] of plots.splice(0)) u.destroy();
+    $('#report-figures').replaceChildren();
+    $('#report-tables').replaceChildren();
+    // The experiment's own order (its config), not the JSON object's.
+    const names = (s.config?.policies ?? []).filter((p) => p in s.policies);
+    for (const p of Object.keys(s.policies)) if (!names.includes(p)) names.push(p);
+    const cfg = s.config ?? {};
+    const oracle = s.policies.oracle?.metrics?.discounted_return?.mean;
+    $('#report-title').textContent = `Experiment report: ${s.scenario}`;
+    const tasks = s.tasks?.length ?? 0;
+    $('#report-meta').textContent = `${tasks} task${tasks === 1 ? '' : 's'} x ${cfg.runs ?? '?'} runs x ${s.steps} steps, master seed ${cfg.seed ?? '?'}` +
+      `${s.hublab_version ? `, hublab ${s.hublab_version}` : ''}. From ${source}. ${s.conventions?.curves ?? ''}.`;
+    const teachers = s.step_codes.filter((c) => c.startsWith('ask ')).map((c) => c.slice(4));
+    const m = (p, key) => s.policies[p].metrics[key] ?? {};
+    table('Per policy: mean discounted return +- SE over task means (and the other metrics of the paper\'s Table 1)',
+      ['policy', 'discounted', '/oracle', 'ret/max', 'best arm, last 100', 'queries', 'queries, first 100', 'utility L2', 'arm value L2'],
+      names.map((p) => [p, `${num(m(p, 'discounted_return').mean, 1)}${m(p, 'discounted_return').n_tasks > 1 ? ` +- ${num(m(p, 'discounted_return').se_task, 1)}` : ''}`,
+        oracle ? num(m(p, 'discounted_return').mean / oracle) : '', num(m(p, 'return_over_max').mean), num(m(p, 'best_arm_frac_last100').mean),
+        num(m(p, 'query_frac').mean), num(m(p, 'query_frac_first100').mean), num(m(p, 'utility_l2').mean), num(m(p, 'arm_value_l2').mean)]));
+    table('Teacher split: share of each policy\'s queries that went to each teacher (%)', ['policy', ...teachers],
+      names.map((p) => [p, ...(s.policies[p].teacher_share ?? []).map((v) => (Number.isFinite(v) ? (100 * v).toFixed(0) : ''))]));
+    if (s.paired?.length) {
+      table('Paired differences by task (a minus b): mean +- SE over tasks, and on how many tasks a was better', ['a', 'b', 'metric', 'a - b', 'a better'],
+        s.paired.map((d) => [d.a, d.b, d.metric, `${d.mean >= 0 ? '+' : ''}${num(d.mean, 1)}${d.n_tasks > 1 ? ` +- ${num(d.se, 1)}` : ''}`, `${d.a_better}/${d.n_tasks}`]), 3);
+    }
+    const x = [...Array(s.steps).keys()].map((t) => t + 1);
+    const curve = (key) => names.map((p) => ({ label: p, values: smooth(s.policies[p].curves[key] ?? []) }));
+    linePlot(figure('Cumulative discounted expected reward (the paper\'s Figure 4), mean over episodes', 'plot-return'), x,
+      names.map((p) => ({ label: p, values: s.policies[p].curves.discounted_cumulative ?? [] })), 'return');
+    linePlot(figure('How often each policy pulls the truly best arm, per step', 'plot-best-arm'), x, curve('best_arm'), 'frequency');
+    linePlot(figure('How often each policy asks a teacher, per step', 'plot-queries'), x, curve('query'), 'query rate');
+    const codes = s.step_codes.map((c, i) => [c, i]).filter(([c]) => c.startsWith('ask '));
+    const asking = names.filter((p) => (s.policies[p].metrics.query_frac?.mean ?? 0) > 0);
+    for (const p of asking.slice(0, 4)) {
+      const rows = s.policies[p].curves.action ?? [];
+      linePlot(figure(`Which teacher ${p} asks, per step (the paper's Figure 6)`, `plot-teachers-${names.indexOf(p)}`), x,
+        codes.map(([c, i]) => ({ label: c.slice(4), values: smooth(rows[i] ?? []) })), 'rate');
+    }
+    const l2 = (key) => names.map((p) => s.policies[p].l2?.[key] ?? {});
+    barPlot(figure('Utility estimate error ||u_hat - u||_2 at the end: median, quartiles (the paper\'s Figure 5)', 'plot-l2'), names,
+      l2('utility_l2').map((q) => q.median), l2('utility_l2').map((q) => q.q25), l2('utility_l2').map((q) => q.q75), 'L2 error');
+    status(`${names.length} policies.`);
+  }
+
+  async function load(file) {
+    try {
+      render(JSON.parse(await file.text()), file.name);
+    } catch (error) {
+      status(`${file.name}: ${error.message}`, true);
+    }
+  }
+
+  function start() {
+    const inline = document.getElementById('hublab-summary');
+    if (inline && inline.textContent.trim()) {
+      try { render(JSON.parse(inline.textContent), 'this file'); } catch (error) { status(error.message, true); }
+      $('#report-open').hidden = true;
+    } else {
+      const url = new URLSearchParams(location.search).get('summary');
+      if (url) {
+        fetch(url).then((r) => { if (!r.ok) throw new Error(`HTTP ${r.status}`); return r.json(); })
+          .then((s) => render(s, url)).catch((error) => status(`${url}: ${error.message}`, true));
+      }
+    }
+    $('#report-smooth').addEventListener('change', () => { if (current) render(...current); });
+    $('#report-file').addEventListener('change', (e) => { if (e.target.files[0]) load(e.target.files[0]); });
+    const zone = $('#report-open');
+    zone.addEventListener('dragover', (e) => { e.preventDefault(); zone.classList.add('hx-drop'); });
+    zone.addEventListener('dragleave', () => zone.classList.remove('hx-drop'));
+    zone.addEventListener('drop', (e) => { e.preventDefault(); zone.classList.remove('hx-drop'); if (e.dataTransfer.files[0]) load(e.dataTransfer.files[0]); });
+    new ResizeObserver(() => { for (const [u, el] of plots) if (el.clientWidth > 0 && Math.abs(el.clientWidth - u.width) > 2) u.setSize({ width: el.clientWidth, height: 240 }); })
+      .observe($('#report-figures'));
+  }
+  window.hublabReport = { render };
+  if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', start); else start();
+})();
