@@ -82,6 +82,15 @@ exp=(experiment paper-recommendation -t 1217 1245 3514 -r 4 -n 300 -q -p random 
 expect_same e1/summary.json e2/summary.json "summaries with 1 and 2 jobs"
 [ "$(wc -l <e1/episodes.jsonl)" -eq 37 ] && ok || fail "36 episodes and a header"
 grep -q "oracle" e1.txt && ok || fail "the table lists the oracle"
+# report.html: the summary inside, intact (its "</" escaped as "<\/"), no script or style loaded from beside it
+grep -q '<script id="hublab-summary" type="application/json">{' e1/report.html && ok || fail "report.html carries the summary"
+! grep -q '<script src=\|<link rel="stylesheet"' e1/report.html && ok || fail "report.html is self-contained"
+node -e '
+const fs = require("fs");
+const page = fs.readFileSync(process.argv[1], "utf8");
+const inline = page.match(/<script id="hublab-summary" type="application\/json">([^]*?)<\/script>/)[1];
+const a = JSON.stringify(JSON.parse(inline)), b = JSON.stringify(JSON.parse(fs.readFileSync(process.argv[2], "utf8")));
+process.exit(a === b ? 0 : 1);' e1/report.html e1/summary.json && ok || fail "report.html's summary equals summary.json"
 
 # --- an existing results file is neither overwritten nor mixed with another configuration
 expect_error 2 "exists: pass --resume" -- "$hublab" "${exp[@]}" -o e1

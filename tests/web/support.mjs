@@ -68,16 +68,23 @@ export function scoreboard(page, prefix = '') {
     ret: Number(r.querySelector('[data-testid=return]').textContent), queries: r.children[3].textContent })));
 }
 
-// The native CLI's discounted expected return after `upTo` steps (default:
-// all) of an episode of `steps` steps (planners look to the episode's end, so
-// a shorter episode is another episode).
-export function nativeReturn({ scenario = 'paper-recommendation', task = '1217', policy, seed = 1, steps, upTo = steps }) {
+function nativeSteps({ scenario = 'paper-recommendation', task = '1217', policy, seed = 1, steps }) {
   const args = ['run', scenario, '-p', policy, '-s', String(seed), '-n', String(steps), '-f', 'jsonl'];
   if (task) args.push('-t', task);
   const r = spawnSync(cli, args, { encoding: 'utf8' });
   assert.equal(r.status, 0, r.stderr);
+  return r.stdout.trim().split('\n').map((line) => JSON.parse(line));
+}
+
+// How many of the native episode's steps asked a teacher.
+export const nativeQueries = (episode) => nativeSteps(episode).filter((s) => s.action_name.startsWith('ask')).length;
+
+// The native CLI's discounted expected return after `upTo` steps (default:
+// all) of an episode of `steps` steps (planners look to the episode's end, so
+// a shorter episode is another episode).
+export function nativeReturn({ upTo, ...episode }) {
   let g = 1, sum = 0;
-  for (const line of r.stdout.trim().split('\n').slice(0, upTo)) { g *= 0.99; sum += g * JSON.parse(line).expected_reward; }
+  for (const step of nativeSteps(episode).slice(0, upTo ?? episode.steps)) { g *= 0.99; sum += g * step.expected_reward; }
   return sum;
 }
 

@@ -236,7 +236,7 @@ export class Explorer {
     on('copy-link', 'click', () => this.copy(this.shareUrl(), 'Link copied.'));
     on('copy-embed', 'click', () => this.showEmbedCode());
     this.editor = new ScenarioEditor({ json: this.part('json'), check: this.part('json-check'), apply: this.part('apply'), form: this.part('form') }, {
-      check: (text) => this.request('check', 'checked', { scenario: text }).then((m) => m.result),
+      check: (text) => this.checkScenario(text),
       apply: (scenario) => this.applyScenario(scenario),
     });
     // Keyboard shortcuts, when focus is in this view but not in a field (or on the page, for the page's one view).
@@ -280,7 +280,17 @@ export class Explorer {
     this.open();
   }
 
-  applyScenario(scenario) {
+  // {ok, facts} or {ok: false, field, reason, message}, from the core.
+  checkScenario(text) { return this.request('check', 'checked', { scenario: text }).then((m) => m.result); }
+
+  // A scenario from the editor replaces the current one only if it checks:
+  // otherwise its error shows and the last good episodes stay.
+  async applyScenario(scenario) {
+    const result = await this.checkScenario(JSON.stringify(scenario));
+    if (!result.ok) {
+      this.status(`The scenario was not applied: ${result.message}`, true);
+      return;
+    }
     this.custom = scenario;
     this.config['scenario-json'] = JSON.stringify(scenario);
     this.config['scenario-url'] = '';
@@ -290,7 +300,7 @@ export class Explorer {
   }
 
   async randomWorld() {
-    const result = await this.request('check', 'checked', { scenario: JSON.stringify(this.info?.scenario ?? this.scenarioValue()) });
+    const result = await this.checkScenario(JSON.stringify(this.info?.scenario ?? this.scenarioValue()));
     if (!result.ok) return;
     const f = result.facts;
     const states = Math.min(MAX_SEED, f.utility_vectors * f.distributions_per_arm ** f.arms);
@@ -354,8 +364,8 @@ export class Explorer {
       case 'scenario': this.editor.show(m.scenario, this.info?.task ?? ''); break;
       case 'policies': this.schemas = m.policies; this.renderPolicies(); break;
       case 'cancelled':
-        this.status('Cancelled. The configuration is reopened; press Play to run it again.');
         this.open();
+        this.notice('Cancelled: the computation was stopped (the worker restarted) and the configuration reopened.');
         break;
       case 'error':
         this.unmark();
@@ -377,12 +387,18 @@ export class Explorer {
       items: items.map(() => ({ mean: [], hi: [], lo: [] })), teachers: teachers.map(() => []), asked: teachers.map(() => 0),
       nQueries: 0, events: [], insight: null }));
     this.fillTasks();
-    this.setUpFigures();
+    // A reset of the same shape keeps its figures (and their canvases): only the data goes.
+    const shape = JSON.stringify([this.labels, items, arms, teachers, this.info.truth.utility]);
+    if (shape !== this.figureShape) { this.figureShape = shape; this.setUpFigures(); }
     this.part('log').replaceChildren();
     this.showStep(null);
-    if (this.custom) this.editor.show(this.custom, this.info.task);
-    else this.channel.send({ type: 'scenario', preset: this.config.scenario });
     const source = JSON.stringify(this.scenarioValue());
+    const editorSource = `${source} ${this.info.task}`;
+    if (editorSource !== this.editorSource) {   // the editor shows the scenario and the world in use
+      this.editorSource = editorSource;
+      if (this.custom) this.editor.show(this.custom, this.info.task);
+      else this.channel.send({ type: 'scenario', preset: this.config.scenario });
+    }
     if (source !== this.policiesFor) {   // option schemas depend on the scenario only
       this.policiesFor = source;
       this.channel.send({ type: 'policies', scenario: this.scenarioValue() });
@@ -419,7 +435,9 @@ export class Explorer {
       this.setPlaying(false);
       this.status(`Done: ${m.t} steps.`);
     }
-    if (!this.config.turbo || m.done || !this.playing) this.scheduleDraw(m.done || !this.playing);
+    // At once when the run ends or the rows of t = 0 arrive: what the status says is what the page shows.
+    if (m.done || m.policies[0].from === 0) this.redraw(true);
+    else if (!this.config.turbo || !this.playing) this.scheduleDraw(!this.playing);
     else this.status(`Playing (turbo): step ${m.t} of ${this.info.steps}...`);
   }
 
@@ -537,7 +555,7 @@ export class Explorer {
       const row = document.createElement('tr');
       row.dataset.policy = label;
       const color = POLICY_COLORS[i === this.labels.length - 1 ? POLICY_COLORS.length - 1 : i];
-      const value = seeds ? `${fmt(seeds[i].mean.at(-1))} +- ${fmt(seeds[i].hi.at(-1) - seeds[i].mean.at(-1))}` : (d.reward[idx] ?? 0).toFixed(3);
+      const value = seeds ? `${seeds[i].mean.at(-1).toFixed(3)} +- ${(seeds[i].hi.at(-1) - seeds[i].mean.at(-1)).toFixed(3)}` : (d.reward[idx] ?? 0).toFixed(3);
       row.innerHTML = `<th scope="row"><span style="color:${color}" aria-hidden="true">&#9632;</span> ${escapeHtml(label)}</th><td class="num">${seeds ? `${this.seedRuns[0].length} seeds` : d.t[idx] ?? 0}</td>` +
         `<td class="num" data-testid="return">${value}</td><td class="num">${seeds ? '' : d.queries[idx] ?? 0}</td>`;
       return row;
@@ -603,7 +621,7 @@ export class Explorer {
     const v = encodeURIComponent(this.version);
     return `<script type="module" src="${this.baseUrl}hub-explorer.js?v=${v}"></script>\n` +
       `<hub-explorer${toAttributes(config)} version="${escapeHtml(this.version)}" label="${escapeHtml(title)}"></hub-explorer>\n\n` +
-      `<!-- where scripts are not allowed: -->\n<iframe src="${this.baseUrl}embed.html?${this.query()}&amp;v=${v}" title="${escapeHtml(title)}" style="width:100%;border:0" loading="lazy"></iframe>`;
+      `<!-- where scripts are not allowed: -->\n<iframe src="${escapeHtml(`${this.baseUrl}embed.html?${this.query()}&v=${v}`)}" title="${escapeHtml(title)}" style="width:100%;border:0" loading="lazy"></iframe>`;
   }
 
   showEmbedCode() {

@@ -1,0 +1,204 @@
+// The explorer's tools, each used as a person would: the scenario editor (a
+// broken scenario shows its field and keeps the last good state; the form's
+// edits run and travel in the URL), the policy options form, exports, the
+// N-seed mode against the native CLI, cancel, the guard against replaying a
+// configuration that hung, and the module's heap over 1,000 resets.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, nativeQueries, shot } from './support.mjs';
+
+let env;
+before(async () => { env = await startBrowser(); });
+after(async () => { await env?.close(); });
+
+async function openExplorer(query, options) {
+  const p = await newPage(env.browser, options);
+  await p.page.goto(`${env.base}/index.html${query}`);
+  await waitForStatus(p.page, /Press Play/, { timeout: 30000 });
+  return p;
+}
+
+test('a broken scenario shows the field error inline and keeps the last good state', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&seed=4&steps=30');
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  const good = await scoreboard(page);
+  await page.locator('[data-part=editor] summary').click();
+  await page.waitForFunction(() => document.querySelector('[data-role=json]').value.includes('"teachers"'));
+  const broken = JSON.parse(await page.locator('[data-role=json]').inputValue());
+  broken.teachers[1].beta = -2;
+  await page.locator('[data-role=json]').fill(JSON.stringify(broken, null, 2));
+  await page.waitForFunction(() => /teachers\[1\]\.beta/.test(document.querySelector('[data-role=json-check]').textContent));
+  assert.match(await page.locator('[data-role=json-check]').textContent(), /^teachers\[1\]\.beta: /);
+  assert.equal(await page.locator('[data-role=json]').getAttribute('aria-invalid'), 'true');
+  await page.locator('[data-role=apply]').click();
+  await page.waitForFunction(() => document.querySelector('[data-role=status]').classList.contains('hx-error'));
+  assert.match(await page.locator('[data-role=status]').textContent(), /teachers\[1\]\.beta/);
+  assert.deepEqual(await scoreboard(page), good, 'the last good episodes stay on screen');
+  await page.locator('[data-role=json]').fill('{"items": ["a", "b"], ');
+  await page.waitForFunction(() => /not valid JSON/.test(document.querySelector('[data-role=json-check]').textContent));
+  await page.screenshot({ path: shot('explorer-editor-error.png') });
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('the scenario form edits a teacher; the edit runs, travels in the URL and reproduces', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&seed=4&steps=30');
+  await page.locator('[data-part=editor] summary').click();
+  const beta = page.locator('[data-path="teachers.1.beta"]');
+  await beta.waitFor();
+  await beta.fill('0.5');
+  await beta.dispatchEvent('change');
+  await waitForStatus(page, /Press Play/);
+  assert.match(page.url(), /scenario-json=/);
+  assert.equal(await page.locator('[data-role=scenario]').inputValue(), '(custom)');
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  const board = await scoreboard(page);
+  // The same scenario edited by hand, run by the native CLI.
+  const scenario = JSON.parse(new URL(page.url()).searchParams.get('scenario-json'));
+  assert.equal(scenario.teachers[1].beta, 0.5);
+  const file = `${env.tmp ?? '/tmp'}/hublab-web-edited-${process.pid}.json`;
+  fs.writeFileSync(file, JSON.stringify(scenario));
+  const native = nativeReturn({ scenario: file, task: '', policy: 'myopic', seed: 4, steps: 30 });
+  fs.rmSync(file);
+  assert.ok(Math.abs(board[0].ret - native) < 0.0005 + 1e-9, `edited scenario: page ${board[0].ret}, native ${native}`);
+  const again = await openExplorer(new URL(page.url()).search);
+  await again.page.locator('[data-role=play]').click();
+  await waitForStatus(again.page, /^Done/);
+  assert.deepEqual(await scoreboard(again.page), board);
+  assert.deepEqual(errors.concat(again.errors), []);
+  await again.close();
+  await close();
+});
+
+test('the options form comes from the schemas and writes the policy specification', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=paper-recommendation&task=1217&policies=naive&seed=1&steps=80');
+  await page.locator('[data-role=policies] .hx-options summary').click();
+  const T = page.locator('[data-role=policies] [data-key=T]');
+  assert.equal(await T.inputValue(), '50');
+  assert.equal(await T.getAttribute('min'), '0');
+  await T.fill('20');
+  await T.dispatchEvent('change');
+  await page.locator('[data-role=policies] select[data-key=teacher]').selectOption('3');
+  await waitForStatus(page, /Press Play/);
+  await page.waitForFunction(() => /policies=naive%3AT%3D20%2Cteacher%3D3/.test(location.search));
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  const board = await scoreboard(page);
+  assert.equal(board[0].policy, 'naive:T=20,teacher=3');
+  const native = nativeReturn({ policy: 'naive:T=20,teacher=3', steps: 80 });
+  assert.equal(board[0].queries, String(nativeQueries({ policy: 'naive:T=20,teacher=3', steps: 80 })));
+  assert.ok(Math.abs(board[0].ret - native) < 0.0005 + 1e-9, `page ${board[0].ret}, native ${native}`);
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('exports carry the version, the seed and the configuration, and the rows of every policy', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic;random&seed=9&steps=25');
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  const version = await page.evaluate(() => window.__hublab.version);
+  const read = async (format) => {
+    const [download] = await Promise.all([page.waitForEvent('download'), page.locator(`[data-role=export][data-format=${format}]`).click()]);
+    return { name: download.suggestedFilename(), text: fs.readFileSync(await download.path(), 'utf8') };
+  };
+  const csv = await read('csv');
+  assert.match(csv.name, /^hublab-fruit-taskfigure-1-seed9-t25\.csv$/);
+  const lines = csv.text.trimEnd().split('\n');
+  assert.equal(lines[0], `# hublab ${version}`);
+  assert.equal(lines[1], '# seed 9');
+  const config = JSON.parse(lines[2].slice('# config '.length));
+  assert.deepEqual([config.scenario, config.seed, config.steps, config.policies], ['fruit', 9, 25, ['myopic', 'random']]);
+  assert.match(lines[4], /^policy,t,/);
+  const rows = lines.slice(5);
+  assert.equal(rows.length, 3 * 25, 'myopic, random and the oracle, 25 steps each');
+  assert.deepEqual([...new Set(rows.map((r) => r.split(',')[0]))], ['myopic', 'random', 'oracle']);
+  const jsonl = (await read('jsonl')).text.trimEnd().split('\n').map((l) => JSON.parse(l));
+  assert.equal(jsonl[0].hublab_version, version);
+  assert.equal(jsonl.length, 1 + 75);
+  assert.equal(jsonl[1].policy, 'myopic');
+  const records = JSON.parse((await read('json')).text);
+  assert.equal(records.episodes.length, 3);
+  assert.equal(records.seed, 9);
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('N-seed mode: the mean and 95% band over seeds match the native CLI', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&seed=20&steps=40&mode=seeds&seeds=6');
+  assert.equal(await page.locator('[data-plot=seeds]').isVisible(), true);
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done: 6 seeds/);
+  const returns = [20, 21, 22, 23, 24, 25].map((seed) => nativeReturn({ scenario: 'fruit', task: '', policy: 'myopic', seed, steps: 40 }));
+  const mean = returns.reduce((a, b) => a + b) / 6;
+  const sd = Math.sqrt(returns.reduce((a, r) => a + (r - mean) ** 2, 0) / 5);
+  const half = 2.571 * sd / Math.sqrt(6);
+  const [m, h] = (await scoreboard(page))[0].text.split(' +- ').map(Number);
+  assert.ok(Math.abs(m - mean) < 0.0005 + 1e-9, `mean: page ${m}, native ${mean}`);
+  assert.ok(Math.abs(h - half) < 0.0005 + 1e-9, `95% half-width: page ${h}, native ${half}`);
+  assert.match(await page.locator('[data-plot=seeds] [data-role=summary]').textContent(), /over 6 seeds/);
+  await page.screenshot({ path: shot('explorer-seeds.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('Cancel stops a long computation at once and the view works again', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=paper-recommendation&task=1217&policies=ats:queries=20000&seed=1&steps=2000');
+  await page.locator('[data-role=play]').click();
+  await page.waitForTimeout(500);
+  await page.locator('[data-role=cancel]').click();
+  await page.waitForFunction(() => /^Cancelled/.test(document.querySelector('[data-role=notice]').textContent), null, { timeout: 10000 });
+  await waitForStatus(page, /Press Play/, { timeout: 10000 });
+  await page.locator('[data-role=step]').click();
+  await page.waitForFunction(() => document.querySelector('[data-role=scoreboard] tbody tr td').textContent === '1');
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('a configuration that hung is not replayed on reload', async () => {
+  const query = '?scenario=fruit&policies=myopic&seed=3&steps=50';
+  const { page, errors, close } = await openExplorer(query);
+  const key = await page.evaluate(() => `hublab-busy:${location.search.slice(1)}`);
+  await page.evaluate((k) => localStorage.setItem(k, 'open'), key);   // as if the page had died while opening
+  await page.reload();
+  await waitForStatus(page, /^Not opened/);
+  assert.equal(await page.locator('[data-role=scoreboard] tbody tr').count(), 0);
+  await page.locator('[data-role=notice] button').click();
+  await waitForStatus(page, /Press Play/);
+  assert.equal(await page.evaluate((k) => localStorage.getItem(k), key), null);
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test("the module's heap stays flat over 1,000 resets", async () => {
+  const { page, errors, close } = await openExplorer('?scenario=paper-recommendation&task=1217&policies=ats-posterior;naive;myopic&seed=1&steps=300');
+  const heapAfter = (n) => page.evaluate(async (count) => {
+    const view = window.__hublab;
+    for (let i = 0; i < count; i++) {
+      const opened = new Promise((resolve) => view.root.addEventListener('hub-opened', resolve, { once: true }));
+      view.restart();
+      await opened;
+    }
+    return view.heapBytes();
+  }, n);
+  const warm = await heapAfter(50);
+  const later = await heapAfter(1000);
+  // Anything kept per reset would add at least 1,000 x 8 bytes; allocator bookkeeping may move a few hundred.
+  assert.ok(later - warm < 1000, `heap after 50 resets ${warm} B, after 1,050 ${later} B`);
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('Copy embed code gives a version-pinned snippet with a title', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&seed=3&steps=50&hide=log');
+  await page.locator('[data-role=copy-embed]').click();
+  const code = await page.locator('[data-role=embed-code]').inputValue();
+  const version = await page.evaluate(() => window.__hublab.version);
+  assert.match(code, new RegExp(`<script type="module" src="http://127\\.0\\.0\\.1:\\d+/hub-explorer\\.js\\?v=${version}"></script>`));
+  assert.match(code, /<hub-explorer scenario="fruit" policies="myopic" seed="3" steps="50" hide="log" version="[^"]+" label="hublab explorer: myopic on fruit"><\/hub-explorer>/);
+  assert.match(code, /<iframe src="[^"]*embed\.html\?scenario=fruit&amp;policies=myopic&amp;seed=3&amp;steps=50&amp;hide=log&amp;v=[^"]+" title="hublab explorer: myopic on fruit"/);
+  assert.deepEqual(errors, []);
+  await close();
+});

@@ -1,0 +1,66 @@
+// Experiment reports in the browser: the report.html that `hublab experiment`
+// writes opens from disk (file://, nothing beside it) and draws the figures
+// and tables of its summary; the web report page draws a summary.json given
+// by URL or picked as a file, and names the field a wrong file lacks.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { spawnSync } from 'node:child_process';
+import { pathToFileURL } from 'node:url';
+import { startBrowser, newPage, cli, dist, shot } from './support.mjs';
+
+let env, out;
+before(async () => {
+  env = await startBrowser();
+  out = fs.mkdtempSync(path.join(os.tmpdir(), 'hublab-report-'));
+  const r = spawnSync(cli, ['experiment', 'fruit', '-p', 'myopic', 'naive:T=20', 'random', 'oracle', '-r', '3', '-n', '80', '-o', out, '-q'], { encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+});
+after(async () => { await env?.close(); fs.rmSync(out, { recursive: true, force: true }); });
+
+async function checkReport(page, summary) {
+  await page.waitForFunction(() => /policies\./.test(document.getElementById('report-status').textContent));
+  assert.equal(await page.locator('#report-title').textContent(), `Experiment report: ${summary.scenario}`);
+  const rows = await page.$$eval('#report-tables table:first-child tbody tr', (r) => r.map((tr) => [...tr.children].map((c) => c.textContent)));
+  assert.deepEqual(rows.map((r) => r[0]), summary.config.policies, 'one row per policy, in the experiment\'s order');
+  const myopic = summary.policies.myopic.metrics.discounted_return;
+  assert.equal(rows[0][1], myopic.mean.toFixed(1), 'one task: the mean alone, no SE');
+  assert.ok(await page.$$eval('#report-figures canvas', (c) => c.length) >= 5, 'return, best arm, queries, teachers, L2');
+}
+
+test('hublab experiment writes a self-contained report.html that draws its summary', async () => {
+  const summary = JSON.parse(fs.readFileSync(path.join(out, 'summary.json'), 'utf8'));
+  assert.equal(summary.hublab_version.length > 0, true);
+  const html = fs.readFileSync(path.join(out, 'report.html'), 'utf8');
+  assert.doesNotMatch(html, /<script src=|<link rel="stylesheet" href=/, 'nothing loaded from beside it');
+  const { page, errors, close } = await newPage(env.browser);
+  const requests = [];
+  page.on('request', (r) => requests.push(r.url()));
+  await page.goto(pathToFileURL(path.join(out, 'report.html')).href);
+  await checkReport(page, summary);
+  assert.deepEqual(requests.filter((u) => !u.startsWith('file:') && !u.startsWith('data:')), [], 'no network');
+  assert.equal(await page.locator('#report-open').isVisible(), false);
+  await page.locator('#report-smooth').check();
+  await page.waitForTimeout(200);
+  await page.screenshot({ path: shot('report.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('the report page reads a summary.json by URL or file, and names what a wrong file lacks', async () => {
+  const summary = JSON.parse(fs.readFileSync(path.join(out, 'summary.json'), 'utf8'));
+  fs.writeFileSync(path.join(dist, 'test-summary.json'), JSON.stringify(summary));
+  const { page, errors, close } = await newPage(env.browser);
+  await page.goto(`${env.base}/report.html?summary=test-summary.json`);
+  await checkReport(page, summary);
+  const wrong = path.join(out, 'wrong.json');
+  fs.writeFileSync(wrong, JSON.stringify({ scenario: 'x', steps: 3, step_codes: [], policies: { a: { metrics: {}, curves: {} } } }));
+  await page.locator('#report-file').setInputFiles(wrong);
+  await page.waitForFunction(() => document.getElementById('report-status').classList.contains('hx-error'));
+  assert.equal(await page.locator('#report-status').textContent(), 'wrong.json: summary.policies["a"].teacher_share: is required');
+  fs.rmSync(path.join(dist, 'test-summary.json'));
+  assert.deepEqual(errors, []);
+  await close();
+});
