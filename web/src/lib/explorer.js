@@ -134,7 +134,11 @@ export class Explorer {
     for (const el of this.all('[data-part]')) el.hidden = hidden.has(el.dataset.part);
     const plots = new Set(this.config.plots.length ? this.config.plots : PLOTS);
     for (const el of this.all('[data-plot]')) if (el.dataset.plot !== 'seeds') el.hidden = !plots.has(el.dataset.plot) || this.config.mode === 'seeds';
-    this.part('seeds').closest('label').hidden = this.config.mode !== 'seeds';
+    const seeds = this.config.mode === 'seeds';
+    this.part('seeds').closest('label').hidden = !seeds;
+    // Many seeds have one plot; the step-by-step parts belong to a single episode.
+    for (const part of ['planner', 'log', 'scrub']) if (seeds) this.root.querySelector(`[data-part=${part}]`).hidden = true;
+    this.part('step').disabled = seeds;
     this.all('[data-plot=seeds]')[0].hidden = this.config.mode !== 'seeds';
     this.root.classList.toggle('hx-no-controls', !this.config.controls);
   }
@@ -489,10 +493,10 @@ export class Explorer {
       }),
       teachers: fig('teachers', { series: info.teachers.map((name, m) => ({ label: name, stroke: SERIES_COLORS[(m + 5) % SERIES_COLORS.length], width: 2 })), yLabel: 'queries' }),
       seeds: fig('seeds', {
-        series: labels.flatMap((l, i) => [policyLine(l, i), { label: `${l} lo`, stroke: policyLine(l, i).stroke, width: 0, points: { show: false } },
+        series: labels.flatMap((l, i) => [{ ...policyLine(l, i), points: { show: false } }, { label: `${l} lo`, stroke: policyLine(l, i).stroke, width: 0, points: { show: false } },
           { label: `${l} hi`, stroke: policyLine(l, i).stroke, width: 0, points: { show: false } }]),
         bands: labels.map((l, i) => ({ series: [3 + 3 * i, 2 + 3 * i], fill: `${policyLine(l, i).stroke}2a` })),
-        yLabel: 'mean return', legend: true,
+        yLabel: 'mean return', legend: true, legendHide: labels.flatMap((_, i) => [3 * i + 1, 3 * i + 2]),
       }),
     };
     const caption = (key, text) => { this.root.querySelector(`[data-plot="${key}"] [data-role=caption]`).innerHTML = text; };

@@ -10,7 +10,8 @@ const TABLE_ROWS = 11;
 export class Figure {
   // el: the figure's element with [data-role=plot|summary|table] inside;
   // onCursor(index) is called when the keyboard moves the cursor.
-  constructor(el, { series, yLabel, bands, legend = true, onCursor }) {
+  // legendHide: indices into series whose legend rows are left out (a band's edges).
+  constructor(el, { series, yLabel, bands, legend = true, legendHide = [], onCursor }) {
     this.el = el;
     this.series = series;
     this.plotEl = el.querySelector('[data-role=plot]');
@@ -22,6 +23,8 @@ export class Figure {
       axes: [{ label: 't', stroke: 'currentColor', grid: { stroke: '#8884' } }, { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
       series: [{ label: 't' }, ...series], bands,
     }, [[]].concat(series.map(() => [])), this.plotEl);
+    const rows = this.plot.root.querySelectorAll('.u-legend .u-series');
+    for (const i of legendHide) if (rows[i + 1]) rows[i + 1].hidden = true;
     this.resize = new ResizeObserver(() => {
       const w = this.plotEl.clientWidth;
       if (w > 0 && Math.abs(w - this.plot.width) > 2) this.plot.setSize({ width: w, height: 210 });
