@@ -6,7 +6,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, nativeQueries, shot } from './support.mjs';
+import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, nativeQueries, dist, shot } from './support.mjs';
 
 let env;
 before(async () => { env = await startBrowser(); });
@@ -201,4 +201,36 @@ test('Copy embed code gives a version-pinned snippet with a title', async () => 
   assert.match(code, /<iframe src="[^"]*embed\.html\?scenario=fruit&amp;policies=myopic&amp;seed=3&amp;steps=50&amp;hide=log&amp;v=[^"]+" title="hublab explorer: myopic on fruit"/);
   assert.deepEqual(errors, []);
   await close();
+});
+
+test('a scenario by URL (scenario-url) runs, and Random world picks a state of its grid', async () => {
+  fs.copyFileSync(new URL('../wasm/fixtures/clinic.json', import.meta.url), `${dist}/test-clinic.json`);
+  try {
+    const { page, errors, close } = await openExplorer('?scenario-url=test-clinic.json&policies=myopic&seed=2&steps=30');
+    assert.match(await page.locator('[data-role=scenario]').inputValue(), /\(custom\)/);
+    await page.locator('[data-role=play]').click();
+    await waitForStatus(page, /^Done/);
+    const native = nativeReturn({ scenario: `${dist}/test-clinic.json`, task: '', policy: 'myopic', seed: 2, steps: 30, discount: 0.97 });
+    const board = await scoreboard(page);
+    assert.ok(Math.abs(board[0].ret - native) < 0.0005 + 1e-9, `page ${board[0].ret}, native ${native}`);
+    await page.locator('[data-role=random-world]').click();
+    await page.waitForFunction(() => /[?&]task=\d+/.test(location.search));
+    await waitForStatus(page, /Press Play/);
+    assert.match(await page.locator('[data-role=task] option:checked').textContent(), /^state \d+$/);
+    assert.deepEqual(errors, []);
+    await close();
+  } finally {
+    fs.rmSync(`${dist}/test-clinic.json`);
+  }
+});
+
+test('without JavaScript the page shows its poster and a table of results', async () => {
+  const context = await env.browser.newContext({ javaScriptEnabled: false });
+  const page = await context.newPage();
+  await page.goto(`${env.base}/index.html`);
+  assert.equal(await page.locator('[data-testid=fallback]').isVisible(), true);
+  assert.ok(await page.locator('[data-testid=fallback] tbody tr').count() >= 5);
+  await page.locator('[data-testid=fallback] img').scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.querySelector('[data-testid=fallback] img').naturalWidth > 0);
+  await context.close();
 });

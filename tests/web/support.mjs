@@ -81,10 +81,10 @@ export const nativeQueries = (episode) => nativeSteps(episode).filter((s) => s.a
 
 // The native CLI's discounted expected return after `upTo` steps (default:
 // all) of an episode of `steps` steps (planners look to the episode's end, so
-// a shorter episode is another episode).
-export function nativeReturn({ upTo, ...episode }) {
+// a shorter episode is another episode), discounted by the scenario's `discount`.
+export function nativeReturn({ upTo, discount = 0.99, ...episode }) {
   let g = 1, sum = 0;
-  for (const step of nativeSteps(episode).slice(0, upTo ?? episode.steps)) { g *= 0.99; sum += g * step.expected_reward; }
+  for (const step of nativeSteps(episode).slice(0, upTo ?? episode.steps)) { g *= discount; sum += g * step.expected_reward; }
   return sum;
 }
 
