@@ -21,6 +21,7 @@ add_custom_command(
 add_library(hublab_native STATIC
   cli/scenario_source.cpp
   cli/output_file.cpp
+  cli/validators.cpp
   cli/list_commands.cpp
   cli/run_command.cpp
   cli/bench_command.cpp
@@ -28,6 +29,7 @@ add_library(hublab_native STATIC
   runner/results_file.cpp
   runner/progress.cpp
   runner/parallel_episodes.cpp
+  runner/interrupt.cpp
   report/paper_reference.cpp
   report/summary_table.cpp
   report/report_html.cpp

@@ -14,9 +14,12 @@ add_executable(hublab_core_tests
   model/hub_model_test.cpp
   belief/product_belief_test.cpp
   policy/naive_test.cpp
+  policy/oracle_test.cpp
   registry/policy_registry_test.cpp
   experiment/summary_test.cpp
   experiment/episode_test.cpp
+  experiment/long_episodes_test.cpp
+  scenario/strict_json_test.cpp
   planner/pomcpow_test.cpp
   ats/ats_test.cpp
   api/episode_session_test.cpp

@@ -7,6 +7,7 @@
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
+#include "scenario/strict_json.h"
 #include "scenario/task_select.h"
 
 namespace hublab {
@@ -38,12 +39,7 @@ std::string text_field(const json& doc, const std::string& key, const std::strin
 }  // namespace
 
 SessionConfig parse_session_config(const std::string& text) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ScenarioError("config", std::string("not valid JSON: ") + e.what());
-  }
+  const json doc = parse_strict_json(text, "config", "config");
   if (!doc.is_object()) throw ScenarioError("config", "must be a JSON object");
   for (const auto& [key, value] : doc.items())
     if (key != "scenario" && key != "task" && key != "policy" && key != "seed" && key != "run" && key != "steps" &&

@@ -88,8 +88,11 @@ double HistoryPosteriors::try_derive(int node, int parent, int action, const Obs
     known_[static_cast<std::size_t>(node)] = 0;
     return 0.0;
   }
-  const double inv = 1.0 / total;
-  for (std::size_t i = 0; i < size; ++i) factor[i] *= inv;
+  // Divide, not multiply by 1 / total: an observation the parent all but
+  // rules out can have total below 1 / DBL_MAX (a long episode concentrates an
+  // arm's weights), and its inverse would be +inf, turning weights into
+  // inf or NaN (0 * inf) and every value computed from them into NaN.
+  for (std::size_t i = 0; i < size; ++i) factor[i] /= total;
   known_[static_cast<std::size_t>(node)] = 1;
   if (model_.is_arm(action)) update_mean_distribution(node, action);
   else update_mean_utility(node);

@@ -1,8 +1,12 @@
 // Reference policies of the paper's section 5.1 that need no estimation:
 //   random       uniform over every action (arms and teachers);
 //   random-arms  uniform over the arms;
-//   oracle       always pulls the true best arm (it reads the true state: a
-//                reference line, not an agent).
+//   oracle       the best action given the true state (it reads the true
+//                state: a reference line, not an agent): the truly best arm,
+//                unless every arm is worth less than the cheapest query, whose
+//                answer it does not need but whose cost is then the smaller
+//                loss (paper-recommendation state 3: every arm yields -2 and a
+//                query costs 0). Ties go to the arm.
 #pragma once
 
 #include "policy/policy.h"
@@ -29,7 +33,7 @@ class OraclePolicy : public Policy {
  public:
   // Requires ctx.truth.
   explicit OraclePolicy(const PolicyContext& ctx);
-  int act(const ProductBelief&) override { return best_arm_; }
+  int act(const ProductBelief&) override { return best_action_; }
   // The truth itself: the oracle's estimates are exact.
   Estimates estimates(const ProductBelief& belief) const override;
   PolicyInsight inspect() const override;
@@ -38,6 +42,7 @@ class OraclePolicy : public Policy {
   const HubModel& model_;
   HubState truth_;
   int best_arm_;
+  int best_action_;
 };
 
 PolicyEntry random_policy_entry();       // "random"

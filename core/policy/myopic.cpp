@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace hublab {
 
@@ -29,6 +30,8 @@ int MyopicPolicy::act(const ProductBelief& belief) {
   // Ties (to rounding) are broken uniformly at random: the order of the arms
   // must not matter (in the paper's tasks the first arm is always the best).
   const double best = *std::max_element(q_.begin(), q_.end());
+  for (double q : q_)
+    if (!std::isfinite(q)) throw std::logic_error("myopic: an action value is not finite (a bug: please report the scenario and seed)");
   const double tolerance = 1e-9 * std::max(1.0, std::abs(best));
   int ties = 0;
   for (double q : q_) ties += q >= best - tolerance;

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "scenario/scenario_error.h"
+#include "scenario/strict_json.h"
 
 namespace hublab {
 namespace {
@@ -197,13 +198,7 @@ Scenario scenario_from_json(const json& doc, const ValidationLimits& limits) {
 }
 
 Scenario parse_scenario(const std::string& text, const ValidationLimits& limits) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw ScenarioError("(document)", std::string("not valid JSON: ") + e.what());
-  }
-  return scenario_from_json(doc, limits);
+  return scenario_from_json(parse_strict_json(text, "", "(document)"), limits);
 }
 
 json scenario_to_json(const Scenario& sc) {

@@ -8,6 +8,7 @@
 
 #include "api/episode_session.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "cli/scenario_source.h"
 #include "scenario/scenario_json.h"
 #include "runner/parallel_episodes.h"
@@ -52,7 +53,7 @@ void add_bench_command(CLI::App& app, Action& action) {
   cmd->add_option("scenario", a.scenario, "Preset name or scenario file")->capture_default_str();
   cmd->add_option("-p,--policy", a.policy, "Policy specification")->capture_default_str();
   cmd->add_option("-t,--task", a.task, "Task")->capture_default_str();
-  cmd->add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->check(CLI::Range(0.0, 9007199254740992.0));
+  cmd->add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->check(seed_up_to(std::uint64_t(1) << 53));  // the session's JSON config holds it exactly
   cmd->add_option("--warmup", a.warmup, "Untimed steps first")->capture_default_str()->check(CLI::Range(0, 1'000'000));
   cmd->add_option("-n,--steps", a.steps, "Timed steps")->capture_default_str()->check(CLI::Range(1, 1'000'000));
   add_memory_limit_option(*cmd, a.memory_limit);

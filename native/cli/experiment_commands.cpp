@@ -1,6 +1,7 @@
 // hublab experiment SCENARIO: tasks x runs x policies on all cores, resumable
 // and shardable; hublab merge: joins shards and summarises.
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -11,12 +12,14 @@
 #include "cli/commands.h"
 #include "cli/output_file.h"
 #include "cli/scenario_source.h"
+#include "cli/validators.h"
 #include "experiment/plan.h"
 #include "experiment/suites.h"
 #include "experiment/summary.h"
 #include "api/version.h"
 #include "report/report_html.h"
 #include "report/summary_table.h"
+#include "runner/interrupt.h"
 #include "runner/parallel_episodes.h"
 #include "runner/progress.h"
 #include "runner/results_file.h"
@@ -44,6 +47,21 @@ struct ExperimentArgs {
   bool quiet = false;
   double memory_limit = 4096;
 };
+
+// The default results folder's name for a scenario name: letters, digits,
+// '.', '_' and '-' only, no leading dot, never empty, so that the folder is
+// always a child of results/ ("../../x" becomes "x", "/tmp/y" "tmp-y").
+std::string folder_name(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+    if (keep) out += c;
+    else if (!out.empty() && out.back() != '-') out += '-';
+  }
+  while (!out.empty() && (out.front() == '.' || out.front() == '-')) out.erase(out.begin());
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out.empty() ? "scenario" : out;
+}
 
 using Key = std::tuple<std::string, std::string, int>;
 Key key_of(const EpisodeRecord& r) { return {r.policy, r.task, r.run}; }
@@ -85,7 +103,7 @@ int experiment(const ExperimentArgs& a) {
   cfg.seed = a.seed;
   const auto factories = factories_for(cfg);
   const Shard shard = parse_shard(a.shard);
-  const fs::path dir = a.out.empty() ? fs::path("results") / cfg.scenario.name : fs::path(a.out);
+  const fs::path dir = a.out.empty() ? fs::path("results") / folder_name(cfg.scenario.name) : fs::path(a.out);
   const fs::path file = dir / (shard.count == 1 ? std::string("episodes.jsonl")
                                                 : "episodes.shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".jsonl");
   const nlohmann::json config_json = nlohmann::json::parse(config_to_json(cfg).dump());
@@ -117,17 +135,28 @@ int experiment(const ExperimentArgs& a) {
   }
 
   fs::create_directories(dir);
+  // Starting over (or anew): a summary of other episodes must not stay beside the new results.
+  if (!a.resume)
+    for (const char* stale : {"summary.json", "table.md", "report.html"}) fs::remove(dir / stale);
   ResultsWriter writer(file.string(), config_json, shard.text(), exists && a.resume, keep);
   const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   if (!a.quiet || in_shard != todo.size())
     std::cerr << "hublab: " << in_shard << " episodes in " << (shard.count > 1 ? "shard " + shard.text() : "the experiment") << ", "
               << (in_shard - todo.size()) << " already done; " << jobs << " jobs; results in " << file.string() << "\n";
   Progress progress("episodes", todo.size(), !a.quiet);
-  run_episodes(cfg, factories, todo, jobs, [&](const EpisodeRecord& rec) {
-    writer.append(rec);
-    records.push_back(rec);
-    progress.advance();
-  });
+  install_interrupt_handlers();
+  try {
+    run_episodes(cfg, factories, todo, jobs, [&](const EpisodeRecord& rec) {
+      writer.append(rec);
+      records.push_back(rec);
+      progress.advance();
+    });
+  } catch (const Interrupted& stop) {
+    progress.finish();
+    std::cerr << "hublab: interrupted: " << records.size() << " of " << in_shard << " episodes are in " << file.string()
+              << "; continue with the same command and --resume\n";
+    return 128 + stop.signal;
+  }
   progress.finish();
   if (shard.count > 1) {
     std::cout << "shard " << shard.text() << " complete: " << records.size() << " episodes in " << file.string()
@@ -226,7 +255,7 @@ void add_experiment_commands(CLI::App& app, Action& action) {
   cmd->add_option("-t,--tasks", a.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
   cmd->add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, 1'000'000));
   cmd->add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, 10'000'000));
-  cmd->add_option("-s,--seed", a.seed, "Master seed: with the task and run it fixes each episode")->capture_default_str();
+  cmd->add_option("-s,--seed", a.seed, "Master seed: with the task and run it fixes each episode")->capture_default_str()->check(seed_up_to());
   cmd->add_option("-j,--jobs", a.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
   cmd->add_option("-o,--out", a.out, "Results folder (default: results/<scenario name>)");
   cmd->add_option("--shard", a.shard, "Run only part i of n (1-based) of the episodes")->capture_default_str();

@@ -4,6 +4,7 @@
 
 #include "api/catalog.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "cli/scenario_source.h"
 #include "registry/policy_registry.h"
 #include "scenario/grid.h"
@@ -15,7 +16,7 @@ namespace hublab::cli {
 void add_memory_limit_option(CLI::App& command, double& mebibytes) {
   command.add_option("--memory-limit", mebibytes, "Largest exact belief allowed, in MiB")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(positive_up_to(kMaxMemoryLimitMiB, "MiB"));
 }
 
 ValidationLimits limits_from(double mebibytes) {

@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/output_file.h"
 #include "cli/scenario_source.h"
+#include "cli/validators.h"
 #include "experiment/episode.h"
 #include "experiment/trace.h"
 #include "registry/policy_registry.h"
@@ -62,8 +63,8 @@ void add_run_command(CLI::App& app, Action& action) {
   cmd->add_option("scenario", args.scenario, "Preset name or scenario file")->required();
   cmd->add_option("-p,--policy", args.policy, "Policy specification, e.g. naive:T=50,teacher=2")->capture_default_str();
   cmd->add_option("-t,--task", args.task, "Task name or 1-based state index (default: the scenario's first task)");
-  cmd->add_option("-s,--seed", args.seed, "Master seed")->capture_default_str();
-  cmd->add_option("--run", args.run, "Run index (with the seed and task it fixes the episode)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  cmd->add_option("-s,--seed", args.seed, "Master seed")->capture_default_str()->check(seed_up_to());
+  cmd->add_option("--run", args.run, "Run index (with the seed and task it fixes the episode)")->capture_default_str()->check(integer_in(0, INT32_MAX));
   cmd->add_option("-n,--steps", args.steps, "Steps (default: the scenario's)")->check(CLI::Range(1, 10'000'000));
   cmd->add_option("-f,--format", args.format, "Trace format")->capture_default_str()->check(CLI::IsMember({"csv", "jsonl"}));
   cmd->add_option("-o,--out", args.out, "Trace file (default: standard output)");

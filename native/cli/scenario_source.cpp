@@ -1,5 +1,6 @@
 #include "cli/scenario_source.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +11,8 @@
 namespace hublab::cli {
 
 std::string read_text_file(const std::string& path, const std::string& field) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ScenarioError(field, "\"" + path + "\" is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(field, "cannot read \"" + path + "\"");
   std::ostringstream s;

@@ -1,5 +1,7 @@
 #include "runner/parallel_episodes.h"
 
+#include "runner/interrupt.h"
+
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -23,17 +25,18 @@ void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactor
   std::mutex mutex;
 
   auto worker = [&] {
-    while (!failed) {
+    while (!failed && interrupt_signal() == 0) {
       const std::size_t i = next++;
       if (i >= todo.size()) return;
       const EpisodeKey& key = todo[i];
       try {
         const PolicyFactory& factory = factories[key.policy];
         const auto& model = factory.selection() == Selection::Specific ? specific : general;
-        const EpisodeRecord rec =
-            run_episode(factory, model, config.tasks[key.task], config.seed, key.run, config.steps, steady_seconds);
+        Episode episode(model, factory, config.tasks[key.task], config.seed, key.run, config.steps, steady_seconds);
+        while (!episode.done() && interrupt_signal() == 0) episode.step();
+        if (!episode.done()) return;  // interrupted: the episode is redone on --resume
         std::lock_guard<std::mutex> lock(mutex);
-        on_done(rec);
+        on_done(episode.record());
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!failed.exchange(true)) error = std::current_exception();
@@ -46,6 +49,7 @@ void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactor
   worker();
   for (auto& t : threads) t.join();
   if (error) std::rethrow_exception(error);
+  if (interrupt_signal() != 0) throw Interrupted{interrupt_signal()};
 }
 
 }  // namespace hublab::cli

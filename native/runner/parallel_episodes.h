@@ -16,7 +16,9 @@ double steady_seconds();
 
 // Runs `todo` with `jobs` threads and calls `on_done` (serialised, from the
 // worker threads) with each finished record. The first exception thrown by an
-// episode stops the remaining work and is rethrown here.
+// episode stops the remaining work and is rethrown here; a signal
+// (runner/interrupt.h) stops it too, and Interrupted is thrown once every
+// thread has stopped.
 void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactory>& factories,
                   const std::vector<EpisodeKey>& todo, int jobs, const std::function<void(const EpisodeRecord&)>& on_done);
 

@@ -119,5 +119,62 @@ expect_same e1/summary.json merged2/summary.json "merged overlapping results"
 "$hublab" "${exp[@]}" -s 5 --shard 1/3 -o other >/dev/null
 expect_error 2 "different experiment" -- "$hublab" merge shards other -o merged3
 
+# --- hardening (issue 8): each class of bad input or fault, rejected cleanly
+# numbers beyond double range name their field
+sed 's/"beta": 0.2/"beta": 1e999/' fruit.json >huge_beta.json
+expect_error 2 "huge_beta.json: teachers\[0\].beta: number out of range of a double (1e999)" -- "$hublab" validate huge_beta.json
+sed 's/"discount": 0.99/"discount": -1e999/' fruit.json >huge_discount.json
+expect_error 2 "discount: number out of range" -- "$hublab" run huge_discount.json
+# a key twice is a mistake, not "the last one wins"
+sed 's/"steps": 200/"steps": 200, "steps": 5/' fruit.json >twice.json
+expect_error 2 "twice.json: steps: duplicate key" -- "$hublab" validate twice.json
+# a directory is not a scenario file
+mkdir -p a_folder.json
+expect_error 2 "is a directory, not a file" -- "$hublab" validate a_folder.json
+# scenario names never lead the default results folder out of results/
+for name in '../../escaped' '/tmp/absolute-'"$$" '' '...'; do
+  sed "s#\"name\": \"fruit\"#\"name\": \"$name\"#" fruit.json >named.json
+  rm -rf results
+  "$hublab" experiment named.json -p random -r 1 -n 5 -q >/dev/null 2>&1 || fail "experiment with the name '$name'"
+  found=$(find results -name episodes.jsonl | head -1)
+  case "$found" in results/?*/episodes.jsonl) ok ;; *) fail "the name '$name' put results at '$found'" ;; esac
+done
+[ ! -e ../escaped ] && [ ! -e "/tmp/absolute-$$" ] && ok || fail "a scenario name escaped results/"
+# out-of-range flags are rejected with readable bounds, not changed
+expect_error 2 "seed: must be an integer in \[0, 18446744073709551615\], not -1" -- "$hublab" run fruit -s -1 -n 1
+expect_error 2 "not 18446744073709551616" -- "$hublab" run fruit -s 18446744073709551616 -n 1
+"$hublab" run fruit -s 18446744073709551615 -n 2 >/dev/null && ok || fail "the largest seed is a seed"
+expect_error 2 "memory-limit: must be a number in (0, 1048576\] MiB, not nan" -- "$hublab" validate fruit.json --memory-limit nan
+expect_error 2 "not 1e30" -- "$hublab" experiment fruit --memory-limit 1e30 -o never
+expect_error 2 "run: must be an integer in \[0, 2147483647\], not -1" -- "$hublab" run fruit --run -1
+"$hublab" run fruit --memory-limit 0.5 -n 1 2>&1 | grep -q "17976931" && fail "a bound printed with 300 digits" || ok
+# --force over a finished run leaves no summary of other episodes beside the new results
+"$hublab" experiment fruit -p random oracle -r 2 -n 30 -o forced -q >/dev/null || fail "a run to force over"
+[ -e forced/summary.json ] && [ -e forced/report.html ] && ok || fail "a finished run has its summary and report"
+slow=(experiment fruit -p random ats-posterior:queries=200 -r 30 -n 300 -j 2)  # a few seconds of work
+# interrupt ARGS...: runs hublab ARGS in the background (stderr to int.err), sends Ctrl-C after a second, checks exit 130.
+interrupt() {
+  "$hublab" "$@" >/dev/null 2>int.err &
+  local pid=$!
+  sleep 1
+  kill -INT "$pid"
+  wait "$pid"
+  local code=$?
+  [ "$code" -eq 130 ] && ok || fail "Ctrl-C exits 130 (got $code)"
+}
+interrupt "${slow[@]}" -o forced --force -q
+[ ! -e forced/summary.json ] && [ ! -e forced/table.md ] && [ ! -e forced/report.html ] && ok || fail "--force left the old summary beside new results"
+# Ctrl-C says how to continue, keeps every finished episode, and --resume completes the run
+interrupt "${slow[@]}" -o interrupted
+grep -q "interrupted: .* continue with the same command and --resume" int.err && ok || fail "Ctrl-C says how to resume"
+tail -c 1 interrupted/episodes.jsonl | od -c | grep -q '\\n' && ok || fail "no partial line after Ctrl-C"
+"$hublab" "${slow[@]}" -o interrupted --resume -q >/dev/null 2>&1 || fail "resume after Ctrl-C"
+[ "$(wc -l <interrupted/episodes.jsonl)" -eq 61 ] && ok || fail "resume after Ctrl-C neither loses nor repeats episodes"
+node -e '
+const lines = require("fs").readFileSync(process.argv[1], "utf8").trim().split("\n").slice(1).map((l) => JSON.parse(l));
+process.exit(new Set(lines.map((r) => `${r.policy} ${r.task} ${r.run}`)).size === lines.length ? 0 : 1);' interrupted/episodes.jsonl && ok || fail "no episode twice after resume"
+# myopic's long episodes (the NaN that once ended them at about 4,900 steps)
+"$hublab" run fruit -p myopic -t 1 -n 20000 >/dev/null && ok || fail "myopic runs 20000 steps on fruit state 1"
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
