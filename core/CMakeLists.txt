@@ -7,6 +7,7 @@ add_library(hublab_core STATIC
   scenario/validate.cpp
   scenario/scenario_json.cpp
   scenario/strict_json.cpp
+  scenario/scenario_error.cpp
   scenario/presets.cpp
   scenario/task_select.cpp
   model/hub_model.cpp

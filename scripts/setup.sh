@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Installs what hublab needs on Debian 12, if it is missing: the compilers and
-# build tools, Eigen, Catch2, nlohmann/json, CLI11, Google Benchmark,
+# build tools (clang for the fuzz targets), Eigen, Catch2, nlohmann/json, CLI11, Google Benchmark,
 # Emscripten and Chromium (for the browser tests), all from Debian's packages,
 # then the JS packages from npm. Safe to run again: it installs only
 # what is not there.
 set -euo pipefail
 
-packages=(cmake ninja-build g++ libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev libbenchmark-dev emscripten chromium)
+packages=(cmake ninja-build g++ clang libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev libbenchmark-dev emscripten chromium)
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 

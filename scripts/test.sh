@@ -7,7 +7,8 @@
 #      leaks, and native == wasm traces against the native CLI of step 1);
 #   4. the explorer page (web/) built into web/dist and used in Debian's
 #      Chromium through playwright-core (tests/web), screenshots in build/web-screens;
-#   5. examples/define-a-hub against the installed package and via add_subdirectory.
+#   5. the libFuzzer targets (tests/fuzz), 20 s each from their seed corpus;
+#   6. examples/define-a-hub against the installed package and via add_subdirectory.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -25,6 +26,8 @@ HUBLAB_CLI=build/native/native/hublab HUBLAB_WASM_DIR=build/wasm/wasm node --tes
 echo "== the explorer in Chromium (playwright-core): tests/web"
 HUBLAB_REBUILD_WASM=0 bash scripts/build-web.sh
 HUBLAB_CLI=build/native/native/hublab node --test tests/web/
+echo "== fuzzing smoke run: each libFuzzer target for 20 s from its seed corpus (scripts/fuzz.sh)"
+bash scripts/fuzz.sh 20
 echo "== hublab as a library: examples/define-a-hub against the installed package and via add_subdirectory"
 rm -rf build/install build/example-installed build/example-subdir
 cmake --install build/native --prefix build/install >/dev/null
@@ -37,4 +40,4 @@ build/example-subdir/define_a_hub >build/example-subdir/output.txt
 tail -3 build/example-installed/output.txt
 grep -q '^best arm: ' build/example-installed/output.txt
 cmp build/example-installed/output.txt build/example-subdir/output.txt
-echo "== all suites passed (native, asan+ubsan, wasm, wasm module, explorer, library example)"
+echo "== all suites passed (native, asan+ubsan, wasm, wasm module, explorer, fuzz smoke, library example)"

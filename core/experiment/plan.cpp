@@ -1,6 +1,7 @@
 #include "experiment/plan.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <tuple>
 
@@ -51,16 +52,70 @@ nlohmann::json config_to_json(const ExperimentConfig& c) {
           {"runs", c.runs},                          {"steps", c.steps},   {"seed", c.seed}};
 }
 
+namespace {
+
+// Checked reads for files hublab wrote but a person (or a disk) may have
+// changed: a wrong type or an out-of-range number is a ScenarioError naming
+// the field, never a silent conversion (a JSON float read as an int is
+// undefined behaviour).
+const nlohmann::json& member(const nlohmann::json& d, const std::string& where, const char* key) {
+  if (!d.is_object()) throw ScenarioError(where, "must be a JSON object");
+  const auto it = d.find(key);
+  if (it == d.end()) throw ScenarioError(where + "." + key, "is required");
+  return *it;
+}
+
+std::int64_t integer_in(const nlohmann::json& v, const std::string& field, std::int64_t lo, std::int64_t hi) {
+  if (!v.is_number_integer()) throw ScenarioError(field, "must be an integer");
+  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) throw ScenarioError(field, "out of range");
+  const auto x = v.get<std::int64_t>();
+  if (x < lo || x > hi) throw ScenarioError(field, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return x;
+}
+
+double finite_number(const nlohmann::json& v, const std::string& field) {
+  if (!v.is_number()) throw ScenarioError(field, "must be a number");
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw ScenarioError(field, "must be finite");
+  return x;
+}
+
+std::string text(const nlohmann::json& v, const std::string& field) {
+  if (!v.is_string()) throw ScenarioError(field, "must be a string");
+  return v.get<std::string>();
+}
+
+std::vector<double> numbers(const nlohmann::json& v, const std::string& field) {
+  if (!v.is_array()) throw ScenarioError(field, "must be an array");
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(finite_number(v[i], field + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+}  // namespace
+
 ExperimentConfig config_from_json(const nlohmann::json& doc) {
   ExperimentConfig c;
-  c.scenario = scenario_from_json(doc.at("scenario"));
-  for (const auto& t : doc.at("tasks"))
-    c.tasks.push_back({t.at("name").get<std::string>(), t.at("utility").get<std::vector<double>>(),
-                       t.at("arms").get<std::vector<std::vector<double>>>()});
-  c.policies = doc.at("policies").get<std::vector<std::string>>();
-  c.runs = doc.at("runs").get<int>();
-  c.steps = doc.at("steps").get<int>();
-  c.seed = doc.at("seed").get<std::uint64_t>();
+  c.scenario = scenario_from_json(member(doc, "config", "scenario"));
+  const nlohmann::json& tasks = member(doc, "config", "tasks");
+  if (!tasks.is_array()) throw ScenarioError("config.tasks", "must be an array");
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const std::string f = "config.tasks[" + std::to_string(i) + "]";
+    const nlohmann::json& arms = member(tasks[i], f, "arms");
+    if (!arms.is_array()) throw ScenarioError(f + ".arms", "must be an array");
+    std::vector<std::vector<double>> dists;
+    for (std::size_t k = 0; k < arms.size(); ++k) dists.push_back(numbers(arms[k], f + ".arms[" + std::to_string(k) + "]"));
+    c.tasks.push_back({text(member(tasks[i], f, "name"), f + ".name"), numbers(member(tasks[i], f, "utility"), f + ".utility"), dists});
+  }
+  const nlohmann::json& policies = member(doc, "config", "policies");
+  if (!policies.is_array()) throw ScenarioError("config.policies", "must be an array");
+  for (std::size_t i = 0; i < policies.size(); ++i) c.policies.push_back(text(policies[i], "config.policies[" + std::to_string(i) + "]"));
+  c.runs = static_cast<int>(integer_in(member(doc, "config", "runs"), "config.runs", 1, 1'000'000));
+  c.steps = static_cast<int>(integer_in(member(doc, "config", "steps"), "config.steps", 1, 10'000'000));
+  const nlohmann::json& seed = member(doc, "config", "seed");
+  if (!seed.is_number_integer() || (!seed.is_number_unsigned() && seed.get<std::int64_t>() < 0))
+    throw ScenarioError("config.seed", "must be an integer >= 0");
+  c.seed = seed.get<std::uint64_t>();
   return c;
 }
 
@@ -77,15 +132,35 @@ nlohmann::json record_to_json(const EpisodeRecord& r) {
 
 EpisodeRecord record_from_json(const nlohmann::json& d) {
   EpisodeRecord r;
-  r.policy = d.at("policy").get<std::string>();
-  r.task = d.at("task").get<std::string>();
-  r.run = d.at("run").get<int>();
-  r.sampled_discounted = d.at("sampled_discounted").get<double>();
-  r.sampled_undiscounted = d.at("sampled_undiscounted").get<double>();
-  r.utility_estimate = d.at("utility_estimate").get<std::vector<double>>();
-  r.arm_value_estimate = d.at("arm_value_estimate").get<std::vector<double>>();
-  r.codes = d.at("codes").get<std::vector<int>>();
+  r.policy = text(member(d, "record", "policy"), "record.policy");
+  r.task = text(member(d, "record", "task"), "record.task");
+  r.run = static_cast<int>(integer_in(member(d, "record", "run"), "record.run", 0, 1'000'000));
+  r.sampled_discounted = finite_number(member(d, "record", "sampled_discounted"), "record.sampled_discounted");
+  r.sampled_undiscounted = finite_number(member(d, "record", "sampled_undiscounted"), "record.sampled_undiscounted");
+  r.utility_estimate = numbers(member(d, "record", "utility_estimate"), "record.utility_estimate");
+  r.arm_value_estimate = numbers(member(d, "record", "arm_value_estimate"), "record.arm_value_estimate");
+  const nlohmann::json& codes = member(d, "record", "codes");
+  if (!codes.is_array()) throw ScenarioError("record.codes", "must be an array");
+  r.codes.reserve(codes.size());
+  for (std::size_t i = 0; i < codes.size(); ++i)
+    r.codes.push_back(static_cast<int>(integer_in(codes[i], "record.codes[" + std::to_string(i) + "]", 0, 1'000'000)));
   return r;
+}
+
+void check_record(const ExperimentConfig& cfg, const EpisodeRecord& r) {
+  const std::string what = "record of policy " + r.policy + ", task " + r.task + ", run " + std::to_string(r.run);
+  if (std::find(cfg.policies.begin(), cfg.policies.end(), r.policy) == cfg.policies.end())
+    throw ScenarioError(what, "the policy is not in the experiment");
+  if (std::none_of(cfg.tasks.begin(), cfg.tasks.end(), [&](const Task& t) { return t.name == r.task; }))
+    throw ScenarioError(what, "the task is not in the experiment");
+  if (r.run >= cfg.runs) throw ScenarioError(what, "the run index is beyond the experiment's runs");
+  if (r.codes.size() != static_cast<std::size_t>(cfg.steps))
+    throw ScenarioError(what, "has " + std::to_string(r.codes.size()) + " step codes, not " + std::to_string(cfg.steps));
+  const int codes = cfg.scenario.num_arms() + cfg.scenario.num_teachers();
+  for (int c : r.codes)
+    if (c >= codes) throw ScenarioError(what, "step code " + std::to_string(c) + " is not an action of the scenario");
+  if (r.utility_estimate.size() != cfg.scenario.items.size() || r.arm_value_estimate.size() != cfg.scenario.arms.size())
+    throw ScenarioError(what, "its estimates do not match the scenario's items and arms");
 }
 
 }  // namespace hublab

@@ -52,5 +52,9 @@ ExperimentConfig config_from_json(const nlohmann::json& doc);
 
 nlohmann::json record_to_json(const EpisodeRecord& record);
 EpisodeRecord record_from_json(const nlohmann::json& doc);
+// Checks that a record read back belongs to `cfg` (its policy, task, run,
+// step count, step codes and estimate sizes): ScenarioError otherwise, so a
+// damaged or edited results file cannot reach the summary's arrays.
+void check_record(const ExperimentConfig& cfg, const EpisodeRecord& record);
 
 }  // namespace hublab

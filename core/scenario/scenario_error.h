@@ -7,10 +7,16 @@
 
 namespace hublab {
 
+// `text` with every byte that is not part of a well-formed UTF-8 sequence
+// replaced by '?': messages quote input (a JSON parser's last token can end
+// inside a multi-byte character), and they must stay valid text wherever they
+// go (a JSON reply to the browser, a terminal).
+std::string valid_utf8(const std::string& text);
+
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string field, std::string reason)
-      : std::runtime_error(field + ": " + reason), field_(std::move(field)), reason_(std::move(reason)) {}
+      : std::runtime_error(valid_utf8(field) + ": " + valid_utf8(reason)), field_(valid_utf8(field)), reason_(valid_utf8(reason)) {}
   const std::string& field() const { return field_; }
   const std::string& reason() const { return reason_; }
 

@@ -59,9 +59,13 @@ class StrictBuilder {
       const Frame& f = frames_[i];
       if (f.node->is_array()) {
         const std::size_t index = f.node->size() - (i + 1 < frames_.size() ? 1 : 0);
-        p += "[" + std::to_string(index) + "]";
+        // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + s + "]" here.
+        p += '[';
+        p += std::to_string(index);
+        p += ']';
       } else {
-        p += (p.empty() ? "" : ".") + f.key;
+        if (!p.empty()) p += '.';
+        p += f.key;
       }
     }
     return p.empty() ? "(document)" : p;

@@ -118,6 +118,7 @@ int experiment(const ExperimentArgs& a) {
     if (old.config != config_json)
       throw ScenarioError("--resume", file.string() + " was written by a different configuration (scenario, tasks, policies, runs, steps or seed)");
     if (old.shard != shard.text()) throw ScenarioError("--resume", file.string() + " holds shard " + old.shard + ", not " + shard.text());
+    for (const auto& r : old.records) check_record(cfg, r);
     records = std::move(old.records);
     keep = old.complete_bytes;
     if (old.partial_tail) std::cerr << "hublab: dropping the partial last line of " << file.string() << "\n";
@@ -202,7 +203,9 @@ int merge(const MergeArgs& a) {
     ResultsContents c = read_results(f);
     if (config.is_null()) config = c.config;
     else if (c.config != config) throw ScenarioError("inputs", f + " belongs to a different experiment than " + files.front());
+    const ExperimentConfig file_cfg = config_from_json(c.config);
     for (auto& r : c.records) {
+      check_record(file_cfg, r);
       const auto [it, inserted] = by_key.emplace(key_of(r), r);
       if (!inserted && record_to_json(it->second) != record_to_json(r))
         throw ScenarioError("inputs", "two different results for policy " + r.policy + ", task " + r.task + ", run " + std::to_string(r.run));

@@ -113,3 +113,31 @@ TEST_CASE("shards partition the plan and configs and records round-trip through 
   CHECK(r2.sampled_discounted == r.sampled_discounted);
   CHECK(r2.utility_estimate == r.utility_estimate);
 }
+
+TEST_CASE("a results record read back is checked, not converted (found by fuzz_results_file)") {
+  const EpisodeRecord good{"random", "figure-1", 0, {0, 1, 2}, 1.5, 2.0, {5.0, 5.0}, {5.0, 5.0}};
+  nlohmann::json j = record_to_json(good);
+  CHECK(record_to_json(record_from_json(j)) == j);
+  j["run"] = 2.2e45;  // a JSON float read as an int was undefined behaviour
+  CHECK_THROWS_WITH(record_from_json(j), "record.run: must be an integer");
+  j = record_to_json(good);
+  j["codes"][1] = -4;
+  CHECK_THROWS_WITH(record_from_json(j), "record.codes[1]: out of range [0, 1000000]");
+  j = record_to_json(good);
+  j.erase("task");
+  CHECK_THROWS_WITH(record_from_json(j), "record.task: is required");
+
+  ExperimentConfig cfg;
+  cfg.scenario = load_preset("fruit");
+  cfg.tasks = cfg.scenario.tasks;
+  cfg.policies = {"random"};
+  cfg.runs = 1;
+  cfg.steps = 3;
+  CHECK_NOTHROW(check_record(cfg, good));
+  EpisodeRecord bad = good;
+  bad.codes[2] = 4;  // fruit has 2 arms and 2 teachers: codes 0..3
+  CHECK_THROWS_WITH(check_record(cfg, bad), "record of policy random, task figure-1, run 0: step code 4 is not an action of the scenario");
+  bad = good;
+  bad.run = 1;
+  CHECK_THROWS_WITH(check_record(cfg, bad), "record of policy random, task figure-1, run 1: the run index is beyond the experiment's runs");
+}

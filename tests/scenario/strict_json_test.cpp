@@ -57,3 +57,17 @@ TEST_CASE("scenarios are read strictly") {
   text.insert(text.find('{') + 1, "\"items\": [\"x\", \"y\"], ");
   CHECK_THROWS_WITH(parse_scenario(text, ValidationLimits{}), "items: duplicate key (a key may appear once per object)");
 }
+
+TEST_CASE("error messages are valid UTF-8 whatever the input") {
+  CHECK(valid_utf8("a\xC3\xA9" "b") == "a\xC3\xA9" "b");
+  CHECK(valid_utf8("\xE2\x82\xAC \xF0\x9F\x98\x80") == "\xE2\x82\xAC \xF0\x9F\x98\x80");
+  CHECK(valid_utf8("x\xC3") == "x?");                  // cut short
+  CHECK(valid_utf8("\xC0\xAF") == "??");               // overlong
+  CHECK(valid_utf8("\xED\xA0\x80") == "???");          // a UTF-16 surrogate
+  CHECK(valid_utf8("\xF4\x90\x80\x80") == "????");     // beyond U+10FFFF
+  // A syntax error right after a cut multi-byte character (found by fuzz_session):
+  // the parser's message quotes the partial token.
+  const std::string e = error_of("{\"steps\": 1\xD6}");
+  CHECK(valid_utf8(e) == e);
+  CHECK_NOTHROW(nlohmann::json(e).dump());
+}

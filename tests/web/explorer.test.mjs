@@ -47,6 +47,7 @@ test('playing ATS against naive for 300 steps updates every view and matches the
   for (const key of ['reward', 'regret', 'best', 'entropy', 'items', 'teachers']) {
     assert.equal(await page.$$eval(`[data-plot=${key}] canvas`, (c) => c.length), 1, key);
     assert.match(await page.locator(`[data-plot=${key}] [data-role=summary]`).textContent(), /t = 300/, `${key} has a text summary`);
+    await page.locator(`[data-plot=${key}] details.hx-table summary`).click();   // built when opened
     assert.ok(await page.$$eval(`[data-plot=${key}] [data-role=table] tbody tr`, (r) => r.length) >= 10, `${key} has a data table`);
   }
   // Regret is the oracle's return minus the policy's.

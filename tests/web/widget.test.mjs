@@ -28,6 +28,7 @@ test('widgets start when scrolled into view and run independently on one shared 
   assert.equal((await scoreboard(page, '#widget-b'))[0].t, 0);
   await page.locator('#widget-b [data-role=play]').click();
   await page.locator('#widget-a [data-role=reset]').click();
+  await waitForStatus(page, /Press Play/, { prefix: '#widget-a' });
   await waitForStatus(page, /^Done/, { prefix: '#widget-b' });
   const a = await scoreboard(page, '#widget-a'), b = await scoreboard(page, '#widget-b');
   assert.equal(a[0].t, 0, 'resetting a did not touch b');

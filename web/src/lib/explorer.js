@@ -245,6 +245,14 @@ export class Explorer {
     });
     // Keyboard shortcuts, when focus is in this view but not in a field (or on the page, for the page's one view).
     this.root.addEventListener('keydown', (e) => this.shortcut(e));
+    // Printing shows every data table (print CSS opens them): fill them first.
+    let closed = [];
+    addEventListener('beforeprint', () => {
+      closed = Object.values(this.figures).map((f) => f.tableEl).filter((d) => d && !d.open);
+      for (const f of Object.values(this.figures)) f.fillTable();
+      for (const d of closed) d.open = true;
+    });
+    addEventListener('afterprint', () => { for (const d of closed) d.open = false; closed = []; });
   }
 
   shortcut(e) {
@@ -520,7 +528,7 @@ export class Explorer {
     this.lastDraw = start;
     this.drawPending = false;
     this.drawFrame();
-    if (withTables || this.tablesDue) { for (const f of Object.values(this.figures)) f.fillTable(); this.tablesDue = false; }
+    if (withTables || this.tablesDue) { for (const f of Object.values(this.figures)) f.refreshTable(); this.tablesDue = false; }
     this.timings.draw = Math.max(this.timings.draw, performance.now() - start);
   }
 
@@ -575,7 +583,7 @@ export class Explorer {
       summary: `Mean discounted return over ${n} seeds at t = ${last}: ${this.labels.map((l, i) => `${l} ${fmt(this.seedStats[i].mean[last])} (95% CI ${fmt(this.seedStats[i].lo[last])} to ${fmt(this.seedStats[i].hi[last])})`).join(', ')}.`,
       tableColumns: this.labels.map((_, i) => 3 * i),
     });
-    this.figures.seeds.fillTable();
+    this.figures.seeds.refreshTable();
     this.drawScoreboard();
   }
 

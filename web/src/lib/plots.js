@@ -30,6 +30,10 @@ export class Figure {
       if (w > 0 && Math.abs(w - this.plot.width) > 2) this.plot.setSize({ width: w, height: 210 });
     });
     this.resize.observe(this.plotEl);
+    // The data table is built when someone opens it (or prints), not on every
+    // frame: seven tables rebuilt at the end of a run made a long task.
+    this.tableEl = el.querySelector('details.hx-table');
+    this.tableEl?.addEventListener('toggle', () => { if (this.tableEl.open) this.fillTable(); });
     this.plotEl.tabIndex = 0;
     this.plotEl.setAttribute('role', 'img');
     this.plotEl.addEventListener('keydown', (e) => {
@@ -54,7 +58,10 @@ export class Figure {
     this.tableColumns = tableColumns ?? this.series.map((_, i) => i);
   }
 
-  // The data table, rebuilt on demand (when opened, paused, finished or printed): TABLE_ROWS rows evenly spread.
+  // The data table (TABLE_ROWS rows evenly spread), rebuilt when it is open and the data change, when opened, or to print.
+  refreshTable() { if (this.tableEl?.open) this.fillTable(); }
+
+  // The data table, now.
   fillTable() {
     const table = this.el.querySelector('[data-role=table]');
     if (!table || !this.data) return;
