@@ -13,6 +13,7 @@ add_executable(hublab_core_tests
   scenario/presets_test.cpp
   model/hub_model_test.cpp
   belief/product_belief_test.cpp
+  belief/calibration_test.cpp
   policy/naive_test.cpp
   policy/oracle_test.cpp
   registry/policy_registry_test.cpp
