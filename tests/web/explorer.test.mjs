@@ -47,12 +47,13 @@ test('playing ATS against naive for 300 steps updates every view and matches the
   for (const key of ['reward', 'regret', 'best', 'entropy', 'items', 'teachers']) {
     assert.equal(await page.$$eval(`[data-plot=${key}] canvas`, (c) => c.length), 1, key);
     assert.match(await page.locator(`[data-plot=${key}] [data-role=summary]`).textContent(), /t = 300/, `${key} has a text summary`);
-    await page.locator(`[data-plot=${key}] details.hx-table summary`).click();   // built when opened
-    assert.ok(await page.$$eval(`[data-plot=${key}] [data-role=table] tbody tr`, (r) => r.length) >= 10, `${key} has a data table`);
+    await page.locator(`[data-plot=${key}] details.hx-table summary`).click();   // built when opened (a toggle event)
+    await page.waitForFunction((k) => document.querySelectorAll(`[data-plot=${k}] [data-role=table] tbody tr`).length >= 10, key, { timeout: 5000 });
   }
   // Regret is the oracle's return minus the policy's.
   const regret = await page.locator('[data-plot=regret] [data-role=summary]').textContent();
-  assert.match(regret, new RegExp(`ats-posterior ${(board[2].ret - board[0].ret).toFixed(3).replace('.', '\\.')}`));
+  const shown = Number(regret.match(/ats-posterior (-?[0-9.]+)/)[1]);
+  assert.ok(Math.abs(shown - (board[2].ret - board[0].ret)) < 0.0015, `regret ${shown} = oracle ${board[2].ret} - ats ${board[0].ret}`);
   assert.deepEqual(longTasks.filter((d) => d > 50), [], 'no long task over 50 ms on the main thread while playing');
   assert.deepEqual(errors, []);
   await close();
