@@ -23,13 +23,15 @@ nlohmann::ordered_json scenario_facts(const Scenario& sc) {
   for (const auto& levels : sc.utility_levels) utility_vectors *= static_cast<double>(levels.size());
   const double distributions = sc.arm_distributions.empty() ? simplex_grid_size(sc.num_items(), sc.arm_resolution)
                                                             : static_cast<double>(sc.arm_distributions.size());
+  // Counts as integers where a double holds them exactly (2^53), else as doubles.
+  const auto count = [](double x) { return x <= 9007199254740992.0 ? nlohmann::ordered_json(static_cast<std::uint64_t>(x)) : nlohmann::ordered_json(x); };
   return {{"items", sc.num_items()},
           {"arms", sc.num_arms()},
           {"teachers", sc.num_teachers()},
-          {"utility_vectors", utility_vectors},
-          {"distributions_per_arm", distributions},
+          {"utility_vectors", count(utility_vectors)},
+          {"distributions_per_arm", count(distributions)},
           {"tasks", sc.tasks.size()},
-          {"belief_bytes", belief_memory_bytes(sc)}};
+          {"belief_bytes", count(std::ceil(belief_memory_bytes(sc)))}};
 }
 
 std::string scenario_facts_text(const Scenario& sc) {

@@ -48,8 +48,11 @@ void sort_in_plan_order(const ExperimentConfig& cfg, std::vector<EpisodeRecord>&
 nlohmann::json config_to_json(const ExperimentConfig& c) {
   nlohmann::json tasks = nlohmann::json::array();
   for (const auto& t : c.tasks) tasks.push_back({{"name", t.name}, {"utility", t.utility}, {"arms", t.arms}});
-  return {{"scenario", scenario_to_json(c.scenario)}, {"tasks", tasks},      {"policies", c.policies},
-          {"runs", c.runs},                          {"steps", c.steps},   {"seed", c.seed}};
+  // The description is left out: it changes no result, and a results file
+  // need not carry megabytes of prose in its header.
+  nlohmann::json scenario = scenario_to_json(c.scenario);
+  scenario.erase("description");
+  return {{"scenario", scenario}, {"tasks", tasks}, {"policies", c.policies}, {"runs", c.runs}, {"steps", c.steps}, {"seed", c.seed}};
 }
 
 namespace {

@@ -46,7 +46,8 @@ std::vector<EpisodeKey> plan_episodes(const ExperimentConfig& config);
 // order-sensitive). Throws std::out_of_range for a record outside the plan.
 void sort_in_plan_order(const ExperimentConfig& config, std::vector<EpisodeRecord>& records);
 
-// The configuration as JSON (stored in each results file's first line) and back.
+// The configuration as JSON (stored in each results file's first line) and
+// back; the scenario's description is not stored (it changes no result).
 nlohmann::json config_to_json(const ExperimentConfig& config);
 ExperimentConfig config_from_json(const nlohmann::json& doc);
 

@@ -5,6 +5,7 @@
 
 #include "scenario/scenario_error.h"
 #include "scenario/strict_json.h"
+#include "scenario/validate.h"
 
 namespace hublab {
 namespace {
@@ -90,7 +91,7 @@ Task task_from_json(const json& v, const std::string& field, std::string default
   return t;
 }
 
-void read_grid(const json& g, Scenario& sc) {
+void read_grid(const json& g, Scenario& sc, const ValidationLimits& limits) {
   require_keys(g, "grid", {"utility_levels", "arm_resolution", "arm_distributions"});
   if (!g.contains("utility_levels")) throw ScenarioError("grid.utility_levels", "is required");
   const json& ul = array(g["utility_levels"], "grid.utility_levels");
@@ -106,6 +107,11 @@ void read_grid(const json& g, Scenario& sc) {
     if (sc.arm_resolution < 1) throw ScenarioError("grid.arm_resolution", "must be at least 1");
     const double size = simplex_grid_size(sc.num_items(), sc.arm_resolution);
     if (size > 1e7) throw ScenarioError("grid.arm_resolution", "more than 10^7 candidate distributions per arm");
+    // Sized from the counts before the grid is built: a grid too large is
+    // rejected at once, not after seconds and gigabytes of building it.
+    double nu = 1.0;
+    for (const auto& lv : sc.utility_levels) nu *= static_cast<double>(lv.size());
+    check_belief_memory(belief_memory_bytes(nu, size, static_cast<double>(sc.items.size()), static_cast<double>(sc.arms.size())), limits);
     sc.arm_distributions = simplex_grid(sc.num_items(), sc.arm_resolution);
   } else {
     sc.arm_resolution = 0;
@@ -176,7 +182,7 @@ Scenario scenario_from_json(const json& doc, const ValidationLimits& limits) {
   if (doc.contains("steps")) sc.steps = integer(doc["steps"], "steps");
   if (sc.items.size() < 2) throw ScenarioError("items", "needs at least 2 entries");
   read_query_profile(doc.contains("query_profile") ? doc["query_profile"] : json("uniform"), sc);
-  read_grid(doc["grid"], sc);
+  read_grid(doc["grid"], sc, limits);
   if (doc.contains("prior")) read_prior(doc["prior"], sc);
   if (doc.contains("truth") && doc.contains("tasks")) throw ScenarioError("truth", "give either truth or tasks, not both");
   if (doc.contains("truth")) sc.tasks.push_back(task_from_json(doc["truth"], "truth", "truth"));

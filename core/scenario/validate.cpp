@@ -86,13 +86,13 @@ void validate_grid(const Scenario& sc, const ValidationLimits& limits) {
   if (sc.arm_distributions.empty()) throw ScenarioError("grid", "needs arm_resolution >= 1 or a non-empty arm_distributions list");
   for (std::size_t d = 0; d < sc.arm_distributions.size(); ++d)
     require_distribution(sc.arm_distributions[d], n, at("grid.arm_distributions", d));
-  std::set<std::vector<double>> seen(sc.arm_distributions.begin(), sc.arm_distributions.end());
-  if (seen.size() != sc.arm_distributions.size()) throw ScenarioError("grid.arm_distributions", "contains a distribution twice");
-
-  const double bytes = belief_memory_bytes(sc);
-  if (bytes > static_cast<double>(limits.memory_bytes))
-    throw ScenarioError("grid", "the exact belief needs " + human_bytes(bytes) + ", more than the memory limit of " +
-                                    human_bytes(static_cast<double>(limits.memory_bytes)));
+  // A generated simplex grid has no duplicates by construction; a given list may
+  // (and a copy of millions of generated rows would double the peak memory).
+  if (sc.arm_resolution == 0) {
+    std::set<std::vector<double>> seen(sc.arm_distributions.begin(), sc.arm_distributions.end());
+    if (seen.size() != sc.arm_distributions.size()) throw ScenarioError("grid.arm_distributions", "contains a distribution twice");
+  }
+  check_belief_memory(belief_memory_bytes(sc), limits);
   double nu = 1.0;
   for (const auto& lv : sc.utility_levels) nu *= static_cast<double>(lv.size());
   if (nu > 4.0e9) throw ScenarioError("grid.utility_levels", "more than 2^32 utility vectors");
@@ -142,12 +142,22 @@ void validate_tasks(const Scenario& sc) {
 double belief_memory_bytes(const Scenario& sc) {
   double nu = 1.0;
   for (const auto& lv : sc.utility_levels) nu *= static_cast<double>(lv.size());
-  const double n = static_cast<double>(sc.items.size());
-  const double nd = static_cast<double>(sc.arm_distributions.size());
-  const double k = static_cast<double>(sc.arms.size());
-  // Utility table (nu x n) and weights (nu), plus a scratch vector (nu); the
-  // distribution table (nd x n) and one weight vector per arm.
-  return 8.0 * (nu * (n + 2.0) + nd * n + k * nd);
+  return belief_memory_bytes(nu, static_cast<double>(sc.arm_distributions.size()), static_cast<double>(sc.items.size()),
+                             static_cast<double>(sc.arms.size()));
+}
+
+double belief_memory_bytes(double nu, double nd, double n, double k) {
+  // The scenario's list of distributions (one heap vector each: 24 bytes of
+  // header, about 16 of allocator overhead, 8 per entry); the utility table
+  // (nu x n), its weights and a scratch vector (nu each); the distribution
+  // table (nd x n) and one weight vector per arm.
+  return nd * (8.0 * n + 40.0) + 8.0 * (nu * (n + 2.0) + nd * n + k * nd);
+}
+
+void check_belief_memory(double bytes, const ValidationLimits& limits) {
+  if (bytes > static_cast<double>(limits.memory_bytes))
+    throw ScenarioError("grid", "the exact belief needs " + human_bytes(bytes) + ", more than the memory limit of " +
+                                    human_bytes(static_cast<double>(limits.memory_bytes)));
 }
 
 void validate_scenario(const Scenario& sc, const ValidationLimits& limits) {

@@ -115,6 +115,7 @@ int experiment(const ExperimentArgs& a) {
     throw ScenarioError("--out", file.string() + " exists: pass --resume to continue it or --force to start over");
   if (exists && a.resume) {
     ResultsContents old = read_results(file.string());
+    if (old.config.contains("scenario")) old.config["scenario"].erase("description");  // files written by earlier builds kept it
     if (old.config != config_json)
       throw ScenarioError("--resume", file.string() + " was written by a different configuration (scenario, tasks, policies, runs, steps or seed)");
     if (old.shard != shard.text()) throw ScenarioError("--resume", file.string() + " holds shard " + old.shard + ", not " + shard.text());

@@ -141,3 +141,16 @@ TEST_CASE("a results record read back is checked, not converted (found by fuzz_r
   bad.run = 1;
   CHECK_THROWS_WITH(check_record(cfg, bad), "record of policy random, task figure-1, run 1: the run index is beyond the experiment's runs");
 }
+
+TEST_CASE("a results header does not carry the scenario's description") {
+  ExperimentConfig c;
+  c.scenario = load_preset("fruit");
+  c.scenario.description = std::string(1 << 20, 'x');  // a megabyte of prose
+  c.tasks = c.scenario.tasks;
+  c.policies = {"random"};
+  c.runs = 1;
+  c.steps = 5;
+  const std::string header = config_to_json(c).dump();
+  CHECK(header.size() < 10000);
+  CHECK(config_from_json(nlohmann::json::parse(header)).scenario.items == c.scenario.items);
+}

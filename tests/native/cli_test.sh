@@ -173,6 +173,9 @@ tail -c 1 interrupted/episodes.jsonl | od -c | grep -q '\\n' && ok || fail "no p
 node -e '
 const lines = require("fs").readFileSync(process.argv[1], "utf8").trim().split("\n").slice(1).map((l) => JSON.parse(l));
 process.exit(new Set(lines.map((r) => `${r.policy} ${r.task} ${r.run}`)).size === lines.length ? 0 : 1);' interrupted/episodes.jsonl && ok || fail "no episode twice after resume"
+# a grid too large is rejected from its counts at once (it once built 6.9 M distributions first: 18 s, 2.2 GB)
+sed 's/"items": \[/"items": ["c3", "c4", "c5", "c6", "c7", "c8", "c9", "c10", /; s/"arm_resolution": 4/"arm_resolution": 19/' fruit.json | tr -d '\n' >huge_grid.json
+expect_error 2 "grid: the exact belief needs 1.39 GiB, more than the memory limit of 600 MiB" -- "$hublab" validate huge_grid.json --memory-limit 600
 # myopic's long episodes (the NaN that once ended them at about 4,900 steps)
 "$hublab" run fruit -p myopic -t 1 -n 20000 >/dev/null && ok || fail "myopic runs 20000 steps on fruit state 1"
 
