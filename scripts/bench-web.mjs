@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // The explorer's measured goals (docs/PERFORMANCE.md), in Debian's Chromium through
 // playwright-core: first paint, time until Play is offered, and a 1000-step
-// ats-posterior episode (with the oracle) from Play to Done, three page loads.
+// ats-posterior episode (with the oracle) from Play to Done, three page loads;
+// then the time of a reset.
 // Needs web/dist (scripts/build-web.sh). Run: node scripts/bench-web.mjs
 // The server and browser are the browser tests' (tests/web/support.mjs).
 import { startBrowser } from '../tests/web/support.mjs';
@@ -19,6 +20,24 @@ for (let i = 0; i < 3; i++) {
   await page.waitForFunction(() => document.querySelector('[data-role=status]').textContent.startsWith('Done'), null, { timeout: 60000 });
   const timings = await page.evaluate(() => window.__hublab.timings);
   console.log(`run ${i + 1}: 1000 steps in ${((Date.now() - t0) / 1000).toFixed(2)} s; paints ${JSON.stringify(paint)}; ready to play at ${ready} ms; longest message handling ${timings.progress.toFixed(1)} ms, frame ${timings.draw.toFixed(1)} ms`);
+  await page.close();
+}
+// Resets: 50 reopenings of the same four episodes, each awaited, timed in the page.
+{
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  await page.goto(`${env.base}/index.html?scenario=paper-recommendation&task=1217&policies=ats-posterior;naive;myopic&seed=1&steps=300`);
+  await page.waitForFunction(() => document.querySelector('[data-role=status]')?.textContent.includes('Press Play'));
+  const ms = await page.evaluate(async () => {
+    const view = window.__hublab;
+    const t0 = performance.now();
+    for (let i = 0; i < 50; i++) {
+      const opened = new Promise((resolve) => view.root.addEventListener('hub-opened', resolve, { once: true }));
+      view.restart();
+      await opened;
+    }
+    return (performance.now() - t0) / 50;
+  });
+  console.log(`reset (4 episodes reopened and redrawn): ${ms.toFixed(1)} ms each over 50`);
   await page.close();
 }
 await env.close();

@@ -19,8 +19,7 @@ nlohmann::ordered_json presets_json() {
 
 nlohmann::ordered_json scenario_facts(const Scenario& sc) {
   // From the counts alone: building the grid's tables could need more memory than there is.
-  double utility_vectors = 1.0;
-  for (const auto& levels : sc.utility_levels) utility_vectors *= static_cast<double>(levels.size());
+  const double utility_vectors = utility_vector_count(sc.utility_levels);
   const double distributions = sc.arm_distributions.empty() ? simplex_grid_size(sc.num_items(), sc.arm_resolution)
                                                             : static_cast<double>(sc.arm_distributions.size());
   // Counts as integers where a double holds them exactly (2^53), else as doubles.

@@ -39,4 +39,10 @@ double simplex_grid_size(int num_items, int resolution) {
   return size;
 }
 
+double utility_vector_count(const std::vector<std::vector<double>>& utility_levels) {
+  double count = 1.0;
+  for (const auto& levels : utility_levels) count *= static_cast<double>(levels.size());
+  return count;
+}
+
 }  // namespace hublab

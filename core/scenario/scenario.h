@@ -80,4 +80,8 @@ std::vector<std::vector<double>> simplex_grid(int num_items, int resolution);
 // as a double so that sizing never overflows.
 double simplex_grid_size(int num_items, int resolution);
 
+// The number of utility vectors |U|, the product of the items' level counts,
+// as a double for the same reason.
+double utility_vector_count(const std::vector<std::vector<double>>& utility_levels);
+
 }  // namespace hublab

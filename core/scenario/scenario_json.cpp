@@ -109,9 +109,7 @@ void read_grid(const json& g, Scenario& sc, const ValidationLimits& limits) {
     if (size > 1e7) throw ScenarioError("grid.arm_resolution", "more than 10^7 candidate distributions per arm");
     // Sized from the counts before the grid is built: a grid too large is
     // rejected at once, not after seconds and gigabytes of building it.
-    double nu = 1.0;
-    for (const auto& lv : sc.utility_levels) nu *= static_cast<double>(lv.size());
-    check_belief_memory(belief_memory_bytes(nu, size, static_cast<double>(sc.items.size()), static_cast<double>(sc.arms.size())), limits);
+    check_belief_memory(belief_memory_bytes(utility_vector_count(sc.utility_levels), size, static_cast<double>(sc.items.size()), static_cast<double>(sc.arms.size())), limits);
     sc.arm_distributions = simplex_grid(sc.num_items(), sc.arm_resolution);
   } else {
     sc.arm_resolution = 0;

@@ -93,9 +93,7 @@ void validate_grid(const Scenario& sc, const ValidationLimits& limits) {
     if (seen.size() != sc.arm_distributions.size()) throw ScenarioError("grid.arm_distributions", "contains a distribution twice");
   }
   check_belief_memory(belief_memory_bytes(sc), limits);
-  double nu = 1.0;
-  for (const auto& lv : sc.utility_levels) nu *= static_cast<double>(lv.size());
-  if (nu > 4.0e9) throw ScenarioError("grid.utility_levels", "more than 2^32 utility vectors");
+  if (utility_vector_count(sc.utility_levels) > 4.0e9) throw ScenarioError("grid.utility_levels", "more than 2^32 utility vectors");
 }
 
 void validate_prior(const Scenario& sc) {
@@ -140,9 +138,7 @@ void validate_tasks(const Scenario& sc) {
 }  // namespace
 
 double belief_memory_bytes(const Scenario& sc) {
-  double nu = 1.0;
-  for (const auto& lv : sc.utility_levels) nu *= static_cast<double>(lv.size());
-  return belief_memory_bytes(nu, static_cast<double>(sc.arm_distributions.size()), static_cast<double>(sc.items.size()),
+  return belief_memory_bytes(utility_vector_count(sc.utility_levels), static_cast<double>(sc.arm_distributions.size()), static_cast<double>(sc.items.size()),
                              static_cast<double>(sc.arms.size()));
 }
 

@@ -6,18 +6,13 @@
 // Screenshots at desktop and phone widths go to build/web-screens/.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, shot } from './support.mjs';
+import { startBrowser, newPage, openExplorer as open, waitForStatus, scoreboard, nativeReturn, shot } from './support.mjs';
 
 let env;
 before(async () => { env = await startBrowser(); });
 after(async () => { await env?.close(); });
 
-async function openExplorer(query, options) {
-  const p = await newPage(env.browser, options);
-  await p.page.goto(`${env.base}/index.html${query}`);
-  await waitForStatus(p.page, /Press Play/, { timeout: 30000 });
-  return p;
-}
+const openExplorer = (query, options) => open(env, query, options);
 
 test('playing ATS against naive for 300 steps updates every view and matches the native CLI', async () => {
   const { page, errors, close } = await openExplorer('?scenario=paper-recommendation&task=1217&policy=ats-posterior&policy=naive:T=50,teacher=2&seed=1&steps=300');

@@ -6,18 +6,13 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, nativeQueries, dist, shot } from './support.mjs';
+import { startBrowser, newPage, openExplorer as open, waitForStatus, scoreboard, nativeReturn, nativeQueries, dist, shot } from './support.mjs';
 
 let env;
 before(async () => { env = await startBrowser(); });
 after(async () => { await env?.close(); });
 
-async function openExplorer(query, options) {
-  const p = await newPage(env.browser, options);
-  await p.page.goto(`${env.base}/index.html${query}`);
-  await waitForStatus(p.page, /Press Play/, { timeout: 30000 });
-  return p;
-}
+const openExplorer = (query, options) => open(env, query, options);
 
 test('a broken scenario shows the field error inline and keeps the last good state', async () => {
   const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&seed=4&steps=30');

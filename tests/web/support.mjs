@@ -51,9 +51,16 @@ export async function newPage(browser, { viewport = { width: 1280, height: 800 }
   return { page, errors, close: () => (context ? page.close() : ctx.close()) };
 }
 
-// The status line of the first explorer view in `scope` (a page or a frame or a locator's selector prefix).
-export const statusOf = (page, prefix = '') => page.locator(`${prefix} [data-role=status]`).first();
 
+// The explorer page at `query` (on env from startBrowser), once it offers Play.
+export async function openExplorer(env, query, options) {
+  const p = await newPage(env.browser, options);
+  await p.page.goto(`${env.base}/index.html${query}`);
+  await waitForStatus(p.page, /Press Play/, { timeout: 30000 });
+  return p;
+}
+
+// Waits until the status line of the first view (under `prefix`) matches `pattern`.
 export async function waitForStatus(page, pattern, { prefix = '', timeout = 60000 } = {}) {
   await page.waitForFunction(([sel, source]) => {
     const el = document.querySelector(sel);
