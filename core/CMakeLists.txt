@@ -29,6 +29,7 @@ add_library(hublab_core STATIC
   experiment/suites.cpp
   experiment/summary.cpp
   experiment/plan.cpp
+  experiment/run_memory.cpp
   api/session_config.cpp
   api/episode_session.cpp
   api/catalog.cpp

@@ -17,6 +17,7 @@
 #include "belief/product_belief.h"
 #include "experiment/episode.h"
 #include "experiment/plan.h"
+#include "experiment/run_memory.h"
 #include "experiment/suites.h"
 #include "experiment/summary.h"
 #include "experiment/trace.h"

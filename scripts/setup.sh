@@ -6,7 +6,7 @@
 # what is not there.
 set -euo pipefail
 
-packages=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev libbenchmark-dev emscripten chromium)
+packages=(cmake ninja-build g++ clang libclang-rt-14-dev libeigen3-dev catch2 nlohmann-json3-dev libcli11-dev libbenchmark-dev emscripten chromium time python3)
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 

@@ -9,6 +9,7 @@ add_executable(hublab_core_tests
   support/small_scenarios.cpp
   random/rng_test.cpp
   scenario/grid_test.cpp
+  scenario/scenario_test.cpp
   scenario/scenario_json_test.cpp
   scenario/presets_test.cpp
   model/hub_model_test.cpp
@@ -36,4 +37,9 @@ catch_discover_tests(hublab_core_tests TEST_PREFIX "core: ")
 if(NOT EMSCRIPTEN)
   add_test(NAME "native: command-line interface"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/native/cli_test.sh $<TARGET_FILE:hublab>)
+endif()
+if(NOT EMSCRIPTEN AND NOT HUBLAB_SANITIZE)
+  # Peak RSS means nothing under the sanitizers' shadow memory.
+  add_test(NAME "native: memory estimate against peak RSS"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/native/memory_estimate_test.sh $<TARGET_FILE:hublab>)
 endif()

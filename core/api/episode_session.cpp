@@ -5,6 +5,7 @@
 
 #include "api/version.h"
 #include "experiment/plan.h"
+#include "experiment/run_memory.h"
 #include "experiment/trace.h"
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
@@ -27,6 +28,7 @@ enum DoubleColumn { kReward, kExpected, kDiscounted, kEntropy, kMeanUtility, kUt
 
 EpisodeSession::EpisodeSession(const SessionConfig& c) {
   const PolicyFactory factory(parse_policy_spec(c.policy), c.scenario);
+  check_run_memory(c.scenario, {&factory}, c.steps, 1, 0, c.limits);
   model_ = std::make_shared<const HubModel>(c.scenario, factory.selection());
   policy_label_ = factory.label();
   episode_ = std::make_unique<Episode>(model_, factory, c.task, c.seed, c.run, c.steps);

@@ -57,6 +57,7 @@ SessionConfig parse_session_config(const std::string& text) {
   }
 
   SessionConfig c;
+  c.limits = limits;
   if (!doc.contains("scenario")) throw ScenarioError("config.scenario", "missing: a preset name or a scenario object");
   const json& sc = doc.at("scenario");
   if (sc.is_string()) {

@@ -29,6 +29,7 @@ struct SessionConfig {
   std::uint64_t seed = 1;
   int run = 0;
   int steps = 0;  // resolved: the scenario's when not given
+  ValidationLimits limits;  // memory_limit_mib (1 GiB when not given): checked against the whole run's estimate
 };
 
 // The largest seed a front end may pass: every integer up to 2^53 is exact in

@@ -1,5 +1,6 @@
 #include "ats/ats_policy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -114,18 +115,39 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
   return o;
 }
 
+// The most memory an AtsPolicy with options `o` takes over `steps` steps:
+// the tree at its largest (planner::tree_size_bound), its particle pool, and
+// one exact posterior per observation node when the leaves or rewards use them.
+double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discount, Selection selection, int steps) {
+  const double gamma = o.planning_discount < 0 ? discount : o.planning_discount;
+  const int actions = static_cast<int>(g.arms + (selection == Selection::Specific ? g.teachers : 1.0));
+  // Expanding a pull creates one node per item; a query one per (pair, label), and per teacher under general selection.
+  const double query_outcomes = 2.0 * g.pairs * (selection == Selection::General ? g.teachers : 1.0);
+  const planner::TreeSize t = planner::tree_size_bound(o.search, gamma, static_cast<int>(std::min(g.items, query_outcomes)),
+                                                       static_cast<int>(std::min(std::max(g.items, query_outcomes), 1e9)), steps);
+  double bytes = planner::Pomcpow<HubPlanningModel>::memory_bytes(t, actions) +
+                 HubPlanningModel::memory_bytes(g, t.particles / std::max(1, planner::planning_depth(o.search, gamma)));
+  if (needs_posteriors(o.leaf) || o.exact_rewards)  // the posteriors, and each node's observation probability
+    bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes) + 16.0 * t.observation_nodes + 16.0 * steps;
+  return bytes;
+}
+
 PolicyEntry ats_entry(const char* name, const char* summary, const FamilyDefaults& defaults, Selection selection) {
-  return {name, summary, [defaults, selection](PolicyOptions& opts, const Scenario&) {
+  return {name, summary, [defaults, selection](PolicyOptions& opts, const Scenario& sc) {
             const AtsOptions o = ats_options(opts, defaults);
             const std::string time_field = opts.field("time");
-            return PolicyRecipe{[o, time_field](const PolicyContext& ctx) {
-                                  AtsOptions with_clock = o;
-                                  with_clock.search.clock = ctx.clock;
-                                  if (std::isfinite(o.search.max_time) && !ctx.clock)
-                                    throw ScenarioError(time_field, "a time budget needs a clock, which this front end does not provide");
-                                  return std::make_unique<AtsPolicy>(ctx, with_clock);
-                                },
-                                selection, false};
+            PolicyRecipe r{[o, time_field](const PolicyContext& ctx) {
+                             AtsOptions with_clock = o;
+                             with_clock.search.clock = ctx.clock;
+                             if (std::isfinite(o.search.max_time) && !ctx.clock)
+                               throw ScenarioError(time_field, "a time budget needs a clock, which this front end does not provide");
+                             return std::make_unique<AtsPolicy>(ctx, with_clock);
+                           },
+                           selection, false};
+            r.memory_bytes = [o, g = grid_counts(sc), discount = sc.discount, selection](int steps) {
+              return ats_memory_bytes(o, g, discount, selection, steps);
+            };
+            return r;
           }};
 }
 

@@ -4,6 +4,12 @@
 #include <stdexcept>
 
 namespace hublab {
+namespace {
+
+// Arm values are tabulated for every (utility vector, distribution) pair up to this many pairs.
+constexpr double kValueTableLimit = 1 << 20;
+
+}  // namespace
 
 HubPlanningModel::HubPlanningModel(const HubModel& model, double planning_discount)
     : model_(model), discount_(planning_discount), arms_(model.num_arms()), items_(model.grid().num_items()),
@@ -11,6 +17,7 @@ HubPlanningModel::HubPlanningModel(const HubModel& model, double planning_discou
   double c = 0.0;
   for (int q = 0; q < pairs_; ++q) pair_cdf_.push_back(c += model.query_pair_probability(q));
   const auto& d = model.grid().distributions();
+  dist_cdf_.reserve(static_cast<std::size_t>(d.rows()) * static_cast<std::size_t>(items_));
   for (Eigen::Index r = 0; r < d.rows(); ++r) {
     double acc = 0.0;
     for (int i = 0; i < items_; ++i) dist_cdf_.push_back(acc += d(r, i));
@@ -18,7 +25,7 @@ HubPlanningModel::HubPlanningModel(const HubModel& model, double planning_discou
   // Arm values of every (utility vector, distribution) pair, unless the table
   // would be large (then they are computed per particle).
   const auto& u = model.grid().utilities();
-  if (static_cast<double>(u.rows()) * static_cast<double>(d.rows()) <= 1 << 20) {
+  if (static_cast<double>(u.rows()) * static_cast<double>(d.rows()) <= kValueTableLimit) {
     const Eigen::MatrixXd table = u * d.transpose();
     value_table_.resize(static_cast<std::size_t>(table.size()));
     for (Eigen::Index v = 0; v < table.rows(); ++v)
@@ -26,11 +33,23 @@ HubPlanningModel::HubPlanningModel(const HubModel& model, double planning_discou
   }
 }
 
+double HubPlanningModel::memory_bytes(const GridCounts& g, double particles) {
+  const double table = g.utility_vectors * g.distributions;
+  // The cumulative tables (pairs; items per distribution; the root's factors),
+  // the value table and, while it is built, Eigen's copy of it; then each
+  // particle's utility index, distributions, values and best arm, in vectors
+  // that grow by doubling.
+  return 8.0 * (2.0 * g.pairs + g.distributions * g.items + g.utility_vectors + g.arms * g.distributions) +
+         (table <= kValueTableLimit ? 16.0 * table : 0.0) + 2.0 * particles * (4.0 + 12.0 * g.arms + 4.0);
+}
+
 void HubPlanningModel::set_root_belief(const ProductBelief& belief) {
   root_utility_cdf_.clear();
+  root_utility_cdf_.reserve(static_cast<std::size_t>(belief.utility_weights().size()));
   double c = 0.0;
   for (Eigen::Index v = 0; v < belief.utility_weights().size(); ++v) root_utility_cdf_.push_back(c += belief.utility_weights()[v]);
   root_arm_cdf_.clear();
+  root_arm_cdf_.reserve(static_cast<std::size_t>(arms_) * static_cast<std::size_t>(belief.arm_weights(0).size()));
   for (int k = 0; k < arms_; ++k) {
     c = 0.0;
     for (Eigen::Index d = 0; d < belief.arm_weights(k).size(); ++d) root_arm_cdf_.push_back(c += belief.arm_weights(k)[d]);

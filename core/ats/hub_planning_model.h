@@ -38,6 +38,9 @@ class HubPlanningModel {
   void set_root_belief(const ProductBelief& belief);
   State sample_particle(Rng& rng);
   void clear_particles();
+  // The bytes the model takes with `particles` root samples in its pool, from
+  // the grid's counts alone (for sizing a run before it starts).
+  static double memory_bytes(const GridCounts& grid, double particles);
   std::size_t num_particles() const { return utility_.size(); }
 
   double arm_value(State s, int arm) const { return values_[s * static_cast<std::size_t>(arms_) + static_cast<std::size_t>(arm)]; }

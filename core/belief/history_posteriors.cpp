@@ -1,8 +1,16 @@
 #include "belief/history_posteriors.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace hublab {
+namespace {
+
+// About 1 MiB of posteriors per chunk (at least one slot).
+constexpr std::size_t kChunkDoubles = std::size_t(1) << 17;
+
+}  // namespace
 
 HistoryPosteriors::HistoryPosteriors(const HubModel& model)
     : model_(model), nu_(model.grid().num_utility_vectors()), nd_(model.grid().num_distributions()),
@@ -15,8 +23,11 @@ HistoryPosteriors::HistoryPosteriors(const HubModel& model)
   mean_d_offset_ = mean_u_offset_ + n;
   values_offset_ = mean_d_offset_ + k * n;
   stride_ = values_offset_ + k;
+  nodes_per_chunk_ = std::max<std::size_t>(1, kChunkDoubles / stride_);
   const auto& u = model.grid().utilities();
   const auto& sc = model.scenario();
+  answer_likelihood_.reserve(sc.teachers.size() * n * n * nu_);
+  item_likelihood_.reserve(n * nd_);
   for (const auto& t : sc.teachers)
     for (int w = 0; w < items_; ++w)
       for (int l = 0; l < items_; ++l)
@@ -27,13 +38,24 @@ HistoryPosteriors::HistoryPosteriors(const HubModel& model)
     for (std::size_t r = 0; r < nd_; ++r) item_likelihood_.push_back(d(static_cast<Eigen::Index>(r), i));
 }
 
+double HistoryPosteriors::memory_bytes(const GridCounts& g, double nodes) {
+  const double nu = g.utility_vectors, nd = g.distributions, n = g.items, k = g.arms, m = g.teachers;
+  const double stride = nu + k * nd + (k + 1.0) * n + k;
+  const double per_chunk = std::max(1.0, std::floor(static_cast<double>(kChunkDoubles) / stride));
+  const double slots = std::ceil(std::max(nodes, 1.0) / per_chunk) * per_chunk;
+  // The slots with their flags, greedy values and arms (vectors that grow by
+  // doubling: up to twice their size), and the two likelihood tables.
+  return 8.0 * (slots * stride + m * n * n * nu + n * nd) + 2.0 * slots * (1.0 + 8.0 + 4.0);
+}
+
 void HistoryPosteriors::ensure(int node) {
   const auto n = static_cast<std::size_t>(node) + 1;
   if (known_.size() < n) {
     known_.resize(n, 0);
     greedy_value_.resize(n, 0.0);
     greedy_arm_.resize(n, 0);
-    arena_.resize(n * stride_);
+    // Uninitialised: pages are only touched as slots are written.
+    while (chunks_.size() * nodes_per_chunk_ < n) chunks_.emplace_back(new double[nodes_per_chunk_ * stride_]);
   }
 }
 

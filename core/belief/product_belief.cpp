@@ -112,14 +112,27 @@ int ProductBelief::best_arm() const {
   return static_cast<int>(argmax(v));
 }
 
-Eigen::MatrixXd ProductBelief::utility_second_moment() const {
-  const auto& u = model_->grid().utilities();
-  return u.transpose() * utility_.asDiagonal() * u;
+namespace {
+
+// sum_r w_r x_r x_r^T over the rows x_r of `x`, in blocks of rows: diag(w) x in
+// one go would be a temporary copy of the whole table (the grid's utility or
+// distribution table, the largest things in memory).
+Eigen::MatrixXd weighted_gram(const Eigen::MatrixXd& x, const Eigen::VectorXd& w) {
+  constexpr Eigen::Index kBlock = 4096;
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(x.cols(), x.cols());
+  for (Eigen::Index r = 0; r < x.rows(); r += kBlock) {
+    const Eigen::Index len = std::min(kBlock, x.rows() - r);
+    gram.noalias() += x.middleRows(r, len).transpose() * (w.segment(r, len).asDiagonal() * x.middleRows(r, len));
+  }
+  return gram;
 }
 
+}  // namespace
+
+Eigen::MatrixXd ProductBelief::utility_second_moment() const { return weighted_gram(model_->grid().utilities(), utility_); }
+
 double ProductBelief::arm_value_sd(int arm) const {
-  const auto& d = model_->grid().distributions();
-  const Eigen::MatrixXd md = d.transpose() * arms_[static_cast<std::size_t>(arm)].asDiagonal() * d;
+  const Eigen::MatrixXd md = weighted_gram(model_->grid().distributions(), arms_[static_cast<std::size_t>(arm)]);
   const double second = utility_second_moment().cwiseProduct(md).sum();
   const double mean = arm_value_mean(arm);
   return std::sqrt(std::max(0.0, second - mean * mean));

@@ -133,6 +133,21 @@ nlohmann::json record_to_json(const EpisodeRecord& r) {
           {"codes", r.codes}};
 }
 
+std::string record_to_line(const EpisodeRecord& r) {
+  using nlohmann::json;
+  // The members in nlohmann::json's (sorted) order, each value dumped as it would be.
+  std::string line = "{\"arm_value_estimate\":" + json(r.arm_value_estimate).dump() + ",\"codes\":[";
+  line.reserve(line.size() + 3 * r.codes.size() + 256);
+  for (std::size_t i = 0; i < r.codes.size(); ++i) {
+    if (i > 0) line += ',';
+    line += std::to_string(r.codes[i]);
+  }
+  line += "],\"policy\":" + json(r.policy).dump() + ",\"run\":" + json(r.run).dump() +
+          ",\"sampled_discounted\":" + json(r.sampled_discounted).dump() + ",\"sampled_undiscounted\":" + json(r.sampled_undiscounted).dump() +
+          ",\"task\":" + json(r.task).dump() + ",\"utility_estimate\":" + json(r.utility_estimate).dump() + "}";
+  return line;
+}
+
 EpisodeRecord record_from_json(const nlohmann::json& d) {
   EpisodeRecord r;
   r.policy = text(member(d, "record", "policy"), "record.policy");

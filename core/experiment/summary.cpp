@@ -100,11 +100,14 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
       labels.size(), std::vector<std::vector<std::vector<double>>>(nm, std::vector<std::vector<double>>(tasks.size())));
   std::vector<PolicySummary> summaries(labels.size());
   std::vector<std::vector<double>> queries_by_teacher(labels.size(), std::vector<double>(static_cast<std::size_t>(sc.num_teachers()), 0.0));
+  const int bin = curve_bin_width(steps);
+  const auto points = static_cast<std::size_t>((steps + bin - 1) / bin);
   for (std::size_t p = 0; p < labels.size(); ++p) {
     auto& c = summaries[p].curves;
     summaries[p].label = labels[p];
-    for (auto* v : {&c.expected_reward, &c.discounted_cumulative, &c.best_arm, &c.query}) v->assign(static_cast<std::size_t>(steps), 0.0);
-    c.action.assign(static_cast<std::size_t>(n_codes), std::vector<double>(static_cast<std::size_t>(steps), 0.0));
+    for (std::size_t j = 0; j < points; ++j) c.t.push_back(std::min(steps, static_cast<int>(j + 1) * bin));
+    for (auto* v : {&c.expected_reward, &c.discounted_cumulative, &c.best_arm, &c.query}) v->assign(points, 0.0);
+    c.action.assign(static_cast<std::size_t>(n_codes), std::vector<double>(points, 0.0));
   }
 
   const int window = std::min(100, steps);
@@ -128,9 +131,9 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
       g *= sc.discount;
       disc += g * r;
       undisc += r;
-      const auto ts = static_cast<std::size_t>(t);
+      const auto ts = static_cast<std::size_t>(t / bin);
       ps.curves.expected_reward[ts] += r;
-      ps.curves.discounted_cumulative[ts] += disc;
+      if (t + 1 == ps.curves.t[ts]) ps.curves.discounted_cumulative[ts] += disc;
       ps.curves.best_arm[ts] += best ? 1.0 : 0.0;
       ps.curves.query[ts] += arm ? 0.0 : 1.0;
       ps.curves.action[static_cast<std::size_t>(code)][ts] += 1.0;
@@ -157,10 +160,13 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
   for (std::size_t p = 0; p < labels.size(); ++p) {
     PolicySummary& ps = summaries[p];
     const double n = std::max(1, ps.episodes);
-    for (auto* v : {&ps.curves.expected_reward, &ps.curves.discounted_cumulative, &ps.curves.best_arm, &ps.curves.query})
-      for (double& x : *v) x /= n;
-    for (auto& row : ps.curves.action)
-      for (double& x : row) x /= n;
+    Curves& c = ps.curves;
+    for (std::size_t j = 0; j < c.t.size(); ++j) {
+      const double in_bin = n * (c.t[j] - (j == 0 ? 0 : c.t[j - 1]));  // episodes x steps averaged into point j
+      c.discounted_cumulative[j] /= n;
+      for (auto* v : {&c.expected_reward, &c.best_arm, &c.query}) (*v)[j] /= in_bin;
+      for (auto& row : c.action) row[j] /= in_bin;
+    }
     for (std::size_t m = 0; m < nm; ++m) {
       std::vector<double> task_means, all;
       for (const auto& per_task : values[p][m]) {
@@ -202,6 +208,8 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
   return out;
 }
 
+int curve_bin_width(int steps) { return std::max(1, (steps + kMaxCurvePoints - 1) / kMaxCurvePoints); }
+
 nlohmann::json summary_to_json(const ExperimentSummary& s, const Scenario& sc) {
   using nlohmann::json;
   json doc;
@@ -215,7 +223,10 @@ nlohmann::json summary_to_json(const ExperimentSummary& s, const Scenario& sc) {
   doc["conventions"] = {
       {"discounted_return", "sum over t = 1..T of gamma^t r_t, r_t the expected reward of step t"},
       {"se_task", "sd of the per-task means / sqrt(number of tasks)"},
-      {"curves", "per-step means over all episodes, unsmoothed (the paper smooths with a trailing 10-step mean)"}};
+      {"curves", "per-step means over all episodes, unsmoothed (the paper smooths with a trailing 10-step mean); past " +
+                     std::to_string(kMaxCurvePoints) + " steps, one point per bin of curve_bin steps (the mean over the bin; "
+                     "discounted_cumulative at its last step), curve_t the last step of each point"}};
+  doc["curve_bin"] = curve_bin_width(s.steps);
   json policies = json::object();
   for (const auto& p : s.policies) {
     json pj;
@@ -230,6 +241,7 @@ nlohmann::json summary_to_json(const ExperimentSummary& s, const Scenario& sc) {
     pj["task_discounted_return"] = json::object();
     for (std::size_t t = 0; t < s.tasks.size(); ++t)
       pj["task_discounted_return"][s.tasks[t]] = std::isnan(p.task_discounted[t]) ? json(nullptr) : json(p.task_discounted[t]);
+    if (!p.curves.t.empty() && doc.find("curve_t") == doc.end()) doc["curve_t"] = p.curves.t;
     pj["curves"] = {{"expected_reward", p.curves.expected_reward},
                     {"discounted_cumulative", p.curves.discounted_cumulative},
                     {"best_arm", p.curves.best_arm},

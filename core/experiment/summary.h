@@ -36,8 +36,18 @@ struct Spread {
   int n = 0;
 };
 
+// Per-step curves stay bounded: an episode of T steps gets at most
+// kMaxCurvePoints points, each the last `curve_bin_width(T)` steps (the last
+// point may hold fewer). Up to kMaxCurvePoints steps that is one point per step.
+constexpr int kMaxCurvePoints = 2000;
+// ceil(T / kMaxCurvePoints), at least 1.
+int curve_bin_width(int steps);
+
 struct Curves {
-  // Per step t = 1..T, the mean over episodes.
+  // Per point (one per step up to kMaxCurvePoints steps, else one per bin of
+  // curve_bin_width(T) steps): the mean over episodes and over the bin's steps;
+  // discounted_cumulative is the value at the bin's last step.
+  std::vector<int> t;                         // the last step (1-based) of each point
   std::vector<double> expected_reward;
   std::vector<double> discounted_cumulative;  // sum_{s <= t} gamma^s r_s
   std::vector<double> best_arm;               // frequency of pulling a best arm

@@ -12,15 +12,19 @@ double sigmoid(double x) {
   return e / (1.0 + e);
 }
 
-HubModel::HubModel(Scenario scenario, Selection selection)
-    : scenario_(std::move(scenario)), grid_(scenario_), selection_(selection) {
+HubModel::HubModel(const Scenario& scenario, Selection selection)
+    : scenario_(std::make_shared<const Scenario>(copy_without_generated_list(scenario))),
+      grid_(std::make_shared<const HypothesisGrid>(scenario)), selection_(selection) {
   double total = 0.0;
-  for (const auto& q : scenario_.query_profile) total += q.weight;
-  for (const auto& q : scenario_.query_profile) pair_probabilities_.push_back(q.weight / total);
+  for (const auto& q : scenario_->query_profile) total += q.weight;
+  for (const auto& q : scenario_->query_profile) pair_probabilities_.push_back(q.weight / total);
 }
 
+HubModel::HubModel(const HubModel& shared, Selection selection)
+    : scenario_(shared.scenario_), grid_(shared.grid_), selection_(selection), pair_probabilities_(shared.pair_probabilities_) {}
+
 std::string HubModel::observation_text(const Observation& obs) const {
-  const auto& sc = scenario_;
+  const auto& sc = *scenario_;
   if (!obs.is_query()) return sc.items[static_cast<std::size_t>(obs.item)];
   const auto& q = sc.query_profile[static_cast<std::size_t>(obs.pair)];
   const int winner = obs.label == 1 ? q.second : q.first;
@@ -34,9 +38,9 @@ int HubModel::query_action(int teacher) const {
 }
 
 std::string HubModel::action_name(int action) const {
-  if (is_arm(action)) return "pull " + scenario_.arms[static_cast<std::size_t>(action)];
+  if (is_arm(action)) return "pull " + scenario_->arms[static_cast<std::size_t>(action)];
   if (selection_ == Selection::General) return "query";
-  return "ask " + scenario_.teachers[static_cast<std::size_t>(teacher_of(action))].name;
+  return "ask " + scenario_->teachers[static_cast<std::size_t>(teacher_of(action))].name;
 }
 
 void HubModel::check_action(int action, const std::string& field) const {
@@ -45,34 +49,34 @@ void HubModel::check_action(int action, const std::string& field) const {
 }
 
 double HubModel::expected_reward(const HubState& s, int action) const {
-  return is_arm(action) ? grid_.arm_value(s, action) : 0.0 - query_cost(action);
+  return is_arm(action) ? grid_->arm_value(s, action) : 0.0 - query_cost(action);
 }
 
 double HubModel::query_cost(int action) const {
-  if (selection_ == Selection::Specific) return scenario_.teachers[static_cast<std::size_t>(teacher_of(action))].cost;
+  if (selection_ == Selection::Specific) return scenario_->teachers[static_cast<std::size_t>(teacher_of(action))].cost;
   double total = 0.0;
-  for (const auto& t : scenario_.teachers) total += t.cost;
+  for (const auto& t : scenario_->teachers) total += t.cost;
   return total / num_teachers();
 }
 
 double HubModel::step_reward(const HubState& s, int action, const Observation& obs) const {
-  if (is_arm(action)) return grid_.arm_value(s, action);
-  return 0.0 - scenario_.teachers[static_cast<std::size_t>(obs.teacher)].cost;
+  if (is_arm(action)) return grid_->arm_value(s, action);
+  return 0.0 - scenario_->teachers[static_cast<std::size_t>(obs.teacher)].cost;
 }
 
 Observation HubModel::sample_observation(const HubState& s, int action, Rng& rng) const {
   Observation obs;
   if (is_arm(action)) {
-    const auto& d = grid_.distributions().row(s.arms[static_cast<std::size_t>(action)]);
+    const auto& d = grid_->distributions().row(s.arms[static_cast<std::size_t>(action)]);
     obs.item = static_cast<int>(rng.categorical(std::span<const double>(d.data(), static_cast<std::size_t>(d.size()))));
     return obs;
   }
   obs.teacher = selection_ == Selection::General ? static_cast<int>(rng.below(static_cast<std::uint64_t>(num_teachers())))
                                                  : teacher_of(action);
   obs.pair = static_cast<int>(rng.categorical(pair_probabilities_));
-  const auto& q = scenario_.query_profile[static_cast<std::size_t>(obs.pair)];
-  const auto& u = grid_.utilities();
-  const double p = prefer_second_probability(scenario_.teachers[static_cast<std::size_t>(obs.teacher)].beta,
+  const auto& q = scenario_->query_profile[static_cast<std::size_t>(obs.pair)];
+  const auto& u = grid_->utilities();
+  const double p = prefer_second_probability(scenario_->teachers[static_cast<std::size_t>(obs.teacher)].beta,
                                              u(s.utility, q.first), u(s.utility, q.second));
   obs.label = rng.bernoulli(p) ? 1 : 0;
   return obs;
@@ -80,16 +84,16 @@ Observation HubModel::sample_observation(const HubState& s, int action, Rng& rng
 
 double HubModel::observation_probability(const HubState& s, int action, const Observation& obs) const {
   if (is_arm(action)) {
-    if (obs.item < 0 || obs.item >= grid_.num_items()) return 0.0;
-    return grid_.distributions()(s.arms[static_cast<std::size_t>(action)], obs.item);
+    if (obs.item < 0 || obs.item >= grid_->num_items()) return 0.0;
+    return grid_->distributions()(s.arms[static_cast<std::size_t>(action)], obs.item);
   }
   if (obs.pair < 0 || obs.pair >= static_cast<int>(pair_probabilities_.size()) || obs.teacher < 0 ||
       obs.teacher >= num_teachers() || (obs.label != 0 && obs.label != 1))
     return 0.0;
   if (selection_ == Selection::Specific && obs.teacher != teacher_of(action)) return 0.0;
-  const auto& q = scenario_.query_profile[static_cast<std::size_t>(obs.pair)];
-  const auto& u = grid_.utilities();
-  const double beta = scenario_.teachers[static_cast<std::size_t>(obs.teacher)].beta;
+  const auto& q = scenario_->query_profile[static_cast<std::size_t>(obs.pair)];
+  const auto& u = grid_->utilities();
+  const double beta = scenario_->teachers[static_cast<std::size_t>(obs.teacher)].beta;
   const double u_first = u(s.utility, q.first), u_second = u(s.utility, q.second);
   // Label 0 as sigmoid of the negated gap, not 1 - p: exact for large beta.
   const double p_label = obs.label == 1 ? prefer_second_probability(beta, u_first, u_second)
@@ -105,7 +109,7 @@ double HubModel::observation_prior(int action, const Observation& obs) const {
 
 void HubModel::observations(int action, std::vector<Observation>& out) const {
   if (is_arm(action)) {
-    for (int i = 0; i < grid_.num_items(); ++i) out.push_back({i, -1, -1, -1});
+    for (int i = 0; i < grid_->num_items(); ++i) out.push_back({i, -1, -1, -1});
     return;
   }
   const int first = selection_ == Selection::Specific ? teacher_of(action) : 0;

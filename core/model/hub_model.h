@@ -13,6 +13,7 @@
 //   P(label = 1 | s, teacher m, q = (i, j)) = sigmoid(beta_m * (u_j - u_i)).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,16 +37,22 @@ struct Observation {
 class HubModel {
  public:
   // Copies `scenario`, which must be valid (validate_scenario): the model owns
-  // everything it refers to, so nothing it hands out can dangle.
-  HubModel(Scenario scenario, Selection selection);
+  // everything it refers to, so nothing it hands out can dangle. A generated
+  // grid's list of distributions (arm_resolution > 0) is not kept in the copy:
+  // grid().distributions() holds them, and on a large grid the list would be
+  // the largest thing in memory after the belief.
+  HubModel(const Scenario& scenario, Selection selection);
+  // The same HUB under another selection mode, sharing this model's scenario
+  // and grid tables (an experiment runs policies of both modes).
+  HubModel(const HubModel& shared, Selection selection);
 
-  const Scenario& scenario() const { return scenario_; }
-  const HypothesisGrid& grid() const { return grid_; }
+  const Scenario& scenario() const { return *scenario_; }
+  const HypothesisGrid& grid() const { return *grid_; }
   Selection selection() const { return selection_; }
-  double discount() const { return scenario_.discount; }
+  double discount() const { return scenario_->discount; }
 
-  int num_arms() const { return scenario_.num_arms(); }
-  int num_teachers() const { return scenario_.num_teachers(); }
+  int num_arms() const { return scenario_->num_arms(); }
+  int num_teachers() const { return scenario_->num_teachers(); }
   int num_actions() const { return num_arms() + (selection_ == Selection::Specific ? num_teachers() : 1); }
   bool is_arm(int action) const { return action < num_arms(); }
   // The teacher a query action asks; -1 for arms and for the general query.
@@ -87,8 +94,8 @@ class HubModel {
   double query_pair_probability(int pair) const { return pair_probabilities_[static_cast<std::size_t>(pair)]; }
 
  private:
-  Scenario scenario_;
-  HypothesisGrid grid_;
+  std::shared_ptr<const Scenario> scenario_;
+  std::shared_ptr<const HypothesisGrid> grid_;
   Selection selection_;
   std::vector<double> pair_probabilities_;
 };

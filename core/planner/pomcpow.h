@@ -126,6 +126,45 @@ struct TreeSummary {
   std::size_t action_nodes = 0;
 };
 
+// The depth simulations start with: max_depth, limited by eps when gamma < 1.
+inline int planning_depth(const PomcpowOptions& o, double gamma) {
+  int d = o.max_depth;
+  if (gamma < 1.0) d = static_cast<int>(std::min<double>(d, std::ceil(std::log(o.eps) / std::log(gamma))));
+  return d;
+}
+
+// How large a tree can get, for sizing memory before a run (Pomcpow::memory_bytes).
+struct TreeSize {
+  double observation_nodes = 0.0;
+  double action_nodes = 0.0;
+  double particles = 0.0;  // states kept in the nodes' particle beliefs
+};
+
+// The largest tree over an episode of `plans` searches, where expanding an
+// action creates between `fewest_outcomes` and `most_outcomes` observation
+// nodes with expand_all_observations (the fewest and most observations an
+// action has), one otherwise. Each query adds at most one expansion and one
+// particle per level; every action node is expanded by the query that adds
+// it, so action nodes are at most observation nodes / fewest outcomes. The
+// budget caps nodes at max_observation_nodes plus the last query's expansion;
+// with reuse_tree a search starts below half the budget (or from a cleared
+// tree). Particles live as long as the tree: with reuse, until the budget
+// clears it, at one new node per query (POMCPOW's queries end by creating a
+// node unless they reach the depth limit).
+inline TreeSize tree_size_bound(const PomcpowOptions& o, double gamma, int fewest_outcomes, int most_outcomes, int plans) {
+  const bool all = o.expand_all_observations;
+  const double q = o.tree_queries, c = all ? most_outcomes : 1, budget = static_cast<double>(o.max_observation_nodes);
+  const double depth = std::min<double>(planning_depth(o, gamma), 1e6);
+  double nodes = std::min(budget + c, 1.0 + q * c);
+  if (o.reuse_tree) nodes = std::min({budget + c, budget / 2.0 + q * c, 1.0 + plans * q * c});
+  const double alive = o.reuse_tree ? std::min<double>(plans, std::ceil(budget / 2.0 / std::max(q, 1.0)) + 1.0) : 1.0;
+  TreeSize t;
+  t.observation_nodes = nodes;
+  t.action_nodes = nodes / (all ? std::max(fewest_outcomes, 1) : 1) + 1.0;
+  t.particles = alive * q * depth;
+  return t;
+}
+
 template <GenerativePomdp Model>
 class Pomcpow {
  public:
@@ -276,11 +315,19 @@ class Pomcpow {
 
  public:
   // The depth simulations start with: max_depth, limited by eps when gamma < 1.
-  int planning_depth() const {
-    int d = opt_.max_depth;
-    const double g = model_.discount();
-    if (g < 1.0) d = std::min<double>(d, std::ceil(std::log(opt_.eps) / std::log(g)));
-    return d;
+  int planning_depth() const { return planner::planning_depth(opt_, model_.discount()); }
+
+  // The bytes a tree of size `t` takes: the node vectors at the capacity
+  // doubling gives them (the next power of two), the particles (a state, a
+  // reward and a weight each), and each node's three particle vectors at
+  // least one small allocation each.
+  static double memory_bytes(const TreeSize& t, int num_actions) {
+    constexpr double kSmallAllocation = 32.0;
+    const auto capacity = [](double n) { return std::exp2(std::ceil(std::log2(std::max(n, 1.0)))); };
+    const double nodes = t.observation_nodes;
+    return capacity(nodes) * (sizeof(ObsNode) + sizeof(NodeBelief)) + capacity(nodes * num_actions) * sizeof(int) +
+           capacity(t.action_nodes) * sizeof(ActNode) + nodes * 3.0 * kSmallAllocation +
+           t.particles * (sizeof(State) + 2.0 * sizeof(double));
   }
 
  private:

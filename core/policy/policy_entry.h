@@ -19,6 +19,10 @@ struct PolicyRecipe {
   std::function<std::unique_ptr<Policy>(const PolicyContext&)> make;
   Selection selection = Selection::Specific;  // the teacher-selection mode of the POMDP it acts in
   bool reads_truth = false;                   // a reference line that reads the true state
+  // The most memory one instance can take over an episode of `steps` steps,
+  // beyond the model and the agent's belief that every episode has (bytes; a
+  // planner's tree, a policy's tables). Empty: a few bytes, not worth counting.
+  std::function<double(int steps)> memory_bytes;
 };
 
 struct PolicyEntry {

@@ -44,6 +44,8 @@ class PolicyFactory {
   Selection selection() const { return recipe_.selection; }
   bool reads_truth() const { return recipe_.reads_truth; }
   std::unique_ptr<Policy> make(const PolicyContext& ctx) const { return recipe_.make(ctx); }
+  // PolicyRecipe::memory_bytes, 0 where the policy does not count it.
+  double memory_bytes(int steps) const { return recipe_.memory_bytes ? recipe_.memory_bytes(steps) : 0.0; }
 
  private:
   PolicySpec spec_;

@@ -14,12 +14,15 @@ std::vector<QueryPair> uniform_query_profile(int num_items) {
 
 std::vector<std::vector<double>> simplex_grid(int num_items, int resolution) {
   std::vector<std::vector<double>> out;
+  // Exact capacities: the list of a large grid is a sizeable share of a run's memory.
+  if (num_items > 0 && resolution > 0) out.reserve(static_cast<std::size_t>(simplex_grid_size(num_items, resolution)));
   std::vector<int> counts(static_cast<std::size_t>(num_items), 0);
   // Fill entries left to right; the last entry takes what remains.
   std::function<void(int, int)> fill = [&](int index, int remaining) {
     if (index == num_items - 1) {
       counts[static_cast<std::size_t>(index)] = remaining;
       std::vector<double> d;
+      d.reserve(static_cast<std::size_t>(num_items));
       for (int c : counts) d.push_back(static_cast<double>(c) / resolution);
       out.push_back(std::move(d));
       return;
@@ -33,6 +36,25 @@ std::vector<std::vector<double>> simplex_grid(int num_items, int resolution) {
   return out;
 }
 
+Scenario copy_without_generated_list(const Scenario& sc) {
+  Scenario c;
+  // Field by field, so that the list is never copied; a new field must be added here too.
+  c.name = sc.name;
+  c.description = sc.description;
+  c.items = sc.items;
+  c.arms = sc.arms;
+  c.teachers = sc.teachers;
+  c.discount = sc.discount;
+  c.steps = sc.steps;
+  c.query_profile = sc.query_profile;
+  c.utility_levels = sc.utility_levels;
+  c.arm_resolution = sc.arm_resolution;
+  if (sc.arm_resolution == 0) c.arm_distributions = sc.arm_distributions;
+  c.prior = sc.prior;
+  c.tasks = sc.tasks;
+  return c;
+}
+
 double simplex_grid_size(int num_items, int resolution) {
   double size = 1.0;  // C(r + n - 1, n - 1) as a running product
   for (int k = 1; k < num_items; ++k) size = size * (resolution + k) / k;
@@ -43,6 +65,17 @@ double utility_vector_count(const std::vector<std::vector<double>>& utility_leve
   double count = 1.0;
   for (const auto& levels : utility_levels) count *= static_cast<double>(levels.size());
   return count;
+}
+
+GridCounts grid_counts(const Scenario& sc) {
+  GridCounts g;
+  g.utility_vectors = utility_vector_count(sc.utility_levels);
+  g.distributions = sc.arm_resolution > 0 ? simplex_grid_size(sc.num_items(), sc.arm_resolution) : static_cast<double>(sc.arm_distributions.size());
+  g.items = sc.num_items();
+  g.arms = sc.num_arms();
+  g.teachers = sc.num_teachers();
+  g.pairs = sc.query_profile.empty() ? g.items * (g.items - 1.0) : static_cast<double>(sc.query_profile.size());
+  return g;
 }
 
 }  // namespace hublab

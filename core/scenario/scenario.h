@@ -67,6 +67,12 @@ struct Scenario {
   int num_teachers() const { return static_cast<int>(teachers.size()); }
 };
 
+// A copy of `scenario` without its list of candidate distributions when that
+// list is generated (arm_resolution > 0; the list is then implied), with it
+// otherwise. Never copies a generated list, which on a large grid is tens of
+// megabytes: models keep such a copy (the grid holds the distributions).
+Scenario copy_without_generated_list(const Scenario& scenario);
+
 // The query profile every scenario gets by default: each ordered pair (i, j),
 // i != j, with weight 1, in the order (0,1), (0,2), ..., (1,0), (1,2), ...
 std::vector<QueryPair> uniform_query_profile(int num_items);
@@ -83,5 +89,14 @@ double simplex_grid_size(int num_items, int resolution);
 // The number of utility vectors |U|, the product of the items' level counts,
 // as a double for the same reason.
 double utility_vector_count(const std::vector<std::vector<double>>& utility_levels);
+
+// The sizes that decide a HUB's memory, as doubles (sizing never overflows):
+// |U| utility vectors, D candidate distributions per arm, N items, K arms,
+// M teachers, |Q| query pairs. D is counted from arm_resolution when the list
+// is generated, so the counts can be taken before the list exists.
+struct GridCounts {
+  double utility_vectors = 0, distributions = 0, items = 0, arms = 0, teachers = 0, pairs = 0;
+};
+GridCounts grid_counts(const Scenario& scenario);
 
 }  // namespace hublab

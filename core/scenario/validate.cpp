@@ -1,5 +1,6 @@
 #include "scenario/validate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -59,15 +60,6 @@ void require_distribution(const std::vector<double>& p, std::size_t num_items, c
     s << "probabilities must sum to 1 (they sum to " << total << ")";
     throw ScenarioError(field, s.str());
   }
-}
-
-std::string human_bytes(double bytes) {
-  std::ostringstream s;
-  s.precision(3);
-  if (bytes >= double(1ULL << 30)) s << bytes / double(1ULL << 30) << " GiB";
-  else if (bytes >= double(1ULL << 20)) s << bytes / double(1ULL << 20) << " MiB";
-  else s << bytes << " bytes";
-  return s.str();
 }
 
 void validate_grid(const Scenario& sc, const ValidationLimits& limits) {
@@ -137,17 +129,42 @@ void validate_tasks(const Scenario& sc) {
 
 }  // namespace
 
+namespace {
+
+// One heap vector of `entries` doubles: 24 bytes of header, about 16 of allocator overhead, 8 per entry.
+double vector_bytes(double entries) { return 40.0 + 8.0 * entries; }
+
+}  // namespace
+
 double belief_memory_bytes(const Scenario& sc) {
-  return belief_memory_bytes(utility_vector_count(sc.utility_levels), static_cast<double>(sc.arm_distributions.size()), static_cast<double>(sc.items.size()),
-                             static_cast<double>(sc.arms.size()));
+  const GridCounts g = grid_counts(sc);
+  double bytes = belief_memory_bytes(g.utility_vectors, g.distributions, g.items, g.arms);
+  // The model keeps its own copy of an explicit list (a generated one it drops) and of an explicit arm prior.
+  if (sc.arm_resolution == 0) bytes += g.distributions * vector_bytes(g.items);
+  for (const auto& weights : sc.prior.arms) bytes += 2.0 * vector_bytes(static_cast<double>(weights.size()));
+  return bytes;
+}
+
+std::string human_bytes(double bytes) {
+  std::ostringstream s;
+  s.precision(3);
+  if (bytes >= double(1ULL << 30)) s << bytes / double(1ULL << 30) << " GiB";
+  else if (bytes >= double(1ULL << 20)) s << bytes / double(1ULL << 20) << " MiB";
+  else s << bytes << " bytes";
+  return s.str();
+}
+
+double episode_belief_bytes(double nu, double nd, double n, double k) {
+  // The utility weights and a scratch vector (nu each), one weight vector per
+  // arm; the best-arm probabilities' order and values (nd each), and the
+  // arm-value spread's block of at most 4096 rows of a table.
+  return 8.0 * (2.0 * nu + k * nd + 2.0 * nd + std::min(std::max(nu, nd), 4096.0) * n);
 }
 
 double belief_memory_bytes(double nu, double nd, double n, double k) {
-  // The scenario's list of distributions (one heap vector each: 24 bytes of
-  // header, about 16 of allocator overhead, 8 per entry); the utility table
-  // (nu x n), its weights and a scratch vector (nu each); the distribution
-  // table (nd x n) and one weight vector per arm.
-  return nd * (8.0 * n + 40.0) + 8.0 * (nu * (n + 2.0) + nd * n + k * nd);
+  // The scenario's list of distributions, one vector each; the grid's utility
+  // table (nu x n) and distribution table (nd x n); one episode's belief.
+  return nd * vector_bytes(n) + 8.0 * (nu * n + nd * n) + episode_belief_bytes(nu, nd, n, k);
 }
 
 void check_belief_memory(double bytes, const ValidationLimits& limits) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "scenario/scenario.h"
 
@@ -17,16 +18,23 @@ struct ValidationLimits {
   int max_steps = 10'000'000;
 };
 
-// Bytes held by the scenario's list of candidate distributions, the grid
-// tables and the exact product belief of `scenario` (a double: sizes of
-// absurd grids must not overflow). Policies add their own (a planner's tree).
+// Bytes held by what any run of `scenario` needs: the scenario's own tables as
+// loaded (its list of candidate distributions, an explicit arm prior), the
+// model's copy and grid tables, and one exact product belief with the scratch
+// of its summaries (a double: sizes of absurd grids must not overflow).
+// Policies add their own (PolicyRecipe::memory_bytes: a planner's tree), and
+// each further concurrent episode another belief (episode_belief_bytes).
 double belief_memory_bytes(const Scenario& scenario);
 // The same from the grid's counts alone, so that a grid too large is
 // rejected before anything is built: |U| utility vectors, D distributions per
 // arm, N items, K arms.
 double belief_memory_bytes(double utility_vectors, double distributions, double items, double arms);
+// One episode's exact belief and the scratch its summaries use.
+double episode_belief_bytes(double utility_vectors, double distributions, double items, double arms);
 // Throws ScenarioError("grid", "the exact belief needs ..., more than the memory limit of ...").
 void check_belief_memory(double bytes, const ValidationLimits& limits);
+// "3.1 GiB", "12.5 MiB", "512 bytes".
+std::string human_bytes(double bytes);
 
 // Throws ScenarioError on the first problem found.
 void validate_scenario(const Scenario& scenario, const ValidationLimits& limits = {});

@@ -14,6 +14,7 @@
 #include "cli/scenario_source.h"
 #include "cli/validators.h"
 #include "experiment/plan.h"
+#include "experiment/run_memory.h"
 #include "experiment/suites.h"
 #include "experiment/summary.h"
 #include "api/version.h"
@@ -136,12 +137,19 @@ int experiment(const ExperimentArgs& a) {
     if (!done.count({cfg.policies[k.policy], cfg.tasks[k.task].name, k.run})) todo.push_back(k);
   }
 
+  const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
+  {
+    std::vector<const PolicyFactory*> policies;
+    for (const auto& f : factories) policies.push_back(&f);
+    check_run_memory(cfg.scenario, policies, cfg.steps, std::min<int>(jobs, std::max<std::size_t>(todo.size(), 1)),
+                     static_cast<double>(in_shard), limits_from(a.memory_limit));
+  }
+
   fs::create_directories(dir);
   // Starting over (or anew): a summary of other episodes must not stay beside the new results.
   if (!a.resume)
     for (const char* stale : {"summary.json", "table.md", "report.html"}) fs::remove(dir / stale);
   ResultsWriter writer(file.string(), config_json, shard.text(), exists && a.resume, keep);
-  const int jobs = a.jobs > 0 ? a.jobs : std::max(1u, std::thread::hardware_concurrency());
   if (!a.quiet || in_shard != todo.size())
     std::cerr << "hublab: " << in_shard << " episodes in " << (shard.count > 1 ? "shard " + shard.text() : "the experiment") << ", "
               << (in_shard - todo.size()) << " already done; " << jobs << " jobs; results in " << file.string() << "\n";
@@ -232,7 +240,7 @@ int merge(const MergeArgs& a) {
   {
     AtomicOutputFile out(merged_path.string());
     out.stream() << nlohmann::json{{"hublab_results", 1}, {"shard", "1/1"}, {"config", config}}.dump() << '\n';
-    for (const auto& r : records) out.stream() << record_to_json(r).dump() << '\n';
+    for (const auto& r : records) out.stream() << record_to_line(r) << '\n';
     out.commit();
   }
   std::cerr << "hublab: merged " << files.size() << " files, " << records.size() << " episodes into " << merged_path.string() << "\n";

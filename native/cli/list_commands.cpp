@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/validators.h"
 #include "cli/scenario_source.h"
+#include "experiment/run_memory.h"
 #include "registry/policy_registry.h"
 #include "scenario/grid.h"
 #include "scenario/presets.h"
@@ -14,7 +15,7 @@
 namespace hublab::cli {
 
 void add_memory_limit_option(CLI::App& command, double& mebibytes) {
-  command.add_option("--memory-limit", mebibytes, "Largest exact belief allowed, in MiB")
+  command.add_option("--memory-limit", mebibytes, "Largest memory a run may take (its estimate: hublab validate -p), in MiB")
       ->capture_default_str()
       ->check(positive_up_to(kMaxMemoryLimitMiB, "MiB"));
 }
@@ -58,14 +59,31 @@ void add_list_commands(CLI::App& app, Action& action) {
 
   static std::vector<std::string> files;
   static double validate_limit = 4096;
+  static std::vector<std::string> validate_policies;
+  static int validate_steps = 0;
+  static int validate_jobs = 1;
   auto* validate = app.add_subcommand("validate", "Check scenario files; exit code 2 on the first invalid one");
   validate->add_option("files", files, "Scenario files or preset names")->required();
   add_memory_limit_option(*validate, validate_limit);
+  validate->add_option("-p,--policy", validate_policies, "Also check these policies and print the memory a run of them needs");
+  validate->add_option("-n,--steps", validate_steps, "Steps of that run (default: the scenario's)")->check(CLI::Range(1, 10'000'000));
+  validate->add_option("-j,--jobs", validate_jobs, "Episodes at once in that run")->capture_default_str()->check(CLI::Range(1, 4096));
   validate->callback([&action] {
     action = [] {
       for (const auto& f : files) {
         const Scenario sc = load_scenario(f, limits_from(validate_limit));
         std::cout << f << ": ok (" << scenario_facts_text(sc) << ")\n";
+        if (validate_policies.empty()) continue;
+        std::vector<PolicyFactory> factories;
+        for (const auto& p : validate_policies) factories.emplace_back(parse_policy_spec(p), sc);
+        std::vector<const PolicyFactory*> policies;
+        for (const auto& p : factories) policies.push_back(&p);
+        const int steps = validate_steps > 0 ? validate_steps : sc.steps;
+        check_run_memory(sc, policies, steps, validate_jobs, 0, limits_from(validate_limit));
+        // Bytes as an integer too, for scripts (tests/native/cli_test.sh compares them with peak RSS).
+        const double bytes = run_memory_bytes(sc, policies, steps, validate_jobs);
+        std::cout << "  memory: about " << human_bytes(bytes) << " (" << static_cast<std::uint64_t>(bytes) << " bytes) for " << steps
+                  << " steps, " << validate_jobs << " episode(s) at once\n";
       }
       return 0;
     };

@@ -7,6 +7,7 @@
 #include "cli/scenario_source.h"
 #include "cli/validators.h"
 #include "experiment/episode.h"
+#include "experiment/run_memory.h"
 #include "experiment/trace.h"
 #include "registry/policy_registry.h"
 #include "runner/parallel_episodes.h"
@@ -35,6 +36,7 @@ int run(const RunArgs& a) {
     throw ScenarioError("--task", "the scenario lists no tasks: give a state index with --task");
   const Task task = a.task.empty() ? sc.tasks.front() : select_tasks(sc, {a.task}).front();
   const int steps = a.steps > 0 ? a.steps : sc.steps;
+  check_run_memory(sc, {&factory}, steps, 1, 0, limits_from(a.memory_limit));
   const auto model = std::make_shared<const HubModel>(sc, factory.selection());
 
   std::unique_ptr<AtomicOutputFile> file;

@@ -18,7 +18,7 @@ void run_episodes(const ExperimentConfig& config, const std::vector<PolicyFactor
                   const std::vector<EpisodeKey>& todo, int jobs, const std::function<void(const EpisodeRecord&)>& on_done) {
   // The models are read-only after construction and shared by every thread.
   const auto specific = std::make_shared<const HubModel>(config.scenario, Selection::Specific);
-  const auto general = std::make_shared<const HubModel>(config.scenario, Selection::General);
+  const auto general = std::make_shared<const HubModel>(*specific, Selection::General);  // shares the grid
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;

@@ -56,7 +56,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const nlohmann::json& conf
 }
 
 void ResultsWriter::append(const EpisodeRecord& record) {
-  const std::string line = record_to_json(record).dump() + "\n";
+  const std::string line = record_to_line(record) + "\n";
   std::lock_guard<std::mutex> lock(mutex_);
   out_ << line << std::flush;
   if (!out_) throw std::runtime_error("writing results file \"" + path_ + "\" failed");

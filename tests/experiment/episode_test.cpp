@@ -110,6 +110,13 @@ TEST_CASE("shards partition the plan and configs and records round-trip through 
   const EpisodeRecord r = run_episode(f, m, c.tasks[0], 1, 2, 10);
   const EpisodeRecord r2 = record_from_json(nlohmann::json::parse(record_to_json(r).dump()));
   CHECK(r2.codes == r.codes);
+  // The results file's line, written without the JSON document, is the same bytes.
+  CHECK(record_to_line(r) == record_to_json(r).dump());
+  EpisodeRecord odd = r;
+  odd.policy = "naive:T=5,\"quoted\" \u00e9";
+  odd.codes.clear();
+  odd.sampled_discounted = -1e-300;
+  CHECK(record_to_line(odd) == record_to_json(odd).dump());
   CHECK(r2.sampled_discounted == r.sampled_discounted);
   CHECK(r2.utility_estimate == r.utility_estimate);
 }

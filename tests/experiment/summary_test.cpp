@@ -85,3 +85,54 @@ TEST_CASE("statistics helpers") {
   CHECK(quantile({4, 1, 3, 2}, 0.5) == 2.5);
   CHECK(quantile({4, 1, 3, 2}, 0.25) == Approx(1.75));
 }
+
+TEST_CASE("curves past kMaxCurvePoints steps are bin means, with the cumulative return at each bin's end") {
+  // Task t: arm values (1.25, 1.0), teacher costs (0.1, 0.5, 0); gamma 0.9.
+  const Scenario sc = testing::irregular_scenario();
+  const int steps = 2 * kMaxCurvePoints + 1;  // bins of 3 steps; the last point holds 2
+  REQUIRE(curve_bin_width(steps) == 3);
+  REQUIRE(curve_bin_width(kMaxCurvePoints) == 1);
+  std::vector<int> c1, c2;
+  for (int t = 0; t < steps; ++t) {
+    c1.push_back(t % 3 == 0 ? 2 : 0);  // a query to teacher t1 at the start of each bin
+    c2.push_back(t % 2);              // arms 0, 1 alternating
+  }
+  const ExperimentSummary s = summarize(sc, {sc.tasks[0]}, {"A"}, steps, {record("A", "t", 0, c1), record("A", "t", 1, c2)});
+  const Curves& c = s.find("A")->curves;
+  const std::size_t points = (steps + 2) / 3;
+  REQUIRE(c.t.size() == points);
+  REQUIRE(c.query.size() == points);
+  REQUIRE(c.action[0].size() == points);
+  CHECK(c.t.front() == 3);
+  CHECK(c.t.back() == steps);
+  // The brute-force per-step means, then averaged bin by bin.
+  const double value[] = {1.25, 1.0, -0.1};
+  std::vector<double> reward(static_cast<std::size_t>(steps)), query(reward.size()), cumulative(reward.size());
+  double disc1 = 0, disc2 = 0, g = 1;
+  for (int t = 0; t < steps; ++t) {
+    const auto ts = static_cast<std::size_t>(t);
+    g *= 0.9;
+    disc1 += g * value[c1[ts]];
+    disc2 += g * value[c2[ts]];
+    reward[ts] = (value[c1[ts]] + value[c2[ts]]) / 2;
+    query[ts] = (c1[ts] == 2) / 2.0;
+    cumulative[ts] = (disc1 + disc2) / 2;
+  }
+  for (std::size_t j : {std::size_t(0), std::size_t(17), points - 1}) {
+    const int first = static_cast<int>(j) * 3, last = c.t[j];
+    double r = 0, q = 0;
+    for (int t = first; t < last; ++t) {
+      r += reward[static_cast<std::size_t>(t)];
+      q += query[static_cast<std::size_t>(t)];
+    }
+    CHECK(c.expected_reward[j] == Approx(r / (last - first)));
+    CHECK(c.query[j] == Approx(q / (last - first)));
+    CHECK(c.action[2][j] == Approx(q / (last - first)));
+    CHECK(c.discounted_cumulative[j] == Approx(cumulative[static_cast<std::size_t>(last - 1)]));
+  }
+  CHECK(c.query[points - 1] == Approx(0.25));  // steps 4000 (a query in c1) and 4001
+  const nlohmann::json doc = summary_to_json(s, sc);
+  CHECK(doc["curve_bin"] == 3);
+  CHECK(doc["curve_t"].size() == points);
+  CHECK(doc["policies"]["A"]["curves"]["best_arm"].size() == points);
+}

@@ -2,15 +2,8 @@
 # Command-line tests of `hublab`: exit codes, error messages, no half-written
 # output, reproducibility, job-count independence, resume and shard/merge.
 # Usage: cli_test.sh PATH/TO/hublab
-set -u
-hublab=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-
-ok() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAILED: $*"; }
+# shellcheck source=harness.sh
+. "$(dirname "$0")/harness.sh"
 
 # expect_error CODE PATTERN -- command...: exit code and a stderr line matching PATTERN.
 expect_error() {
@@ -23,8 +16,6 @@ expect_error() {
   ok
 }
 expect_same() { if cmp -s "$1" "$2"; then ok; else fail "$3: $1 and $2 differ"; fi; }
-
-cd "$work" || exit 1
 
 # --- listing and showing
 "$hublab" list | grep -q "paper-recommendation" && ok || fail "list shows the presets"
@@ -177,9 +168,20 @@ const lines = require("fs").readFileSync(process.argv[1], "utf8").trim().split("
 process.exit(new Set(lines.map((r) => `${r.policy} ${r.task} ${r.run}`)).size === lines.length ? 0 : 1);' interrupted/episodes.jsonl && ok || fail "no episode twice after resume"
 # a grid too large is rejected from its counts at once (it once built 6.9 M distributions first: 18 s, 2.2 GB)
 sed 's/"items": \[/"items": ["c3", "c4", "c5", "c6", "c7", "c8", "c9", "c10", /; s/"arm_resolution": 4/"arm_resolution": 19/' fruit.json | tr -d '\n' >huge_grid.json
-expect_error 2 "grid: the exact belief needs 1.39 GiB, more than the memory limit of 600 MiB" -- "$hublab" validate huge_grid.json --memory-limit 600
+expect_error 2 "grid: the exact belief needs 1.49 GiB, more than the memory limit of 600 MiB" -- "$hublab" validate huge_grid.json --memory-limit 600
+# a run whose policy cannot fit is refused before it starts, naming the policy (ats-posterior on a
+# 92,378-distribution grid once ran 209 s to std::bad_alloc at 24 GB); nothing is written
+python3 -c 'import json; json.dump({"name": "big", "items": ["i%d" % i for i in range(10)], "arms": ["a", "b"],
+  "teachers": [{"name": "t", "beta": 1.0, "cost": 0.1}], "grid": {"utility_levels": [0, 1], "arm_resolution": 10}}, open("big_grid.json", "w"))'
+expect_error 2 "policy: the run needs about .* GiB, of which ats-posterior takes up to .* per episode; the memory limit is 4 GiB" -- \
+  "$hublab" run big_grid.json -p ats-posterior -t 1 -n 1 -o big_trace.csv
+[ ! -e big_trace.csv ] && ok || fail "a refused run writes no trace"
+expect_error 2 "policy: the run needs about .* (8 episodes at once)" -- \
+  "$hublab" experiment big_grid.json -p myopic -t 1 -t 2 -t 3 -t 4 -t 5 -t 6 -t 7 -t 8 -n 1 -j 8 --memory-limit 100 -o big_exp
+[ ! -e big_exp ] && ok || fail "a refused experiment creates no folder"
+"$hublab" validate big_grid.json -p "ats-posterior:max_nodes=100" -n 10 | grep -q "memory: about .* MiB ([0-9]* bytes) for 10 steps" && ok ||
+  fail "validate -p prints a run's memory"
 # myopic's long episodes (the NaN that once ended them at about 4,900 steps)
 "$hublab" run fruit -p myopic -t 1 -n 20000 >/dev/null && ok || fail "myopic runs 20000 steps on fruit state 1"
 
-echo "$passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+finish

@@ -152,12 +152,12 @@ TEST_CASE("scenario_to_json round-trips every field") {
 
 TEST_CASE("a grid too large is rejected from its counts, before it is built") {
   // 10 items at resolution 19: C(28, 9) = 6,906,900 distributions per arm. Building
-  // them first took 18 s and 2.2 GB; the counts say 1.39 GiB at once.
+  // them first took 18 s and 2.2 GB; the counts say 1.49 GiB at once.
   const std::string text = R"({"items": ["a","b","c","d","e","f","g","h","i","j"], "arms": ["x", "y"],
     "teachers": [{"beta": 1}], "grid": {"utility_levels": [0, 1], "arm_resolution": 19}})";
   ValidationLimits limits;
   limits.memory_bytes = std::uint64_t(600) << 20;
-  CHECK_THROWS_WITH(parse_scenario(text, limits), "grid: the exact belief needs 1.39 GiB, more than the memory limit of 600 MiB");
+  CHECK_THROWS_WITH(parse_scenario(text, limits), "grid: the exact belief needs 1.49 GiB, more than the memory limit of 600 MiB");
   // The estimate from the counts equals the one from the built scenario.
   const Scenario small = parse_scenario(R"({"items": ["a","b","c"], "arms": ["x"], "teachers": [{"beta": 1}],
     "grid": {"utility_levels": [0, 1, 2], "arm_resolution": 4}})", ValidationLimits{});

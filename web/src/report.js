@@ -106,7 +106,8 @@
       table('Paired differences by task (a minus b): mean +- SE over tasks, and on how many tasks a was better', ['a', 'b', 'metric', 'a - b', 'a better'],
         s.paired.map((d) => [d.a, d.b, d.metric, `${d.mean >= 0 ? '+' : ''}${num(d.mean, 1)}${d.n_tasks > 1 ? ` +- ${num(d.se, 1)}` : ''}`, `${d.a_better}/${d.n_tasks}`]), 3);
     }
-    const x = [...Array(s.steps).keys()].map((t) => t + 1);
+    // One point per step, or past 2000 steps one per bin of curve_bin steps (curve_t: each point's last step).
+    const x = Array.isArray(s.curve_t) ? s.curve_t : [...Array(s.steps).keys()].map((t) => t + 1);
     const curve = (key) => names.map((p) => ({ label: p, values: smooth(s.policies[p].curves[key] ?? []) }));
     linePlot(figure('Cumulative discounted expected reward (the paper\'s Figure 4), mean over episodes', 'plot-return'), x,
       names.map((p) => ({ label: p, values: s.policies[p].curves.discounted_cumulative ?? [] })), 'return');
