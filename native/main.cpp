@@ -1,5 +1,7 @@
 // hublab: the native command-line program. See README.md and `hublab --help`.
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 
 #include "api/version.h"
@@ -28,7 +30,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    return action ? action() : 0;
+    const int status = action ? action() : 0;
+    // A full disk or a closed pipe must not pass for success: what went to
+    // standard output is the command's result.
+    std::cout.flush();
+    if (!std::cout) {
+      std::cerr << "hublab: error: writing standard output failed: " << std::strerror(errno) << "\n";
+      return 1;
+    }
+    return status;
   } catch (const hublab::ScenarioError& e) {
     std::cerr << "hublab: error: " << e.what() << "\n";
     return 2;

@@ -181,6 +181,11 @@ expect_error 2 "policy: the run needs about .* (8 episodes at once)" -- \
 [ ! -e big_exp ] && ok || fail "a refused experiment creates no folder"
 "$hublab" validate big_grid.json -p "ats-posterior:max_nodes=100" -n 10 | grep -q "memory: about .* MiB ([0-9]* bytes) for 10 steps" && ok ||
   fail "validate -p prints a run's memory"
+# a full disk (Linux's /dev/full) fails the command, with the reason
+if [ -w /dev/full ]; then
+  expect_error 1 "writing standard output failed: No space left on device" -- sh -c "'$hublab' run fruit -n 10 >/dev/full"
+  expect_error 1 "writing standard output failed" -- sh -c "'$hublab' show fruit >/dev/full"
+fi
 # myopic's long episodes (the NaN that once ended them at about 4,900 steps)
 "$hublab" run fruit -p myopic -t 1 -n 20000 >/dev/null && ok || fail "myopic runs 20000 steps on fruit state 1"
 
