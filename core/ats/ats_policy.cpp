@@ -128,7 +128,8 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discoun
   double bytes = planner::Pomcpow<HubPlanningModel>::memory_bytes(t, actions) +
                  HubPlanningModel::memory_bytes(g, t.particles / std::max(1, planner::planning_depth(o.search, gamma)));
   if (needs_posteriors(o.leaf) || o.exact_rewards)  // the posteriors, and each node's observation probability
-    bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes) + 16.0 * t.observation_nodes + 16.0 * steps;
+    bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes, std::min(t.observation_nodes, t.action_nodes)) +
+             16.0 * t.observation_nodes + 16.0 * steps;
   return bytes;
 }
 

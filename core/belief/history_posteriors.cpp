@@ -5,70 +5,76 @@
 #include <stdexcept>
 
 namespace hublab {
-namespace {
-
-// About 1 MiB of posteriors per chunk (at least one slot).
-constexpr std::size_t kChunkDoubles = std::size_t(1) << 17;
-
-}  // namespace
 
 HistoryPosteriors::HistoryPosteriors(const HubModel& model)
     : model_(model), nu_(model.grid().num_utility_vectors()), nd_(model.grid().num_distributions()),
       items_(model.grid().num_items()), arms_(model.num_arms()) {
-  // Per slot: the utility weights, each arm's weights, then the derived
-  // E[u] (N), E[d_k] (K x N) and the arm values E[u . d_k] (K), so that an
-  // update recomputes only what its factor changes.
   const auto n = static_cast<std::size_t>(items_), k = static_cast<std::size_t>(arms_);
-  mean_u_offset_ = nu_ + k * nd_;
-  mean_d_offset_ = mean_u_offset_ + n;
-  values_offset_ = mean_d_offset_ + k * n;
-  stride_ = values_offset_ + k;
-  nodes_per_chunk_ = std::max<std::size_t>(1, kChunkDoubles / stride_);
-  const auto& u = model.grid().utilities();
-  const auto& sc = model.scenario();
-  answer_likelihood_.reserve(sc.teachers.size() * n * n * nu_);
+  mean_d_offset_ = n;
+  values_offset_ = n + k * n;
+  stats_ = ChunkedSlots(values_offset_ + k);
+  utility_blocks_ = ChunkedSlots(nu_);
+  arm_blocks_ = ChunkedSlots(nd_);
+  scratch_.resize(std::max(nu_, nd_));
+  const auto& grid = model.grid();
+  level_.resize(n);
+  for (int i = 0; i < items_; ++i) {
+    auto& lv = level_[static_cast<std::size_t>(i)];
+    lv.reserve(nu_);
+    for (std::size_t v = 0; v < nu_; ++v) lv.push_back(static_cast<std::uint16_t>(grid.level_of(v, i)));
+  }
+  // The distribution table is row-major: each item's column, contiguous.
   item_likelihood_.reserve(n * nd_);
-  for (const auto& t : sc.teachers)
-    for (int w = 0; w < items_; ++w)
-      for (int l = 0; l < items_; ++l)
-        for (std::size_t v = 0; v < nu_; ++v)
-          answer_likelihood_.push_back(sigmoid(t.beta * (u(static_cast<Eigen::Index>(v), w) - u(static_cast<Eigen::Index>(v), l))));
-  const auto& d = model.grid().distributions();
   for (int i = 0; i < items_; ++i)
-    for (std::size_t r = 0; r < nd_; ++r) item_likelihood_.push_back(d(static_cast<Eigen::Index>(r), i));
+    for (std::size_t r = 0; r < nd_; ++r) item_likelihood_.push_back(grid.distributions()(static_cast<Eigen::Index>(r), i));
+  for (const auto& t : model.scenario().teachers)
+    for (int w = 0; w < items_; ++w)
+      for (int l = 0; l < items_; ++l) {
+        answer_offset_.push_back(answer_likelihood_.size());
+        for (double uw : grid.levels(w))
+          for (double ul : grid.levels(l)) answer_likelihood_.push_back(sigmoid(t.beta * (uw - ul)));
+      }
 }
 
-double HistoryPosteriors::memory_bytes(const GridCounts& g, double nodes) {
-  const double nu = g.utility_vectors, nd = g.distributions, n = g.items, k = g.arms, m = g.teachers;
-  const double stride = nu + k * nd + (k + 1.0) * n + k;
-  const double per_chunk = std::max(1.0, std::floor(static_cast<double>(kChunkDoubles) / stride));
-  const double slots = std::ceil(std::max(nodes, 1.0) / per_chunk) * per_chunk;
-  // The slots with their flags, greedy values and arms (vectors that grow by
-  // doubling: up to twice their size), and the two likelihood tables.
-  return 8.0 * (slots * stride + m * n * n * nu + n * nd) + 2.0 * slots * (1.0 + 8.0 + 4.0);
+double HistoryPosteriors::memory_bytes(const GridCounts& g, double nodes, double parents) {
+  const double nu = g.utility_vectors, nd = g.distributions, n = g.items, k = g.arms;
+  const auto capacity = [](double x) { return std::exp2(std::ceil(std::log2(std::max(x, 1.0)))); };
+  const double stats = ChunkedSlots::memory_bytes((k + 1.0) * n + k, nodes);
+  const double node_records = capacity(nodes) * (sizeof(Node) + 4.0 * (k + 1.0));
+  // The root's factors, then one factor per parent, in either pool (each pool rounds up to whole chunks).
+  const double factors = 8.0 * (nu + k * nd + parents * std::max(nu, nd)) + ChunkedSlots::memory_bytes(std::max(nu, nd), 2.0);
+  const double tables = 2.0 * n * nu + 8.0 * n * nd + 8.0 * g.teachers * n * n * g.max_levels * g.max_levels + 8.0 * std::max(nu, nd);
+  return stats + node_records + factors + tables;
 }
 
 void HistoryPosteriors::ensure(int node) {
   const auto n = static_cast<std::size_t>(node) + 1;
-  if (known_.size() < n) {
-    known_.resize(n, 0);
-    greedy_value_.resize(n, 0.0);
-    greedy_arm_.resize(n, 0);
-    // Uninitialised: pages are only touched as slots are written.
-    while (chunks_.size() * nodes_per_chunk_ < n) chunks_.emplace_back(new double[nodes_per_chunk_ * stride_]);
+  if (nodes_.size() < n) {
+    nodes_.resize(n);
+    factor_ids_.resize(n * (static_cast<std::size_t>(arms_) + 1), -1);
+    stats_.ensure(n);
   }
 }
 
 void HistoryPosteriors::reset(int root, const ProductBelief& belief) {
-  std::fill(known_.begin(), known_.end(), 0);
+  for (auto& node : nodes_) node.known = false;
   ensure(root);
-  double* b = block(root);
-  for (std::size_t v = 0; v < nu_; ++v) b[v] = belief.utility_weights()[static_cast<Eigen::Index>(v)];
-  for (int k = 0; k < arms_; ++k)
-    for (std::size_t r = 0; r < nd_; ++r) b[nu_ + static_cast<std::size_t>(k) * nd_ + r] = belief.arm_weights(k)[static_cast<Eigen::Index>(r)];
-  known_[static_cast<std::size_t>(root)] = 1;
-  update_mean_utility(root);
-  for (int k = 0; k < arms_; ++k) update_mean_distribution(root, k);
+  utility_blocks_used_ = arm_blocks_used_ = 0;
+  utility_blocks_.ensure(1);
+  arm_blocks_.ensure(static_cast<std::size_t>(arms_));
+  double* u = utility_blocks_[utility_blocks_used_];
+  factor_id(root, 0) = static_cast<int>(utility_blocks_used_++);
+  for (std::size_t v = 0; v < nu_; ++v) u[v] = belief.utility_weights()[static_cast<Eigen::Index>(v)];
+  for (int k = 0; k < arms_; ++k) {
+    double* d = arm_blocks_[arm_blocks_used_];
+    factor_id(root, 1 + k) = static_cast<int>(arm_blocks_used_++);
+    for (std::size_t r = 0; r < nd_; ++r) d[r] = belief.arm_weights(k)[static_cast<Eigen::Index>(r)];
+  }
+  Node& r = nodes_[static_cast<std::size_t>(root)];
+  r = Node{};
+  r.known = true;
+  mean_of_factor(0, u, stats_[static_cast<std::size_t>(root)]);
+  for (int k = 0; k < arms_; ++k) mean_of_factor(1 + k, arm_blocks_[static_cast<std::size_t>(factor_id(root, 1 + k))], stats_[static_cast<std::size_t>(root)]);
   evaluate(root);
 }
 
@@ -82,61 +88,90 @@ double HistoryPosteriors::derive(int node, int parent, int action, const Observa
   return p;
 }
 
+double HistoryPosteriors::bayes(const double* src, double* dst, int action, const Observation& o) const {
+  double total = 0.0;
+  if (model_.is_arm(action)) {
+    const double* lik = item_likelihood_.data() + static_cast<std::size_t>(o.item) * nd_;
+    for (std::size_t i = 0; i < nd_; ++i) total += (dst[i] = src[i] * lik[i]);
+    if (!(total > 0.0)) return 0.0;
+    // Divide, not multiply by 1 / total: an observation the parent all but
+    // rules out can have total below 1 / DBL_MAX (a long episode concentrates an
+    // arm's weights), and its inverse would be +inf, turning weights into
+    // inf or NaN (0 * inf) and every value computed from them into NaN.
+    for (std::size_t i = 0; i < nd_; ++i) dst[i] /= total;
+    return total;
+  }
+  const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(o.pair)];
+  const int winner = o.label == 1 ? q.second : q.first;
+  const int loser = o.label == 1 ? q.first : q.second;
+  const double* table = answer_likelihood_.data() +
+                        answer_offset_[(static_cast<std::size_t>(o.teacher) * static_cast<std::size_t>(items_) + static_cast<std::size_t>(winner)) *
+                                           static_cast<std::size_t>(items_) + static_cast<std::size_t>(loser)];
+  const std::uint16_t* lw = level_[static_cast<std::size_t>(winner)].data();
+  const std::uint16_t* ll = level_[static_cast<std::size_t>(loser)].data();
+  const std::size_t loser_levels = model_.grid().levels(loser).size();
+  for (std::size_t v = 0; v < nu_; ++v) total += (dst[v] = src[v] * table[lw[v] * loser_levels + ll[v]]);
+  if (!(total > 0.0)) return 0.0;
+  for (std::size_t v = 0; v < nu_; ++v) dst[v] /= total;
+  return total;
+}
+
+const double* HistoryPosteriors::factor(int node, int f) {
+  int& id = factor_id(node, f);
+  if (id < 0) {
+    // The node's own changed factor: computed again from its parent's (stored: the parent has a child).
+    const Node& n = nodes_[static_cast<std::size_t>(node)];
+    const double* src = factor(n.parent, f);
+    ChunkedSlots& pool = f == 0 ? utility_blocks_ : arm_blocks_;
+    std::size_t& used = f == 0 ? utility_blocks_used_ : arm_blocks_used_;
+    pool.ensure(used + 1);
+    bayes(src, pool[used], n.action, n.observation);
+    id = static_cast<int>(used++);
+  }
+  return (f == 0 ? utility_blocks_ : arm_blocks_)[static_cast<std::size_t>(id)];
+}
+
 double HistoryPosteriors::try_derive(int node, int parent, int action, const Observation& o) {
   if (!has(parent)) throw std::logic_error("HistoryPosteriors: parent posterior missing");
   ensure(node);
-  const double* p = block(parent);
-  double* b = block(node);
-  std::copy(p, p + stride_, b);
-  // The one factor the observation touches, and its likelihood.
-  double* factor;
-  const double* lik;
-  std::size_t size;
-  if (model_.is_arm(action)) {
-    factor = b + nu_ + static_cast<std::size_t>(action) * nd_;
-    lik = item_likelihood_.data() + static_cast<std::size_t>(o.item) * nd_;
-    size = nd_;
-  } else {
-    const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(o.pair)];
-    const int winner = o.label == 1 ? q.second : q.first;
-    const int loser = o.label == 1 ? q.first : q.second;
-    factor = b;
-    lik = answer_likelihood_.data() + ((static_cast<std::size_t>(o.teacher) * items_ + winner) * items_ + loser) * nu_;
-    size = nu_;
-  }
-  double total = 0.0;
-  for (std::size_t i = 0; i < size; ++i) total += (factor[i] *= lik[i]);
+  // A parent stores its own changed factor, so that its children's ids (copied below) all refer to stored blocks.
+  const Node& p = nodes_[static_cast<std::size_t>(parent)];
+  if (p.action >= 0) factor(parent, factor_of(p.action));
+  const int f = factor_of(action);
+  const double total = bayes(factor(parent, f), scratch_.data(), action, o);
+  Node& n = nodes_[static_cast<std::size_t>(node)];
   if (!(total > 0.0)) {
-    known_[static_cast<std::size_t>(node)] = 0;
+    n.known = false;
     return 0.0;
   }
-  // Divide, not multiply by 1 / total: an observation the parent all but
-  // rules out can have total below 1 / DBL_MAX (a long episode concentrates an
-  // arm's weights), and its inverse would be +inf, turning weights into
-  // inf or NaN (0 * inf) and every value computed from them into NaN.
-  for (std::size_t i = 0; i < size; ++i) factor[i] /= total;
-  known_[static_cast<std::size_t>(node)] = 1;
-  if (model_.is_arm(action)) update_mean_distribution(node, action);
-  else update_mean_utility(node);
+  n.parent = parent;
+  n.action = action;
+  n.observation = o;
+  n.known = true;
+  const std::size_t ids = static_cast<std::size_t>(arms_) + 1;
+  std::copy_n(factor_ids_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(parent) * ids), ids,
+              factor_ids_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(node) * ids));
+  factor_id(node, f) = -1;
+  double* stats = stats_[static_cast<std::size_t>(node)];
+  std::copy_n(stats_[static_cast<std::size_t>(parent)], stats_.width(), stats);
+  mean_of_factor(f, scratch_.data(), stats);
   evaluate(node);
   return total;
 }
 
-void HistoryPosteriors::update_mean_utility(int node) {
-  double* b = block(node);
-  const auto& u = model_.grid().utilities();
-  for (int i = 0; i < items_; ++i) {
-    const double* col = u.data() + static_cast<std::size_t>(i) * nu_;  // column-major: item i's column
-    double m = 0.0;
-    for (std::size_t v = 0; v < nu_; ++v) m += b[v] * col[v];
-    b[mean_u_offset_ + static_cast<std::size_t>(i)] = m;
+void HistoryPosteriors::mean_of_factor(int f, const double* w, double* stats) const {
+  if (f == 0) {  // E[u]
+    const auto& u = model_.grid().utilities();
+    for (int i = 0; i < items_; ++i) {
+      const double* col = u.data() + static_cast<std::size_t>(i) * nu_;  // column-major: item i's column
+      double m = 0.0;
+      for (std::size_t v = 0; v < nu_; ++v) m += w[v] * col[v];
+      stats[i] = m;
+    }
+    return;
   }
-}
-
-void HistoryPosteriors::update_mean_distribution(int node, int arm) {
-  double* b = block(node);
-  const double* w = b + nu_ + static_cast<std::size_t>(arm) * nd_;
-  double* mean = b + mean_d_offset_ + static_cast<std::size_t>(arm) * static_cast<std::size_t>(items_);
+  // E[d_k] of arm k = f - 1
+  double* mean = stats + mean_d_offset_ + static_cast<std::size_t>(f - 1) * static_cast<std::size_t>(items_);
   const auto& d = model_.grid().distributions();
   for (int i = 0; i < items_; ++i) mean[i] = 0.0;
   for (std::size_t r = 0; r < nd_; ++r) {
@@ -146,8 +181,8 @@ void HistoryPosteriors::update_mean_distribution(int node, int arm) {
 }
 
 void HistoryPosteriors::evaluate(int node) {
-  double* b = block(node);
-  const double* mean_u = b + mean_u_offset_;
+  double* b = stats_[static_cast<std::size_t>(node)];
+  const double* mean_u = b;
   int best = 0;
   double best_value = 0.0;
   for (int k = 0; k < arms_; ++k) {
@@ -160,8 +195,8 @@ void HistoryPosteriors::evaluate(int node) {
       best_value = value;
     }
   }
-  greedy_value_[static_cast<std::size_t>(node)] = best_value;
-  greedy_arm_[static_cast<std::size_t>(node)] = best;
+  nodes_[static_cast<std::size_t>(node)].greedy_value = best_value;
+  nodes_[static_cast<std::size_t>(node)].greedy_arm = best;
 }
 
 }  // namespace hublab

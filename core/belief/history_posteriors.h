@@ -1,19 +1,31 @@
-// Exact posteriors of many histories at once, each stored in a numbered slot
-// and derived from another slot's by one Bayes update: the posterior of every
-// node of a search tree (slot = node id), or of every one-step outcome (the
-// myopic policy). This is what lets ATS value information correctly: a leaf is
-// judged by what the agent would know after that history, not by a sampled state.
+// Exact posteriors of many histories at once, each in a numbered node and
+// derived from another node's by one Bayes update: the posterior of every
+// node of a search tree (node = tree node id), or of every one-step outcome
+// (the myopic policy). This is what lets ATS value information correctly: a
+// leaf is judged by what the agent would know after that history, not by a
+// sampled state.
 //
-// Memory: |U| + K * D + (K + 1) * N + K doubles per node, allocated in chunks
-// as nodes are first used (never one block that doubles: a growing vector
-// would briefly hold the old and the new copy of every posterior). Answer
-// likelihoods are tabulated once per teacher and (winner, loser) pair, so an
-// update is a multiply and a sum. memory_bytes() gives the total in advance.
+// The belief is a product of independent factors, the utility weights (|U|)
+// and one weight vector per arm (D each), and one observation changes one
+// factor: a pull its arm's, a query the utility factor. So a node stores the
+// posterior means (E[u], each E[d_k], the arm values E[u . d_k]: (K + 1) N + K
+// doubles) and refers to its factors by block id, sharing every unchanged one
+// with its parent. Its own changed factor is computed, used for the means and
+// dropped; it is stored only when the node becomes a parent (computed again
+// from the parent's, the same arithmetic, so the same bits). A search tree's
+// leaves, most of its nodes, then cost a few hundred bytes each, and an inner
+// node one factor, not |U| + K D doubles.
+//
+// Answer likelihoods sigmoid(beta (u_w - u_l)) depend on v only through the
+// levels of w and l: they are tabulated per (teacher, winner, loser) over
+// level pairs, and each utility vector's levels are stored once (|U| N small
+// integers), so no table grows with |U| times the pairs.
 #pragma once
 
-#include <memory>
+#include <cstdint>
 #include <vector>
 
+#include "belief/chunked_slots.h"
 #include "belief/product_belief.h"
 #include "model/hub_model.h"
 
@@ -23,12 +35,11 @@ class HistoryPosteriors {
  public:
   explicit HistoryPosteriors(const HubModel& model);
 
-  // The bytes a HistoryPosteriors takes once `nodes` slots are in use, from
-  // the grid's counts alone, so that a run can be sized before it starts.
-  static double memory_bytes(const GridCounts& grid, double nodes);
+  // The bytes a HistoryPosteriors takes with `nodes` nodes of which `parents`
+  // were derived from (they store a factor), from the grid's counts alone, so
+  // that a run can be sized before it starts.
+  static double memory_bytes(const GridCounts& grid, double nodes, double parents);
 
-  // Doubles stored per node.
-  std::size_t stride() const { return stride_; }
   // Forgets every node; `root` then holds `belief`.
   void reset(int root, const ProductBelief& belief);
   // Makes `node` the root without forgetting (tree reuse): its posterior must exist.
@@ -42,35 +53,51 @@ class HistoryPosteriors {
   // The same, but an impossible observation returns 0 (and leaves `node`
   // unknown) instead of throwing: for enumerating every outcome.
   double try_derive(int node, int parent, int action, const Observation& o);
-  bool has(int node) const { return node < static_cast<int>(known_.size()) && known_[static_cast<std::size_t>(node)]; }
+  bool has(int node) const { return node < static_cast<int>(nodes_.size()) && nodes_[static_cast<std::size_t>(node)].known; }
 
   // E[u . d_k] of every arm under the node's posterior; their maximum and the
   // (lowest) arm attaining it.
-  const double* arm_values(int node) const {
-    return chunk_of(node) + static_cast<std::size_t>(node) % nodes_per_chunk_ * stride_ + values_offset_;
-  }
-  double greedy_value(int node) const { return greedy_value_[static_cast<std::size_t>(node)]; }
-  int greedy_arm(int node) const { return greedy_arm_[static_cast<std::size_t>(node)]; }
+  const double* arm_values(int node) const { return stats_[static_cast<std::size_t>(node)] + values_offset_; }
+  double greedy_value(int node) const { return nodes_[static_cast<std::size_t>(node)].greedy_value; }
+  int greedy_arm(int node) const { return nodes_[static_cast<std::size_t>(node)].greedy_arm; }
+
+  // Factor blocks in use: the root's K + 1 and one per node derived from.
+  std::size_t stored_factors() const { return utility_blocks_used_ + arm_blocks_used_; }
 
  private:
+  struct Node {
+    int parent = -1;
+    int action = -1;
+    Observation observation;
+    double greedy_value = 0.0;
+    int greedy_arm = 0;
+    bool known = false;
+  };
+  // Factor f of a node: 0 the utility weights, 1 + k arm k's weights.
+  int factor_of(int action) const { return model_.is_arm(action) ? 1 + action : 0; }
+  int& factor_id(int node, int f) { return factor_ids_[static_cast<std::size_t>(node) * (static_cast<std::size_t>(arms_) + 1) + static_cast<std::size_t>(f)]; }
+  const double* factor(int node, int f);  // stores it first if needed
+  // dst = src * likelihood of (action, o), normalised; returns the evidence (0: impossible).
+  double bayes(const double* src, double* dst, int action, const Observation& o) const;
   void ensure(int node);
-  void update_mean_utility(int node);
-  void update_mean_distribution(int node, int arm);
+  // The means factor f's weights `w` give, written into a node's `stats`: E[u] for f = 0, else E[d_{f-1}].
+  void mean_of_factor(int f, const double* w, double* stats) const;
   void evaluate(int node);
-  double* block(int node) { return chunk_of(node) + static_cast<std::size_t>(node) % nodes_per_chunk_ * stride_; }
-  double* chunk_of(int node) const { return chunks_[static_cast<std::size_t>(node) / nodes_per_chunk_].get(); }
 
   const HubModel& model_;
-  std::size_t nu_, nd_, stride_ = 0;
+  std::size_t nu_, nd_;
   int items_, arms_;
-  std::vector<double> answer_likelihood_;  // [(teacher * N + winner) * N + loser][v]
-  std::vector<double> item_likelihood_;    // [item][d] = d(item)
-  std::vector<std::unique_ptr<double[]>> chunks_;  // nodes_per_chunk_ slots of stride_ doubles each
-  std::size_t nodes_per_chunk_ = 1;
-  std::vector<char> known_;
-  std::size_t mean_u_offset_ = 0, mean_d_offset_ = 0, values_offset_ = 0;
-  std::vector<double> greedy_value_;
-  std::vector<int> greedy_arm_;
+  std::size_t mean_d_offset_ = 0, values_offset_ = 0;
+  std::vector<std::vector<std::uint16_t>> level_;  // [item][v]: level index of item in utility vector v
+  std::vector<double> item_likelihood_;            // [item][d] = d(item)
+  std::vector<double> answer_likelihood_;          // [(teacher * N + winner) * N + loser][level_w * L_l + level_l]
+  std::vector<std::size_t> answer_offset_;         // where each (teacher, winner, loser) table starts
+  std::vector<Node> nodes_;
+  std::vector<int> factor_ids_;  // [node][K + 1]; -1: the node's own changed factor, not stored
+  ChunkedSlots stats_;           // [node]: E[u] (N), E[d_k] (K x N), arm values (K)
+  ChunkedSlots utility_blocks_, arm_blocks_;
+  std::size_t utility_blocks_used_ = 0, arm_blocks_used_ = 0;
+  std::vector<double> scratch_;  // a factor being derived
 };
 
 }  // namespace hublab

@@ -61,7 +61,7 @@ PolicyEntry myopic_policy_entry() {
   return {"myopic", "one-step value of information on the exact belief (after Barnett et al.)", [](PolicyOptions&, const Scenario& sc) {
             PolicyRecipe r{[](const PolicyContext& ctx) { return std::make_unique<MyopicPolicy>(ctx); }};
             // Two posterior slots: the belief and one outcome at a time.
-            r.memory_bytes = [g = grid_counts(sc)](int) { return HistoryPosteriors::memory_bytes(g, 2); };
+            r.memory_bytes = [g = grid_counts(sc)](int) { return HistoryPosteriors::memory_bytes(g, 2, 0); };
             return r;
           }};
 }

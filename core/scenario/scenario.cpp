@@ -1,5 +1,6 @@
 #include "scenario/scenario.h"
 
+#include <algorithm>
 #include <functional>
 
 namespace hublab {
@@ -74,6 +75,7 @@ GridCounts grid_counts(const Scenario& sc) {
   g.items = sc.num_items();
   g.arms = sc.num_arms();
   g.teachers = sc.num_teachers();
+  for (const auto& levels : sc.utility_levels) g.max_levels = std::max(g.max_levels, static_cast<double>(levels.size()));
   g.pairs = sc.query_profile.empty() ? g.items * (g.items - 1.0) : static_cast<double>(sc.query_profile.size());
   return g;
 }

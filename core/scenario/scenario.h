@@ -96,6 +96,7 @@ double utility_vector_count(const std::vector<std::vector<double>>& utility_leve
 // is generated, so the counts can be taken before the list exists.
 struct GridCounts {
   double utility_vectors = 0, distributions = 0, items = 0, arms = 0, teachers = 0, pairs = 0;
+  double max_levels = 0;  // the most utility levels of any item
 };
 GridCounts grid_counts(const Scenario& scenario);
 
