@@ -7,6 +7,7 @@
 //   belief/product_belief.h    the exact posterior; belief/belief_summary.h what to print of it
 //   api/episode_session.h      the front ends' API (JSON configuration, named series)
 //   planner/pomcpow.h          POMCPOW for any generative POMDP
+//   planner/leaf_estimators.h  stock leaf values (zero, random rollout, value function), POMCP settings
 #pragma once
 
 #include "api/catalog.h"
@@ -22,6 +23,7 @@
 #include "experiment/summary.h"
 #include "experiment/trace.h"
 #include "model/hub_model.h"
+#include "planner/leaf_estimators.h"
 #include "planner/pomcpow.h"
 #include "registry/policy_registry.h"
 #include "scenario/presets.h"

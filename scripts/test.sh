@@ -8,7 +8,8 @@
 #   4. the explorer page (web/) built into web/dist and used in Debian's
 #      Chromium through playwright-core (tests/web), screenshots in build/web-screens;
 #   5. the libFuzzer targets (tests/fuzz), 20 s each from their seed corpus;
-#   6. examples/define-a-hub against the installed package and via add_subdirectory.
+#   6. examples/define-a-hub against the installed package and via add_subdirectory,
+#      and examples/tiger (a new planner model) against the installed package.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -40,4 +41,9 @@ build/example-subdir/define_a_hub >build/example-subdir/output.txt
 tail -3 build/example-installed/output.txt
 grep -q '^best arm: ' build/example-installed/output.txt
 cmp build/example-installed/output.txt build/example-subdir/output.txt
+# examples/tiger: a new model for the planner in one file, against the installed package (exits 0 when it listens first)
+rm -rf build/example-tiger
+cmake -S examples/tiger -B build/example-tiger -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=$PWD/build/install" >/dev/null
+cmake --build build/example-tiger
+build/example-tiger/tiger
 echo "== all suites passed (native, asan+ubsan, wasm, wasm module, explorer, fuzz smoke, library example)"

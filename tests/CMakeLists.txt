@@ -23,6 +23,7 @@ add_executable(hublab_core_tests
   experiment/long_episodes_test.cpp
   scenario/strict_json_test.cpp
   planner/pomcpow_test.cpp
+  planner/leaf_estimators_test.cpp
   ats/ats_test.cpp
   api/episode_session_test.cpp
 )

@@ -5,6 +5,8 @@
 #include "belief/product_belief.h"
 #include "experiment/episode.h"
 #include "model/environment.h"
+#include "planner/leaf_estimators.h"
+#include "planner/tiger_pomdp.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_json.h"
 
@@ -104,8 +106,32 @@ void BM_MyopicStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// POMCP on the tiger problem (listen -1, open +10 / -100, accuracy 0.85,
+// gamma 0.95) with random rollouts, one search of 100,000 simulations to
+// depth 10, as other libraries' Tiger benchmarks run it (docs/PERFORMANCE.md
+// compares with AI-Toolbox's POMCP). Items are simulations: items_per_second
+// is sims/s. Argument: the exploration constant c.
+void BM_TigerPomcp(benchmark::State& state) {
+  const planner::Tiger tiger;
+  planner::PomcpowOptions o = planner::pomcp_options();
+  o.tree_queries = 100'000;
+  o.max_depth = 10;
+  o.ucb_c = static_cast<double>(state.range(0));
+  planner::RandomRolloutLeaf<planner::Tiger> rollout(tiger);
+  std::uint64_t seed = 1;
+  long long sims = 0;
+  for (auto _ : state) {
+    o.seed = seed++;
+    planner::Pomcpow<planner::Tiger> search(tiger, o);
+    benchmark::DoNotOptimize(search.plan([](Rng& rng) { return static_cast<int>(rng.below(2)); }, rollout));
+    sims += search.summary().queries;
+  }
+  state.SetItemsProcessed(sims);
+}
+
 }  // namespace
 
+BENCHMARK(BM_TigerPomcp)->Arg(1000)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AtsSearchPrior)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtsSearchMidEpisode)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtsParticleSearchPrior)->Unit(benchmark::kMicrosecond);
