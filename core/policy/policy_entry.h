@@ -22,7 +22,7 @@ struct PolicyRecipe {
   // The most memory one instance can take over an episode of `steps` steps,
   // beyond the model and the agent's belief that every episode has (bytes; a
   // planner's tree, a policy's tables). Empty: a few bytes, not worth counting.
-  std::function<double(int steps)> memory_bytes;
+  std::function<double(int steps)> memory_bytes = {};
 };
 
 struct PolicyEntry {
