@@ -46,8 +46,10 @@ void HubLeafEstimator::clear() {
   posteriors_->reset(0, *belief_);
 }
 
-void HubLeafEstimator::set_root(int node) {
-  if (posteriors_) posteriors_->set_root(node);
+void HubLeafEstimator::compact(const std::vector<int>& new_id) {
+  for (std::size_t old = 0; old < new_id.size() && old < probability_.size(); ++old)
+    if (new_id[old] >= 0) probability_[static_cast<std::size_t>(new_id[old])] = probability_[old];  // new ids never exceed old ones
+  if (posteriors_) posteriors_->compact(new_id);
 }
 
 void HubLeafEstimator::set_exact_rewards(bool on) {

@@ -46,7 +46,7 @@ class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, 
 
   double estimate(const HubPlanningModel::State& s, const planner::Leaf<HubPlanningModel::Observation>& leaf, Rng& rng) override;
   void clear() override;
-  void set_root(int node) override;
+  void compact(const std::vector<int>& new_id) override;
   // With exact_rewards, the tree's rewards are the expected rewards under each
   // node's exact posterior (needs posteriors).
   void set_exact_rewards(bool on);

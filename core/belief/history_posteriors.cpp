@@ -78,8 +78,53 @@ void HistoryPosteriors::reset(int root, const ProductBelief& belief) {
   evaluate(root);
 }
 
-void HistoryPosteriors::set_root(int root) {
-  if (!has(root)) throw std::logic_error("HistoryPosteriors: the new root has no posterior");
+void HistoryPosteriors::compact(const std::vector<int>& new_id) {
+  std::size_t root = new_id.size();
+  for (std::size_t old = 0; old < new_id.size(); ++old)
+    if (new_id[old] == 0) root = old;
+  if (root == new_id.size() || !has(static_cast<int>(root))) throw std::logic_error("HistoryPosteriors: the new root has no posterior");
+  // The new root loses its parent: its own factor is stored first (it could not be computed again).
+  const Node& r = nodes_[root];
+  if (r.action >= 0) factor(static_cast<int>(root), factor_of(r.action));
+  const std::size_t ids = static_cast<std::size_t>(arms_) + 1;
+  std::size_t kept = 0;
+  for (std::size_t old = 0; old < new_id.size() && old < nodes_.size(); ++old) {
+    if (new_id[old] < 0) continue;
+    const auto to = static_cast<std::size_t>(new_id[old]);
+    Node n = nodes_[old];
+    n.parent = n.parent < 0 || to == 0 ? -1 : new_id[static_cast<std::size_t>(n.parent)];
+    if (to == 0) n.action = -1;  // the root: every factor stored
+    nodes_[to] = n;
+    std::copy_n(factor_ids_.begin() + static_cast<std::ptrdiff_t>(old * ids), ids, factor_ids_.begin() + static_cast<std::ptrdiff_t>(to * ids));
+    if (to != old) std::copy_n(stats_[old], stats_.width(), stats_[to]);
+    kept = std::max(kept, to + 1);
+  }
+  nodes_.resize(kept);
+  factor_ids_.resize(kept * ids);
+  // Keep the factor blocks the kept nodes refer to, in the same order (new ids never exceed old ones).
+  for (int pool = 0; pool < 2; ++pool) {
+    ChunkedSlots& blocks = pool == 0 ? utility_blocks_ : arm_blocks_;
+    std::size_t& used = pool == 0 ? utility_blocks_used_ : arm_blocks_used_;
+    std::vector<int>& remap = scratch_block_ids_;
+    remap.assign(used, -1);
+    for (std::size_t node = 0; node < kept; ++node)
+      for (std::size_t f = pool == 0 ? 0 : 1; f < (pool == 0 ? 1 : ids); ++f) {
+        const int id = factor_ids_[node * ids + f];
+        if (id >= 0) remap[static_cast<std::size_t>(id)] = 0;
+      }
+    std::size_t next = 0;
+    for (std::size_t b = 0; b < used; ++b) {
+      if (remap[b] < 0) continue;
+      if (next != b) std::copy_n(blocks[b], blocks.width(), blocks[next]);
+      remap[b] = static_cast<int>(next++);
+    }
+    used = next;
+    for (std::size_t node = 0; node < kept; ++node)
+      for (std::size_t f = pool == 0 ? 0 : 1; f < (pool == 0 ? 1 : ids); ++f) {
+        int& id = factor_ids_[node * ids + f];
+        if (id >= 0) id = remap[static_cast<std::size_t>(id)];
+      }
+  }
 }
 
 double HistoryPosteriors::derive(int node, int parent, int action, const Observation& o) {

@@ -42,8 +42,10 @@ class HistoryPosteriors {
 
   // Forgets every node; `root` then holds `belief`.
   void reset(int root, const ProductBelief& belief);
-  // Makes `node` the root without forgetting (tree reuse): its posterior must exist.
-  void set_root(int root);
+  // Tree reuse: keeps only the nodes with new_id[old] >= 0, renumbered to
+  // new_id[old] <= old in the same order; the one renumbered 0 is the new root
+  // (its posterior must exist). Factors no kept node refers to are dropped.
+  void compact(const std::vector<int>& new_id);
   // Computes the posterior of `node` from its parent's and the step (action, o),
   // and returns the observation's predictive probability under the parent,
   // without the query profile's and teacher choice's factors: P(item) for a
@@ -98,6 +100,7 @@ class HistoryPosteriors {
   ChunkedSlots utility_blocks_, arm_blocks_;
   std::size_t utility_blocks_used_ = 0, arm_blocks_used_ = 0;
   std::vector<double> scratch_;  // a factor being derived
+  std::vector<int> scratch_block_ids_;
 };
 
 }  // namespace hublab

@@ -155,8 +155,10 @@ class LeafEstimator {
   // For expand_all_observations: every observation `action` can produce at `node`.
   virtual bool enumerates_observations() const { return false; }
   virtual void observations(int /*node*/, int /*action*/, std::vector<Observation>& /*out*/) {}
-  // The root moved to `node` (tree reuse).
-  virtual void set_root(int /*node*/) {}
+  // Tree reuse kept only the subtree of the step taken and renumbered it:
+  // node `old` is now `new_id[old]` (-1: dropped), in the same order, the new
+  // root is node 0. Per-node data must move with it.
+  virtual void compact(const std::vector<int>& /*new_id*/) {}
 };
 
 // What the web page and the tests can see of a search.
@@ -193,11 +195,15 @@ struct TreeSize {
 // action has), one otherwise. Each query adds at most one expansion and one
 // particle per level; every action node is expanded by the query that adds
 // it, so action nodes are at most observation nodes / fewest outcomes. The
-// budget caps nodes at max_observation_nodes plus the last query's expansion;
-// with reuse_tree a search starts below half the budget (or from a cleared
-// tree). Particles live as long as the tree: with reuse, until the budget
-// clears it, at one new node per query (POMCPOW's queries end by creating a
-// node unless they reach the depth limit).
+// budget caps nodes at max_observation_nodes plus the last query's expansion.
+// With reuse_tree the tree is the subtree kept from the last step plus one
+// search's growth, and a search starts below half the budget (or from a
+// cleared tree); the kept subtree is a fraction of the last tree, but one that
+// may approach all of it (a model with few likely observations keeps most of
+// its tree step after step), so the bound is the budget's. Particles live as
+// long as their nodes: with reuse, until the budget clears the tree, at one
+// new node per query (POMCPOW's queries end by creating a node unless they
+// reach the depth limit).
 inline TreeSize tree_size_bound(const PomcpowOptions& o, double gamma, int fewest_outcomes, int most_outcomes, int plans) {
   const bool all = o.expand_all_observations;
   const double q = o.tree_queries, c = all ? most_outcomes : 1, budget = static_cast<double>(o.max_observation_nodes);
@@ -238,7 +244,7 @@ class Pomcpow {
       throw std::invalid_argument("pomcpow: Backup::Expected needs observation probabilities from the estimator");
     if (opt_.expand_all_observations && (opt_.backup != Backup::Expected || !estimator.enumerates_observations()))
       throw std::invalid_argument("pomcpow: expand_all_observations needs Backup::Expected and an enumerating estimator");
-    if (needs_reset_ || !opt_.reuse_tree || obs_.size() >= opt_.max_observation_nodes / 2) {
+    if (needs_reset_ || !opt_.reuse_tree || created_nodes() >= opt_.max_observation_nodes / 2) {
       clear();
       estimator.clear();
       needs_reset_ = false;
@@ -254,7 +260,7 @@ class Pomcpow {
         r.leaf_value = r.value = estimator.estimate(sample_root(rng_), leaf, rng_);
       }
       for (int i = 0; i < opt_.tree_queries; ++i) {
-        if (obs_.size() >= opt_.max_observation_nodes) break;  // the memory budget
+        if (created_nodes() >= opt_.max_observation_nodes) break;  // the memory budget
         if (std::isfinite(opt_.max_time) && i % opt_.clock_check_interval == 0 && i > 0 &&
             opt_.clock() - start >= opt_.max_time)
           break;
@@ -275,8 +281,11 @@ class Pomcpow {
     return act_[static_cast<std::size_t>(best)].action;
   }
 
-  // With reuse_tree: the subtree below (action, observation) becomes the root,
-  // or the tree is cleared if that branch was never built.
+  // With reuse_tree: the subtree below (action, observation) becomes the
+  // tree, renumbered from 0 in creation order (the rest is unreachable and
+  // dropped, so memory follows what the tree uses), or the tree is cleared if
+  // that branch was never built. The budget still counts every node created
+  // since the last clear, as if none were dropped: searches are the same.
   void advance(int action, const Observation& observation) {
     if (!opt_.reuse_tree) return;
     const int ha = find_action(root_, action);
@@ -285,8 +294,7 @@ class Pomcpow {
       needs_reset_ = true;  // the next plan() starts afresh
       return;
     }
-    root_ = hao;
-    if (estimator_) estimator_->set_root(hao);
+    keep_subtree(hao);
   }
 
   TreeSummary summary() const {
@@ -380,10 +388,14 @@ class Pomcpow {
   }
 
  private:
+  // Observation nodes created since the last clear, dropped ones included (the budget's count).
+  std::size_t created_nodes() const { return obs_.size() + dropped_; }
+
   void clear() {
     obs_.clear();
     act_.clear();
     tried_.clear();
+    dropped_ = 0;
     // Node slots keep their particle buffers for the next search, except large
     // ones: a slot that once held a busy node (a reused root gathers thousands
     // of particles) would otherwise keep that memory forever.
@@ -402,6 +414,60 @@ class Pomcpow {
     if (beliefs_.size() < obs_.size()) beliefs_.emplace_back();
     beliefs_[static_cast<std::size_t>(id)].clear();  // reuse the capacity of an earlier search
     return id;
+  }
+
+  // Keeps the subtree below observation node `h` and renumbers it (advance()).
+  void keep_subtree(int h) {
+    std::vector<int>& new_obs = scratch_obs_ids_;
+    std::vector<int>& new_act = scratch_act_ids_;
+    new_obs.assign(obs_.size(), -1);
+    new_act.assign(act_.size(), -1);
+    std::vector<int>& stack = scratch_stack_;
+    stack.assign(1, h);
+    while (!stack.empty()) {  // mark what is reachable
+      const int o = stack.back();
+      stack.pop_back();
+      new_obs[static_cast<std::size_t>(o)] = 0;
+      const ObsNode& node = obs_[static_cast<std::size_t>(o)];
+      for (int i = 0; i < node.n_tried; ++i) {
+        const int ha = tried_[static_cast<std::size_t>(node.tried_begin + i)];
+        new_act[static_cast<std::size_t>(ha)] = 0;
+        for (int c = act_[static_cast<std::size_t>(ha)].first_child; c >= 0; c = obs_[static_cast<std::size_t>(c)].next_sibling) stack.push_back(c);
+      }
+    }
+    // New ids in creation order: every kept node moves to a lower or equal id, so one forward pass moves them.
+    int n_obs = 0, n_act = 0;
+    for (int& id : new_obs)
+      if (id == 0) id = n_obs++;
+    for (int& id : new_act)
+      if (id == 0) id = n_act++;
+    const auto actions = static_cast<std::size_t>(model_.num_actions());
+    const auto remap = [](const std::vector<int>& ids, int id) { return id < 0 ? -1 : ids[static_cast<std::size_t>(id)]; };
+    for (std::size_t o = 0; o < obs_.size(); ++o) {
+      const int to = new_obs[o];
+      if (to < 0) continue;
+      const auto t = static_cast<std::size_t>(to);
+      ObsNode node = obs_[o];
+      node.next_sibling = remap(new_obs, node.next_sibling);
+      const std::size_t from_tried = static_cast<std::size_t>(node.tried_begin);
+      node.tried_begin = static_cast<int>(t * actions);
+      for (std::size_t i = 0; i < actions; ++i) tried_[t * actions + i] = remap(new_act, tried_[from_tried + i]);
+      obs_[t] = node;
+      if (t != o) std::swap(beliefs_[t], beliefs_[o]);  // the particles move; the dropped slot keeps a buffer to reuse
+    }
+    for (std::size_t a = 0; a < act_.size(); ++a) {
+      const int to = new_act[a];
+      if (to < 0) continue;
+      ActNode node = act_[a];
+      node.first_child = remap(new_obs, node.first_child);
+      act_[static_cast<std::size_t>(to)] = node;
+    }
+    dropped_ += obs_.size() - static_cast<std::size_t>(n_obs);
+    obs_.resize(static_cast<std::size_t>(n_obs));
+    act_.resize(static_cast<std::size_t>(n_act));
+    tried_.resize(static_cast<std::size_t>(n_obs) * actions);
+    root_ = 0;
+    if (estimator_) estimator_->compact(new_obs);
   }
 
   int find_action(int h, int action) const {
@@ -658,6 +724,8 @@ class Pomcpow {
   bool needs_reset_ = true;  // the tree and the estimator must be cleared before the next search
   Estimator* estimator_ = nullptr;
   std::vector<Observation> scratch_observations_;
+  std::size_t dropped_ = 0;  // nodes dropped by keep_subtree since the last clear
+  std::vector<int> scratch_obs_ids_, scratch_act_ids_, scratch_stack_;
 };
 
 }  // namespace hublab::planner

@@ -5,8 +5,11 @@
 # (the peak RSS of `hublab validate fruit`), is at least 90% of the measured
 # peak and at most 1.5 times it, or 2.5 times where a search tree dominates:
 # how many tree nodes hold particles or have children depends on the paths
-# the search takes, so the tree is bounded by its worst case. Not run under
-# the sanitizers (their shadow memory is not the program's).
+# the search takes, so the tree is bounded by its worst case. A reused tree
+# (ats-posterior's default) is bounded by its budget, which it reaches only
+# where one branch keeps most of the tree step after step (fruit): there the
+# estimate is only required not to be low. Not run under the sanitizers
+# (their shadow memory is not the program's).
 # docs/RELIABILITY.md lists what the estimate counts.
 # Usage: memory_estimate_test.sh PATH/TO/hublab
 # shellcheck source=harness.sh
@@ -46,7 +49,7 @@ check() {
   local verdict
   verdict=$(python3 -c "
 e, p = $estimate + $base, $peak
-print(f'estimate {e / 2**20:.1f} MiB, peak {p / 2**20:.1f} MiB, ratio {e / p:.2f} (at most $most)', 'ok' if 0.9 * p <= e <= $most * p else 'FAILED')")
+print(f'estimate {e / 2**20:.1f} MiB, peak {p / 2**20:.1f} MiB, ratio {e / p:.2f} (at most $most)', 'ok' if 0.9 * p <= e and ('$most' == 'any' or e <= float('$most') * p) else 'FAILED')")
   echo "$label: $verdict"
   case $verdict in *ok) ok ;; *) fail "$label" ;; esac
 }
@@ -54,8 +57,12 @@ print(f'estimate {e / 2**20:.1f} MiB, peak {p / 2**20:.1f} MiB, ratio {e / p:.2f
 check "random, 1M utility vectors" 1.5 "wide.json -p random -n 1" "$hublab" run wide.json -p random -t 1 -n 1
 check "myopic, 65k utility vectors" 1.5 "mid.json -p myopic -n 3" "$hublab" run mid.json -p myopic -t 1 -n 3
 check "ats, a tree on 1,024 x 35" 2.5 "tree.json -p ats -n 20" "$hublab" run tree.json -p ats -t 1 -n 20
-check "ats-posterior, a whole episode of the paper's instance" 2.5 "paper-recommendation -p ats-posterior" \
+check "ats-posterior (tree reuse), a whole episode of the paper's instance" any "paper-recommendation -p ats-posterior" \
   "$hublab" run paper-recommendation -p ats-posterior -t 1
+check "ats-posterior (tree reuse), 1000 steps of fruit: one branch keeps most of the tree" any "fruit -p ats-posterior -n 1000" \
+  "$hublab" run fruit -p ats-posterior -t 1 -n 1000
+check "ats-posterior:reuse=0, a whole episode of the paper's instance" 2.5 "paper-recommendation -p ats-posterior:reuse=0" \
+  "$hublab" run paper-recommendation -p ats-posterior:reuse=0 -t 1
 check "experiment, two policies on two jobs" 1.5 "mid.json -p myopic -p random -n 5 -j 2" \
   "$hublab" experiment mid.json -p myopic -p random -t 1 -t 2 --runs 2 -n 5 -j 2 -o exp --quiet
 # a long episode: its codes and results line, and curves of at most 2000 points (once 884 MB at 2 M steps)

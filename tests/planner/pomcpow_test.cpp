@@ -193,11 +193,26 @@ TEST_CASE("tree reuse keeps the subtree of the step taken") {
   o.reuse_tree = true;
   Pomcpow<Tiger> planner(tiger, o);
   planner.plan(sample_uniform_tiger, leaf);
-  const std::size_t before = planner.summary().observation_nodes;
+  const TreeSummary before = planner.summary();
   planner.advance(0, 1);  // listened, heard right
+  const TreeSummary kept = planner.summary();
+  // Only the subtree below (listen, right) is kept: the rest is dropped.
+  CHECK(kept.observation_nodes > 1);
+  CHECK(kept.observation_nodes < before.observation_nodes);
+  REQUIRE_FALSE(kept.root.empty());
   planner.plan(sample_uniform_tiger, leaf);
-  CHECK(planner.summary().observation_nodes > before);  // grown on top of the kept tree
+  const TreeSummary after = planner.summary();
+  CHECK(after.observation_nodes > kept.observation_nodes);  // grown on top of the kept tree
+  for (const auto& k : kept.root) {
+    bool found = false;
+    for (const auto& a : after.root)
+      if (a.action == k.action) {
+        found = true;
+        CHECK(a.visits >= k.visits);  // the kept visits are still there
+      }
+    CHECK(found);
+  }
   planner.advance(1, 7);  // an observation never generated: start afresh
   planner.plan(sample_uniform_tiger, leaf);
-  CHECK(planner.summary().observation_nodes < before + 2000);
+  CHECK(planner.summary().observation_nodes <= 2001);
 }
