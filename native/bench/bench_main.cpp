@@ -1,6 +1,11 @@
 // hublab's benchmarks (Google Benchmark). Run: build/native/native/hublab_bench
 // Figures and the machine they came from are kept in docs/PERFORMANCE.md.
 #include <benchmark/benchmark.h>
+#include <malloc.h>
+
+#include <cstdio>
+#include <memory>
+#include <string>
 
 #include "belief/product_belief.h"
 #include "experiment/episode.h"
@@ -9,6 +14,7 @@
 #include "planner/tiger_pomdp.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_json.h"
+#include "scenario/task_select.h"
 
 namespace {
 
@@ -129,8 +135,64 @@ void BM_TigerPomcp(benchmark::State& state) {
   state.SetItemsProcessed(sims);
 }
 
+// The scale sweep of issue 9: grids from 3 items x 3 levels x 3 arms at
+// resolution 2 to 6 x 5 x 8 at resolution 4 (two teachers, state 1), one
+// policy stepping an episode of the scenario's 30 steps. Each iteration is
+// one step (decision, world, belief update), so the time is per step; the
+// counters give the heap in use at the end (glibc's mallinfo2: everything
+// the run holds) and, for planners, per observation node of the last tree.
+Scenario sweep_grid(int index) {
+  static const int grids[][4] = {{3, 3, 3, 2}, {4, 3, 4, 3}, {5, 4, 5, 3}, {6, 5, 8, 4}};
+  const int* g = grids[index];
+  nlohmann::json doc = {{"teachers", {{{"name", "noisy"}, {"beta", 0.5}, {"cost", 0.1}}, {{"name", "expert"}, {"beta", 5.0}, {"cost", 0.5}}}},
+                        {"steps", 30}};
+  // "i0", "a3": snprintf, since GCC 12 warns falsely (-Wrestrict) on "i" + std::to_string(i).
+  const auto numbered = [](char prefix, int i) {
+    char name[16];
+    std::snprintf(name, sizeof name, "%c%d", prefix, i);
+    return std::string(name);
+  };
+  for (int i = 0; i < g[0]; ++i) doc["items"].push_back(numbered('i', i));
+  for (int k = 0; k < g[2]; ++k) doc["arms"].push_back(numbered('a', k));
+  for (int l = 0; l < g[1]; ++l) doc["grid"]["utility_levels"].push_back(l);
+  doc["grid"]["arm_resolution"] = g[3];
+  return scenario_from_json(doc);
+}
+
+void scale_sweep(benchmark::State& state, const char* policy) {
+  const Scenario sc = sweep_grid(static_cast<int>(state.range(0)));
+  const PolicyFactory f(parse_policy_spec(policy), sc);
+  const auto m = std::make_shared<const HubModel>(sc, f.selection());
+  const Task task = select_tasks(sc, {"1"}).front();
+  std::unique_ptr<Episode> episode;
+  int run = 0;
+  for (auto _ : state) {
+    if (!episode || episode->done()) {
+      state.PauseTiming();
+      episode = std::make_unique<Episode>(m, f, task, 1, run++, sc.steps);
+      state.ResumeTiming();
+    }
+    episode->step();
+  }
+  const struct mallinfo2 heap = mallinfo2();
+  const double bytes = static_cast<double>(heap.uordblks + heap.hblkhd);
+  const std::size_t nodes = episode ? episode->inspect().observation_nodes : 0;
+  state.counters["heap_MiB"] = bytes / (1024.0 * 1024.0);
+  if (nodes > 0) state.counters["bytes_per_node"] = bytes / static_cast<double>(nodes);
+  const GridCounts g = grid_counts(sc);
+  state.SetLabel(std::to_string(static_cast<long long>(g.utility_vectors)) + " utility vectors x " +
+                 std::to_string(static_cast<long long>(g.distributions)) + " distributions");
+}
+
+void BM_ScaleMyopic(benchmark::State& s) { scale_sweep(s, "myopic"); }
+void BM_ScaleAts(benchmark::State& s) { scale_sweep(s, "ats"); }
+void BM_ScaleAtsPosterior(benchmark::State& s) { scale_sweep(s, "ats-posterior"); }
+
 }  // namespace
 
+BENCHMARK(BM_ScaleMyopic)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAts)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAtsPosterior)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TigerPomcp)->Arg(1000)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AtsSearchPrior)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtsSearchMidEpisode)->Unit(benchmark::kMicrosecond);
