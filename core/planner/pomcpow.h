@@ -36,7 +36,7 @@
 //
 // The model concept (GenerativePomdp) is all POMCPOW needs: a number of
 // actions, a discount, a terminal test, a generative step and observation
-// weights. Any POMDP fits: tests/planner holds a second, non-HUB one.
+// weights. Any POMDP fits: planner/tiger_pomdp.h holds a second, non-HUB one.
 #pragma once
 
 #include <algorithm>
@@ -59,7 +59,7 @@ struct Transition {
   double reward = 0.0;
 };
 
-// What POMCPOW needs of a model M, all of it (tests/planner and
+// What POMCPOW needs of a model M, all of it (planner/tiger_pomdp.h and
 // examples/tiger hold complete models):
 //   types     M::State: copyable (particles are copies);
 //             M::Observation: default-constructible (the root's label),
