@@ -4,6 +4,7 @@
 // would invalidate pointers into it.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <memory>

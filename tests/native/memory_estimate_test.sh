@@ -39,8 +39,8 @@ base=$(($(cat rss) * 1024))
 check() {
   local label=$1 most=$2 args=$3
   shift 3
-  # shellcheck disable=SC2086
   local estimate
+  # shellcheck disable=SC2086  # $args is a list of words
   estimate=$("$hublab" validate $args | sed -n 's/.*(\([0-9]*\) bytes).*/\1/p')
   if ! /usr/bin/time -o rss -f "%M" "$@" >/dev/null 2>run.err; then
     fail "$label: the run failed"; cat run.err; return
