@@ -40,8 +40,18 @@ std::string csv_field(const std::string& s) {
 std::string trace_csv_header(const HubModel& model) {
   const auto& sc = model.scenario();
   std::string out = "t,action,observation,reward,expected_reward,belief_entropy,belief_best_arm";
-  for (const auto& item : sc.items) out += "," + csv_field("mean_utility:" + item);
-  for (const auto& arm : sc.arms) out += "," + csv_field("arm_value_mean:" + arm) + "," + csv_field("arm_value_sd:" + arm);
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string chains here.
+  const auto column = [&out](const char* prefix, const std::string& name) {
+    std::string label = prefix;
+    label += name;
+    out += ',';
+    out += csv_field(label);
+  };
+  for (const auto& item : sc.items) column("mean_utility:", item);
+  for (const auto& arm : sc.arms) {
+    column("arm_value_mean:", arm);
+    column("arm_value_sd:", arm);
+  }
   return out;
 }
 

@@ -40,6 +40,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
@@ -218,6 +219,22 @@ inline TreeSize tree_size_bound(const PomcpowOptions& o, double gamma, int fewes
   return t;
 }
 
+// sqrt(log n) and 1 / sqrt(n) for the small counts that dominate UCB, computed
+// once per program (the same bits as computing them each time).
+struct UcbTables {
+  static constexpr int kSize = 4096;
+  std::array<double, kSize> sqrt_log{};  // 0 for n <= 1
+  std::array<double, kSize> inverse_sqrt{};
+  UcbTables() {
+    for (int n = 2; n < kSize; ++n) sqrt_log[static_cast<std::size_t>(n)] = std::sqrt(std::log(static_cast<double>(n)));
+    for (int n = 1; n < kSize; ++n) inverse_sqrt[static_cast<std::size_t>(n)] = 1.0 / std::sqrt(static_cast<double>(n));
+  }
+};
+inline const UcbTables& ucb_tables() {
+  static const UcbTables tables;
+  return tables;
+}
+
 template <class Model>
 class Pomcpow {
   static_assert(check_generative_pomdp<Model>());
@@ -240,6 +257,7 @@ class Pomcpow {
   template <class RootSampler>
   int plan(RootSampler&& sample_root, Estimator& estimator) {
     estimator_ = &estimator;
+    has_node_rewards_ = estimator.has_node_rewards();
     if (opt_.backup == Backup::Expected && !estimator.has_observation_probabilities())
       throw std::invalid_argument("pomcpow: Backup::Expected needs observation probabilities from the estimator");
     if (opt_.expand_all_observations && (opt_.backup != Backup::Expected || !estimator.enumerates_observations()))
@@ -256,7 +274,7 @@ class Pomcpow {
       if (opt_.backup == Backup::Expected && obs_[static_cast<std::size_t>(root_)].total_n == 0) {
         // The root's own leaf value stands in for observations not generated yet.
         const Leaf<Observation> leaf{root_, -1, -1, &obs_[static_cast<std::size_t>(root_)].label, depth};
-        ObsNode& r = obs_[static_cast<std::size_t>(root_)];
+        NodeValue& r = values_[static_cast<std::size_t>(root_)];
         r.leaf_value = r.value = estimator.estimate(sample_root(rng_), leaf, rng_);
       }
       for (int i = 0; i < opt_.tree_queries; ++i) {
@@ -335,18 +353,21 @@ class Pomcpow {
     int tried_begin = 0;     // this node's slots in tried_
     int n_tried = 0;
     Observation label{};
-    // Backup::Expected only: P(o | parent), the leaf value, and V(h).
+  };
+  // Backup::Expected only, kept apart so that sampled searches walk 24-byte
+  // nodes (with an int observation): P(o | parent), the leaf value, and V(h).
+  struct NodeValue {
     double probability = 1.0;
     double leaf_value = 0.0;
     double value = 0.0;
   };
-  struct ActNode {
-    int n = 0;               // N(ha)
-    double v = 0.0;          // Q(ha)
-    int action = 0;
-    int first_child = -1;    // observation children, linked through next_sibling
-    int n_generated = 0;     // |C(ha)| counted with repeats, as POMCPOW.jl's generated list
+  struct ActNode {  // doubles first: 32 bytes, two to a cache line
+    double v = 0.0;            // Q(ha)
     double reward_mean = 0.0;  // Backup::Expected only
+    int n = 0;                 // N(ha)
+    int action = 0;
+    int first_child = -1;      // observation children, linked through next_sibling
+    int n_generated = 0;       // |C(ha)| counted with repeats, as POMCPOW.jl's generated list
   };
   // The weighted particle belief of one observation node.
   struct NodeBelief {
@@ -374,7 +395,8 @@ class Pomcpow {
   // The depth simulations start with: max_depth, limited by eps when gamma < 1.
   int planning_depth() const { return planner::planning_depth(opt_, model_.discount()); }
 
-  // The bytes a tree of size `t` takes: the node vectors at the capacity
+  // The bytes a tree of size `t` takes: the node vectors (the expected
+  // backup's values counted whatever the backup) at the capacity
   // doubling gives them (the next power of two), the particles (a state, a
   // reward and a weight each), and each node's three particle vectors at
   // least one small allocation each.
@@ -382,7 +404,7 @@ class Pomcpow {
     constexpr double kSmallAllocation = 32.0;
     const auto capacity = [](double n) { return std::exp2(std::ceil(std::log2(std::max(n, 1.0)))); };
     const double nodes = t.observation_nodes;
-    return capacity(nodes) * (sizeof(ObsNode) + sizeof(NodeBelief)) + capacity(nodes * num_actions) * sizeof(int) +
+    return capacity(nodes) * (sizeof(ObsNode) + sizeof(NodeValue) + sizeof(NodeBelief)) + capacity(nodes * num_actions) * sizeof(int) +
            capacity(t.action_nodes) * sizeof(ActNode) + nodes * 3.0 * kSmallAllocation +
            t.particles * (sizeof(State) + 2.0 * sizeof(double));
   }
@@ -393,6 +415,7 @@ class Pomcpow {
 
   void clear() {
     obs_.clear();
+    values_.clear();
     act_.clear();
     tried_.clear();
     dropped_ = 0;
@@ -411,8 +434,11 @@ class Pomcpow {
     node.tried_begin = static_cast<int>(tried_.size());
     tried_.resize(tried_.size() + static_cast<std::size_t>(model_.num_actions()), -1);
     obs_.push_back(node);
-    if (beliefs_.size() < obs_.size()) beliefs_.emplace_back();
-    beliefs_[static_cast<std::size_t>(id)].clear();  // reuse the capacity of an earlier search
+    if (opt_.backup == Backup::Expected) values_.emplace_back();
+    if (keep_particles_) {
+      if (beliefs_.size() < obs_.size()) beliefs_.emplace_back();
+      beliefs_[static_cast<std::size_t>(id)].clear();  // reuse the capacity of an earlier search
+    }
     return id;
   }
 
@@ -453,7 +479,8 @@ class Pomcpow {
       node.tried_begin = static_cast<int>(t * actions);
       for (std::size_t i = 0; i < actions; ++i) tried_[t * actions + i] = remap(new_act, tried_[from_tried + i]);
       obs_[t] = node;
-      if (t != o) std::swap(beliefs_[t], beliefs_[o]);  // the particles move; the dropped slot keeps a buffer to reuse
+      if (opt_.backup == Backup::Expected) values_[t] = values_[o];
+      if (t != o && keep_particles_) std::swap(beliefs_[t], beliefs_[o]);  // the particles move; the dropped slot keeps a buffer to reuse
     }
     for (std::size_t a = 0; a < act_.size(); ++a) {
       const int to = new_act[a];
@@ -464,6 +491,7 @@ class Pomcpow {
     }
     dropped_ += obs_.size() - static_cast<std::size_t>(n_obs);
     obs_.resize(static_cast<std::size_t>(n_obs));
+    if (opt_.backup == Backup::Expected) values_.resize(static_cast<std::size_t>(n_obs));
     act_.resize(static_cast<std::size_t>(n_act));
     tried_.resize(static_cast<std::size_t>(n_obs) * actions);
     root_ = 0;
@@ -486,9 +514,12 @@ class Pomcpow {
   }
 
   void add_action(int h, int action) {
-    ObsNode& node = obs_[static_cast<std::size_t>(h)];
-    if (node.n_tried >= model_.num_actions()) return;  // only repeats can be left
+    if (obs_[static_cast<std::size_t>(h)].n_tried >= model_.num_actions()) return;  // only repeats can be left
     if (opt_.check_repeat_act && find_action(h, action) >= 0) return;
+    append_action(h, action);
+  }
+  void append_action(int h, int action) {
+    ObsNode& node = obs_[static_cast<std::size_t>(h)];
     ActNode a;
     a.action = action;
     a.n = opt_.init_n;
@@ -500,27 +531,12 @@ class Pomcpow {
 
   static constexpr std::size_t kKeptParticles = 16;
 
-  // log n and 1 / sqrt(n), tabulated for the small counts that dominate.
-  static constexpr int kTable = 4096;
-  static const std::vector<double>& log_table() {
-    static const std::vector<double> t = [] {
-      std::vector<double> v(kTable);
-      for (int i = 0; i < kTable; ++i) v[static_cast<std::size_t>(i)] = std::log(static_cast<double>(i));
-      return v;
-    }();
-    return t;
+  // sqrt(log n) and 1 / sqrt(n), the two factors of UCB's bonus, for n < UcbTables::kSize.
+  static double sqrt_log_of(const UcbTables& t, int n) {
+    return n < UcbTables::kSize ? t.sqrt_log[static_cast<std::size_t>(n)] : std::sqrt(std::log(static_cast<double>(n)));
   }
-  static const std::vector<double>& inverse_sqrt_table() {
-    static const std::vector<double> t = [] {
-      std::vector<double> v(kTable);
-      for (int i = 1; i < kTable; ++i) v[static_cast<std::size_t>(i)] = 1.0 / std::sqrt(static_cast<double>(i));
-      return v;
-    }();
-    return t;
-  }
-  static double log_of(int n) { return n < kTable ? log_table()[static_cast<std::size_t>(n)] : std::log(static_cast<double>(n)); }
-  static double inverse_sqrt_of(int n) {
-    return n < kTable ? inverse_sqrt_table()[static_cast<std::size_t>(n)] : 1.0 / std::sqrt(static_cast<double>(n));
+  static double inverse_sqrt_of(const UcbTables& t, int n) {
+    return n < UcbTables::kSize ? t.inverse_sqrt[static_cast<std::size_t>(n)] : 1.0 / std::sqrt(static_cast<double>(n));
   }
 
   // k * n^alpha; the common alpha = 1/2 and alpha = 0 (no widening: POMCP) without a call to pow.
@@ -541,19 +557,19 @@ class Pomcpow {
         add_action(h, a);
       }
     } else if (obs_[static_cast<std::size_t>(h)].n_tried == 0) {
-      for (int a = 0; a < model_.num_actions(); ++a) add_action(h, a);
+      for (int a = 0; a < model_.num_actions(); ++a) append_action(h, a);  // distinct: no repeat to check
     }
     const ObsNode& node = obs_[static_cast<std::size_t>(h)];
-    const double ltn = log_of(total_n);
-    const double c_sqrt_ltn = ltn > 0.0 ? opt_.ucb_c * std::sqrt(ltn) : 0.0;
+    const bool explored = total_n > 1;  // log N(h) > 0
+    const double c_sqrt_ltn = explored ? opt_.ucb_c * sqrt_log_of(tables_, total_n) : 0.0;
     int best = -1;
     double best_value = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < node.n_tried; ++i) {
       const int ha = tried_[static_cast<std::size_t>(node.tried_begin + i)];
       const ActNode& a = act_[static_cast<std::size_t>(ha)];
       double value;
-      if (a.n == 0) value = ltn <= 0.0 ? a.v : std::numeric_limits<double>::infinity();
-      else value = a.v + c_sqrt_ltn * inverse_sqrt_of(a.n);  // c sqrt(log N / n)
+      if (a.n == 0) value = explored ? std::numeric_limits<double>::infinity() : a.v;
+      else value = a.v + c_sqrt_ltn * inverse_sqrt_of(tables_, a.n);  // c sqrt(log N / n)
       if (best < 0 || value > best_value) {
         best = ha;
         best_value = value;
@@ -576,7 +592,7 @@ class Pomcpow {
   double simulate(int h, const State& s, int depth_left) {
     if (model_.is_terminal(s)) return 0.0;
     if (depth_left <= 0) {
-      if (opt_.backup == Backup::Expected) return obs_[static_cast<std::size_t>(h)].value;  // its leaf value, unused by the backup
+      if (opt_.backup == Backup::Expected) return values_[static_cast<std::size_t>(h)].value;  // its leaf value, unused by the backup
       if (!opt_.estimate_at_depth_limit) return 0.0;
       const Leaf<Observation> leaf{h, -1, -1, &obs_[static_cast<std::size_t>(h)].label, 0};
       return estimator_->estimate(s, leaf, rng_);
@@ -585,24 +601,13 @@ class Pomcpow {
     const int a = act_[static_cast<std::size_t>(ha)].action;
     if (opt_.expand_all_observations && act_[static_cast<std::size_t>(ha)].first_child < 0) expand_all(h, ha, s, depth_left);
     auto step = model_.generate(s, a, rng_);
-    int hao = -1;
+    const double gamma = model_.discount();
+    // The child the generated observation leads to, if it is followed (follow_generated, or
+    // expand_all_observations, whose children all exist), or a new one, or -1: a child drawn below.
+    int hao = opt_.follow_generated || opt_.expand_all_observations ? find_child(ha, step.observation) : -1;
     bool new_node = false;
-    if (opt_.expand_all_observations) {
-      // Follow the sampled observation; its first visit ends the query like a new node.
-      hao = find_child(ha, step.observation);
-      if (hao >= 0 && obs_[static_cast<std::size_t>(hao)].count == 0) {
-        ++obs_[static_cast<std::size_t>(hao)].count;
-        ++act_[static_cast<std::size_t>(ha)].n_generated;
-        beliefs_[static_cast<std::size_t>(hao)].push(step.next, step.reward, model_.observation_weight(s, a, step.next, step.observation));
-        if (estimator_->has_node_rewards()) step.reward = estimator_->node_reward(h, a);
-        return finish(h, ha, step.reward, step.reward + model_.discount() * obs_[static_cast<std::size_t>(hao)].leaf_value);
-      }
-    }
-    if (hao >= 0) {
-      ++obs_[static_cast<std::size_t>(hao)].count;
-      ++act_[static_cast<std::size_t>(ha)].n_generated;
-    } else if (act_[static_cast<std::size_t>(ha)].n_generated <=
-        widening_limit(opt_.k_observation, act_[static_cast<std::size_t>(ha)].n, opt_.alpha_observation)) {
+    if (hao < 0 && act_[static_cast<std::size_t>(ha)].n_generated <=
+                       widening_limit(opt_.k_observation, act_[static_cast<std::size_t>(ha)].n, opt_.alpha_observation)) {
       if (opt_.check_repeat_obs) hao = find_child(ha, step.observation);
       if (hao < 0) {
         hao = new_obs_node(step.observation);
@@ -611,32 +616,50 @@ class Pomcpow {
         act_[static_cast<std::size_t>(ha)].first_child = hao;
         new_node = true;
       }
+    }
+    const bool follow = hao >= 0 && !new_node && (opt_.follow_generated || opt_.expand_all_observations);
+    // With expand_all_observations a child's first visit ends the query as a new node's does.
+    const bool first_visit = opt_.expand_all_observations && hao >= 0 && obs_[static_cast<std::size_t>(hao)].count == 0;
+    if (hao >= 0) {
       ++obs_[static_cast<std::size_t>(hao)].count;
       ++act_[static_cast<std::size_t>(ha)].n_generated;
     }
+    if (has_node_rewards_) step.reward = estimator_->node_reward(h, a);
+    if (first_visit) {
+      push_particle(hao, s, a, step, step.observation);
+      return finish(h, ha, step.reward, step.reward + gamma * values_[static_cast<std::size_t>(hao)].leaf_value);
+    }
     double total;
-    const double gamma = model_.discount();
-    if (estimator_->has_node_rewards()) step.reward = estimator_->node_reward(h, a);
     if (new_node) {
-      beliefs_[static_cast<std::size_t>(hao)].push(step.next, step.reward, model_.observation_weight(s, a, step.next, step.observation));
+      push_particle(hao, s, a, step, step.observation);
       const Leaf<Observation> leaf{hao, h, a, &obs_[static_cast<std::size_t>(hao)].label, depth_left - 1};
       const double leaf_value = estimator_->estimate(step.next, leaf, rng_);
       total = step.reward + gamma * leaf_value;
       if (opt_.backup == Backup::Expected) {
-        ObsNode& child = obs_[static_cast<std::size_t>(hao)];
+        NodeValue& child = values_[static_cast<std::size_t>(hao)];
         child.probability = estimator_->observation_probability(hao);
         child.leaf_value = child.value = leaf_value;
       }
+    } else if (follow && opt_.follow_generated) {
+      push_particle(hao, s, a, step, step.observation);
+      total = step.reward + gamma * simulate(hao, step.next, depth_left - 1);
     } else {
-      if (!opt_.expand_all_observations || hao < 0) hao = sample_child(ha);
-      NodeBelief& b = beliefs_[static_cast<std::size_t>(hao)];
-      b.push(step.next, step.reward, model_.observation_weight(s, a, step.next, obs_[static_cast<std::size_t>(hao)].label));
+      if (!follow) hao = sample_child(ha);
+      push_particle(hao, s, a, step, obs_[static_cast<std::size_t>(hao)].label);
+      const NodeBelief& b = beliefs_[static_cast<std::size_t>(hao)];
       const std::size_t k = b.sample(rng_);
       const State next = b.states[k];
-      const double r = estimator_->has_node_rewards() ? step.reward : b.rewards[k];
+      const double r = has_node_rewards_ ? step.reward : b.rewards[k];
       total = r + gamma * simulate(hao, next, depth_left - 1);
     }
     return finish(h, ha, step.reward, total);
+  }
+
+  // Adds the generated next state to the belief of child `hao` (labelled `o`),
+  // weighted by Z(o | s, a, s'), where a particle may ever be drawn from it.
+  void push_particle(int hao, const State& s, int a, const Transition<State, Observation>& step, const Observation& o) {
+    if (!keep_particles_) return;
+    beliefs_[static_cast<std::size_t>(hao)].push(step.next, step.reward, model_.observation_weight(s, a, step.next, o));
   }
 
   // The backup of one simulation through (h, ha) that earned `reward` and returned `total`.
@@ -653,10 +676,11 @@ class Pomcpow {
       // Observations not generated yet keep the parent's leaf value.
       double weight = 0.0, sum = 0.0;
       for (int c = node.first_child; c >= 0; c = obs_[static_cast<std::size_t>(c)].next_sibling) {
-        weight += obs_[static_cast<std::size_t>(c)].probability;
-        sum += obs_[static_cast<std::size_t>(c)].probability * obs_[static_cast<std::size_t>(c)].value;
+        const NodeValue& child = values_[static_cast<std::size_t>(c)];
+        weight += child.probability;
+        sum += child.probability * child.value;
       }
-      if (weight < 1.0) sum += (1.0 - weight) * obs_[static_cast<std::size_t>(h)].leaf_value;
+      if (weight < 1.0) sum += (1.0 - weight) * values_[static_cast<std::size_t>(h)].leaf_value;
       else sum /= weight;
       node.v = node.reward_mean + gamma * sum;
       update_node_value(h);
@@ -674,7 +698,7 @@ class Pomcpow {
       act_[static_cast<std::size_t>(ha)].first_child = hao;
       const Leaf<Observation> leaf{hao, h, act_[static_cast<std::size_t>(ha)].action, &obs_[static_cast<std::size_t>(hao)].label, depth_left - 1};
       const double value = estimator_->estimate(s, leaf, rng_);
-      ObsNode& child = obs_[static_cast<std::size_t>(hao)];
+      NodeValue& child = values_[static_cast<std::size_t>(hao)];
       child.probability = estimator_->observation_probability(hao);
       child.leaf_value = child.value = value;
     }
@@ -684,14 +708,15 @@ class Pomcpow {
   // leaf value until one is), and never below the leaf value when that is the
   // value of a policy the agent could follow (leaf_is_lower_bound).
   void update_node_value(int h) {
-    ObsNode& node = obs_[static_cast<std::size_t>(h)];
+    const ObsNode& node = obs_[static_cast<std::size_t>(h)];
+    NodeValue& value = values_[static_cast<std::size_t>(h)];
     double best = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < node.n_tried; ++i) {
       const ActNode& a = act_[static_cast<std::size_t>(tried_[static_cast<std::size_t>(node.tried_begin + i)])];
       if (a.n > 0) best = std::max(best, a.v);
     }
-    if (best == -std::numeric_limits<double>::infinity() || (opt_.leaf_is_lower_bound && node.leaf_value > best)) best = node.leaf_value;
-    node.value = best;
+    if (best == -std::numeric_limits<double>::infinity() || (opt_.leaf_is_lower_bound && value.leaf_value > best)) best = value.leaf_value;
+    value.value = best;
   }
 
   int best_root_child() const {
@@ -715,7 +740,9 @@ class Pomcpow {
   const Model& model_;
   PomcpowOptions opt_;
   Rng rng_;
+  const UcbTables& tables_ = ucb_tables();  // held, so that UCB does not test a static's guard per visit
   std::vector<ObsNode> obs_;
+  std::vector<NodeValue> values_;  // per observation node, Backup::Expected only
   std::vector<ActNode> act_;
   std::vector<int> tried_;
   std::vector<NodeBelief> beliefs_;
@@ -723,6 +750,11 @@ class Pomcpow {
   int queries_ = 0;
   bool needs_reset_ = true;  // the tree and the estimator must be cleared before the next search
   Estimator* estimator_ = nullptr;
+  bool has_node_rewards_ = false;  // estimator_->has_node_rewards(), asked once per search
+  // Particles are drawn only by POMCPOW's descent into a child other than the
+  // generated observation's; POMCP's settings (follow_generated, and every
+  // observation its own child) never do, so they keep none.
+  const bool keep_particles_ = !(opt_.follow_generated && std::isinf(opt_.k_observation) && opt_.alpha_observation == 0.0);
   std::vector<Observation> scratch_observations_;
   std::size_t dropped_ = 0;  // nodes dropped by keep_subtree since the last clear
   std::vector<int> scratch_obs_ids_, scratch_act_ids_, scratch_stack_;

@@ -72,6 +72,18 @@ struct PomcpowOptions {
   // (for discrete observations), and never try the same action twice at a node.
   bool check_repeat_obs = true;
   bool check_repeat_act = true;
+  // POMCP's descent (Silver and Veness 2010) instead of POMCPOW's: when the
+  // generated observation already has a child below (h, a), continue into that
+  // child from the generated state and reward. POMCPOW instead draws a child by
+  // generation count and then a particle of its belief by weight, which it
+  // must do when widening sends a simulation into a child whose observation
+  // was not the one generated; for a generated observation the generated state
+  // already is a draw from that child's belief, so both descents estimate the
+  // same values (tests/planner compares them with exact ones). Following is
+  // cheaper (no child or particle draw, and no particles at all when, as with
+  // pomcp_options(), every observation gets its own child), but it changes the
+  // random draws, so the ATS policies keep POMCPOW's.
+  bool follow_generated = false;
   // Value an existing node reached at the depth limit with the leaf estimator
   // instead of 0. POMCPOW.jl returns 0 there, which is harmless for rollouts
   // (a rollout of 0 steps is worth 0) but discards a value function's estimate

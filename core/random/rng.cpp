@@ -5,29 +5,7 @@
 
 namespace hublab {
 
-double Rng::uniform() {
-  // 53 random mantissa bits scaled by 2^-53: every value k * 2^-53 for k < 2^53.
-  return static_cast<double>(next() >> 11) * 0x1.0p-53;
-}
-
-std::uint64_t Rng::below(std::uint64_t n) {
-  if (n == 0) throw std::invalid_argument("Rng::below: n must be at least 1");
-  // Lemire's multiply-and-shift: the high word of x * n is uniform on [0, n)
-  // once the few low words below 2^64 mod n are rejected. Exactly unbiased, and
-  // the costly modulo runs only when a low word is smaller than n.
-  unsigned __int128 m = static_cast<unsigned __int128>(next()) * n;
-  auto low = static_cast<std::uint64_t>(m);
-  if (low < n) {
-    const std::uint64_t threshold = (0 - n) % n;  // 2^64 mod n
-    while (low < threshold) {
-      m = static_cast<unsigned __int128>(next()) * n;
-      low = static_cast<std::uint64_t>(m);
-    }
-  }
-  return static_cast<std::uint64_t>(m >> 64);
-}
-
-bool Rng::bernoulli(double p) { return uniform() < p; }
+void Rng::throw_below_zero() { throw std::invalid_argument("Rng::below: n must be at least 1"); }
 
 std::size_t Rng::categorical(std::span<const double> weights) {
   double total = 0.0;

@@ -15,26 +15,48 @@
 namespace hublab {
 
 class Rng {
+  // 128-bit products for Lemire's method (a GCC and Clang extension, also in WebAssembly).
+  __extension__ typedef unsigned __int128 Wide;
+
  public:
   explicit Rng(std::uint64_t seed) : gen_(seed) {}
 
   // The next raw 64-bit output of the generator.
   std::uint64_t next() { return gen_(); }
 
-  // A double uniform on [0, 1), from the top 53 bits of one raw output.
-  double uniform();
+  // A double uniform on [0, 1), from the top 53 bits of one raw output: every
+  // value k * 2^-53 for k < 2^53.
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
   // An integer uniform on [0, n), n >= 1, exactly unbiased (Lemire's method).
-  std::uint64_t below(std::uint64_t n);
+  // Defined here, as uniform() and bernoulli() are, so that planners' inner
+  // loops inline them.
+  std::uint64_t below(std::uint64_t n) {
+    if (n == 0) throw_below_zero();
+    // Lemire's multiply-and-shift: the high word of x * n is uniform on [0, n)
+    // once the few low words below 2^64 mod n are rejected. Exactly unbiased, and
+    // the costly modulo runs only when a low word is smaller than n.
+    Wide m = static_cast<Wide>(next()) * n;
+    auto low = static_cast<std::uint64_t>(m);
+    if (low < n) {
+      const std::uint64_t threshold = (0 - n) % n;  // 2^64 mod n
+      while (low < threshold) {
+        m = static_cast<Wide>(next()) * n;
+        low = static_cast<std::uint64_t>(m);
+      }
+    }
+    return static_cast<std::uint64_t>(m >> 64);
+  }
 
   // True with probability p (p outside [0, 1] is clamped).
-  bool bernoulli(double p);
+  bool bernoulli(double p) { return uniform() < p; }
 
   // An index drawn with probability weights[i] / sum(weights). Weights must be
   // non-negative with a positive sum; one uniform draw.
   std::size_t categorical(std::span<const double> weights);
 
  private:
+  [[noreturn]] static void throw_below_zero();
   std::mt19937_64 gen_;
 };
 

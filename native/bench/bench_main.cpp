@@ -116,21 +116,29 @@ void BM_MyopicStep(benchmark::State& state) {
 // gamma 0.95) with random rollouts, one search of 100,000 simulations to
 // depth 10, as other libraries' Tiger benchmarks run it (docs/PERFORMANCE.md
 // compares with AI-Toolbox's POMCP). Items are simulations: items_per_second
-// is sims/s. Argument: the exploration constant c.
+// is sims/s. Arguments: the exploration constant c, and 1 for one planner
+// searching again and again (as in an episode: the tree is cleared, its
+// buffers kept) or 0 for a new planner per search (which also pays for
+// growing the tree's vectors and first touching their pages).
 void BM_TigerPomcp(benchmark::State& state) {
   const planner::Tiger tiger;
   planner::PomcpowOptions o = planner::pomcp_options();
   o.tree_queries = 100'000;
   o.max_depth = 10;
   o.ucb_c = static_cast<double>(state.range(0));
+  o.seed = 1;
+  const bool reuse_planner = state.range(1) == 1;
   planner::RandomRolloutLeaf<planner::Tiger> rollout(tiger);
+  auto planner = std::make_unique<planner::Pomcpow<planner::Tiger>>(tiger, o);
   std::uint64_t seed = 1;
   long long sims = 0;
   for (auto _ : state) {
-    o.seed = seed++;
-    planner::Pomcpow<planner::Tiger> search(tiger, o);
-    benchmark::DoNotOptimize(search.plan([](Rng& rng) { return static_cast<int>(rng.below(2)); }, rollout));
-    sims += search.summary().queries;
+    if (!reuse_planner) {
+      o.seed = ++seed;
+      planner = std::make_unique<planner::Pomcpow<planner::Tiger>>(tiger, o);
+    }
+    benchmark::DoNotOptimize(planner->plan([](Rng& rng) { return static_cast<int>(rng.below(2)); }, rollout));
+    sims += planner->summary().queries;
   }
   state.SetItemsProcessed(sims);
 }
@@ -193,7 +201,7 @@ void BM_ScaleAtsPosterior(benchmark::State& s) { scale_sweep(s, "ats-posterior")
 BENCHMARK(BM_ScaleMyopic)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleAts)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleAtsPosterior)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TigerPomcp)->Arg(1000)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TigerPomcp)->ArgsProduct({{1000, 100}, {1, 0}})->ArgNames({"c", "reuse_planner"})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AtsSearchPrior)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtsSearchMidEpisode)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtsParticleSearchPrior)->Unit(benchmark::kMicrosecond);

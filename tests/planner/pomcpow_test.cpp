@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "planner/leaf_estimators.h"
 #include "planner/tiger_pomdp.h"
 
 using namespace hublab;
@@ -135,6 +136,31 @@ TEST_CASE("pomcpow's sampled root values approach the exact ones as queries grow
   CHECK(errors[2] < errors[0]);
   // Within 2% of the reward range (110) after 60000 queries.
   CHECK(errors[2] < 2.2);
+}
+
+TEST_CASE("POMCP's descent along the generated observation reaches the exact values too") {
+  // follow_generated changes which child and state a simulation continues
+  // with, not what the values estimate: both descents must approach expectimax.
+  const Tiger tiger;
+  const int depth = 3;
+  for (const bool follow : {false, true}) {
+    INFO("follow_generated " << follow);
+    std::vector<double> errors;
+    for (int queries : {300, 3000, 60000}) {
+      PomcpowOptions o = pomcp_options(tiger_options(queries, depth));
+      o.follow_generated = follow;
+      o.ucb_c = 100.0;
+      o.seed = 11;
+      Pomcpow<Tiger> planner(tiger, o);
+      TigerLeaf leaf;
+      const int action = planner.plan(sample_uniform_tiger, leaf);
+      errors.push_back(std::abs(root_q(planner.summary(), 0) - exact_q(0.5, 0, depth)));
+      if (queries == 60000) CHECK(action == 0);
+    }
+    INFO("errors " << errors[0] << " " << errors[1] << " " << errors[2]);
+    CHECK(errors[2] < errors[0]);
+    CHECK(errors[2] < 2.2);  // within 2% of the reward range, as POMCPOW's own descent above
+  }
 }
 
 TEST_CASE("pomcpow options: widening, final criterion, budget, default action and inspection") {
