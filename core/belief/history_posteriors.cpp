@@ -1,8 +1,10 @@
 #include "belief/history_posteriors.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace hublab {
 
@@ -73,8 +75,9 @@ void HistoryPosteriors::reset(int root, const ProductBelief& belief) {
   Node& r = nodes_[static_cast<std::size_t>(root)];
   r = Node{};
   r.known = true;
-  mean_of_factor(0, u, stats_[static_cast<std::size_t>(root)]);
-  for (int k = 0; k < arms_; ++k) mean_of_factor(1 + k, arm_blocks_[static_cast<std::size_t>(factor_id(root, 1 + k))], stats_[static_cast<std::size_t>(root)]);
+  mean_of_factor(0, u, 1.0, stats_[static_cast<std::size_t>(root)]);
+  for (int k = 0; k < arms_; ++k)
+    mean_of_factor(1 + k, arm_blocks_[static_cast<std::size_t>(factor_id(root, 1 + k))], 1.0, stats_[static_cast<std::size_t>(root)]);
   evaluate(root);
 }
 
@@ -134,16 +137,22 @@ double HistoryPosteriors::derive(int node, int parent, int action, const Observa
 }
 
 double HistoryPosteriors::bayes(const double* src, double* dst, int action, const Observation& o) const {
+  const double total = weigh(src, dst, action, o);
+  if (!(total > 0.0)) return 0.0;
+  // Divide, not multiply by 1 / total: an observation the parent all but
+  // rules out can have total below 1 / DBL_MAX (a long episode concentrates an
+  // arm's weights), and its inverse would be +inf, turning weights into
+  // inf or NaN (0 * inf) and every value computed from them into NaN.
+  const std::size_t n = model_.is_arm(action) ? nd_ : nu_;
+  for (std::size_t i = 0; i < n; ++i) dst[i] /= total;
+  return total;
+}
+
+double HistoryPosteriors::weigh(const double* src, double* dst, int action, const Observation& o) const {
   double total = 0.0;
   if (model_.is_arm(action)) {
     const double* lik = item_likelihood_.data() + static_cast<std::size_t>(o.item) * nd_;
     for (std::size_t i = 0; i < nd_; ++i) total += (dst[i] = src[i] * lik[i]);
-    if (!(total > 0.0)) return 0.0;
-    // Divide, not multiply by 1 / total: an observation the parent all but
-    // rules out can have total below 1 / DBL_MAX (a long episode concentrates an
-    // arm's weights), and its inverse would be +inf, turning weights into
-    // inf or NaN (0 * inf) and every value computed from them into NaN.
-    for (std::size_t i = 0; i < nd_; ++i) dst[i] /= total;
     return total;
   }
   const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(o.pair)];
@@ -156,8 +165,6 @@ double HistoryPosteriors::bayes(const double* src, double* dst, int action, cons
   const std::uint16_t* ll = level_[static_cast<std::size_t>(loser)].data();
   const std::size_t loser_levels = model_.grid().levels(loser).size();
   for (std::size_t v = 0; v < nu_; ++v) total += (dst[v] = src[v] * table[lw[v] * loser_levels + ll[v]]);
-  if (!(total > 0.0)) return 0.0;
-  for (std::size_t v = 0; v < nu_; ++v) dst[v] /= total;
   return total;
 }
 
@@ -183,7 +190,7 @@ double HistoryPosteriors::try_derive(int node, int parent, int action, const Obs
   const Node& p = nodes_[static_cast<std::size_t>(parent)];
   if (p.action >= 0) factor(parent, factor_of(p.action));
   const int f = factor_of(action);
-  const double total = bayes(factor(parent, f), scratch_.data(), action, o);
+  const double total = weigh(factor(parent, f), scratch_.data(), action, o);
   Node& n = nodes_[static_cast<std::size_t>(node)];
   if (!(total > 0.0)) {
     n.known = false;
@@ -199,23 +206,55 @@ double HistoryPosteriors::try_derive(int node, int parent, int action, const Obs
   factor_id(node, f) = -1;
   double* stats = stats_[static_cast<std::size_t>(node)];
   std::copy_n(stats_[static_cast<std::size_t>(parent)], stats_.width(), stats);
-  mean_of_factor(f, scratch_.data(), stats);
+  mean_of_factor(f, scratch_.data(), total, stats);  // normalises scratch_ too, as bayes() would
   evaluate(node);
   return total;
 }
 
-void HistoryPosteriors::mean_of_factor(int f, const double* w, double* stats) const {
-  if (f == 0) {  // E[u]
+namespace {
+
+// For N items at once, m_i = sum over v of w[v] * col_i[v] in one pass (and,
+// if Divide, w[v] /= total first): N independent sums, each in v order (the
+// same bits as N passes of one sum each), whose adds overlap instead of
+// waiting on one another; the divisions hide behind them.
+template <int N, bool Divide>
+void mean_block(double* w, double total, std::size_t n, const double* const* cols, double* means) {
+  double m[N] = {};
+  for (std::size_t v = 0; v < n; ++v) {
+    double x = w[v];
+    if constexpr (Divide) w[v] = x = x / total;
+    for (int i = 0; i < N; ++i) m[i] += x * cols[i][v];
+  }
+  for (int i = 0; i < N; ++i) means[i] = m[i];
+}
+
+constexpr int kMeanBlock = 8;  // accumulators in registers: 8 of x86-64's 16 (and wasm's locals)
+using MeanKernel = void (*)(double*, double, std::size_t, const double* const*, double*);
+template <bool Divide, std::size_t... I>
+constexpr std::array<MeanKernel, kMeanBlock> mean_kernels(std::index_sequence<I...>) {
+  return {&mean_block<static_cast<int>(I) + 1, Divide>...};
+}
+constexpr auto kMeanDividing = mean_kernels<true>(std::make_index_sequence<kMeanBlock>{});
+constexpr auto kMeanOnly = mean_kernels<false>(std::make_index_sequence<kMeanBlock>{});
+
+}  // namespace
+
+void HistoryPosteriors::mean_of_factor(int f, double* w, double total, double* stats) const {
+  // x / 1 is x exactly: a total of 1 needs no division (the bits are the same).
+  if (f == 0) {  // E[u], one pass over w per block of items
     const auto& u = model_.grid().utilities();
-    for (int i = 0; i < items_; ++i) {
-      const double* col = u.data() + static_cast<std::size_t>(i) * nu_;  // column-major: item i's column
-      double m = 0.0;
-      for (std::size_t v = 0; v < nu_; ++v) m += w[v] * col[v];
-      stats[i] = m;
+    for (int first = 0; first < items_; first += kMeanBlock) {
+      const double* cols[kMeanBlock];
+      const int block = std::min(kMeanBlock, items_ - first);
+      for (int i = 0; i < block; ++i) cols[i] = u.data() + static_cast<std::size_t>(first + i) * nu_;  // column-major: item's column
+      const bool divide = first == 0 && total != 1.0;  // the first block divides w for all
+      (divide ? kMeanDividing : kMeanOnly)[static_cast<std::size_t>(block - 1)](w, total, nu_, cols, stats + first);
     }
     return;
   }
   // E[d_k] of arm k = f - 1
+  if (total != 1.0)
+    for (std::size_t r = 0; r < nd_; ++r) w[r] /= total;
   double* mean = stats + mean_d_offset_ + static_cast<std::size_t>(f - 1) * static_cast<std::size_t>(items_);
   const auto& d = model_.grid().distributions();
   for (int i = 0; i < items_; ++i) mean[i] = 0.0;

@@ -81,9 +81,12 @@ class HistoryPosteriors {
   const double* factor(int node, int f);  // stores it first if needed
   // dst = src * likelihood of (action, o), normalised; returns the evidence (0: impossible).
   double bayes(const double* src, double* dst, int action, const Observation& o) const;
+  // The same without the normalisation: dst = src * likelihood; returns its sum.
+  double weigh(const double* src, double* dst, int action, const Observation& o) const;
   void ensure(int node);
   // The means factor f's weights `w` give, written into a node's `stats`: E[u] for f = 0, else E[d_{f-1}].
-  void mean_of_factor(int f, const double* w, double* stats) const;
+  // Divides `w` by `total` first, in the same pass for the utility factor (1: already normalised).
+  void mean_of_factor(int f, double* w, double total, double* stats) const;
   void evaluate(int node);
 
   const HubModel& model_;

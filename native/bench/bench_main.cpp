@@ -144,13 +144,14 @@ void BM_TigerPomcp(benchmark::State& state) {
 }
 
 // The scale sweep of issue 9: grids from 3 items x 3 levels x 3 arms at
-// resolution 2 to 6 x 5 x 8 at resolution 4 (two teachers, state 1), one
+// resolution 2 to 6 x 5 x 8 at resolution 4 (0-3), then 7 and 8 items (4, 5:
+// where the fast policies pass 0.1 s per step) (two teachers, state 1), one
 // policy stepping an episode of the scenario's 30 steps. Each iteration is
 // one step (decision, world, belief update), so the time is per step; the
 // counters give the heap in use at the end (glibc's mallinfo2: everything
 // the run holds) and, for planners, per observation node of the last tree.
 Scenario sweep_grid(int index) {
-  static const int grids[][4] = {{3, 3, 3, 2}, {4, 3, 4, 3}, {5, 4, 5, 3}, {6, 5, 8, 4}};
+  static const int grids[][4] = {{3, 3, 3, 2}, {4, 3, 4, 3}, {5, 4, 5, 3}, {6, 5, 8, 4}, {7, 5, 8, 4}, {8, 5, 8, 4}};
   const int* g = grids[index];
   nlohmann::json doc = {{"teachers", {{{"name", "noisy"}, {"beta", 0.5}, {"cost", 0.1}}, {{"name", "expert"}, {"beta", 5.0}, {"cost", 0.5}}}},
                         {"steps", 30}};
@@ -198,9 +199,9 @@ void BM_ScaleAtsPosterior(benchmark::State& s) { scale_sweep(s, "ats-posterior")
 
 }  // namespace
 
-BENCHMARK(BM_ScaleMyopic)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScaleAts)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScaleAtsPosterior)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleMyopic)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAts)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAtsPosterior)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TigerPomcp)->ArgsProduct({{1000, 100}, {1, 0}})->ArgNames({"c", "reuse_planner"})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AtsSearchPrior)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtsSearchMidEpisode)->Unit(benchmark::kMicrosecond);
