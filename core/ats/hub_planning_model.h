@@ -14,6 +14,7 @@
 #include "belief/product_belief.h"
 #include "model/hub_model.h"
 #include "planner/pomcpow.h"
+#include "random/cumulative_draw.h"
 
 namespace hublab {
 
@@ -75,10 +76,7 @@ class HubPlanningModel {
 // The hot paths of planning, inline so that the planner's loop can fold them in.
 
 inline std::size_t HubPlanningModel::sample_cdf(const std::vector<double>& cdf, std::size_t begin, std::size_t size, Rng& rng) const {
-  const double target = rng.uniform() * cdf[begin + size - 1];
-  const auto first = cdf.begin() + static_cast<std::ptrdiff_t>(begin);
-  const auto it = std::upper_bound(first, first + static_cast<std::ptrdiff_t>(size), target);
-  return std::min(static_cast<std::size_t>(it - first), size - 1);
+  return draw_cumulative(cdf.data() + begin, size, rng);
 }
 
 inline planner::Transition<HubPlanningModel::State, HubPlanningModel::Observation> HubPlanningModel::generate(State s, int action, Rng& rng) const {

@@ -49,6 +49,7 @@
 #include <vector>
 
 #include "planner/pomcpow_options.h"
+#include "random/cumulative_draw.h"
 #include "random/rng.h"
 
 namespace hublab::planner {
@@ -384,11 +385,7 @@ class Pomcpow {
       rewards.push_back(r);
       cdf.push_back((cdf.empty() ? 0.0 : cdf.back()) + w);
     }
-    std::size_t sample(Rng& rng) const {
-      const double target = rng.uniform() * cdf.back();
-      const auto it = std::upper_bound(cdf.begin(), cdf.end(), target);
-      return std::min(static_cast<std::size_t>(it - cdf.begin()), cdf.size() - 1);
-    }
+    std::size_t sample(Rng& rng) const { return draw_cumulative(cdf.data(), cdf.size(), rng); }
   };
 
  public:

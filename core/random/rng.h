@@ -1,16 +1,18 @@
 // The one random number generator of hublab, and the seed scheme.
 //
 // Reproducibility rule: the same seed gives the same trace natively and in
-// WebAssembly. std::mt19937_64 produces identical raw output on every platform,
-// but the standard distributions (uniform_int_distribution, ...) differ between
+// WebAssembly. MT19937-64 (the standard's std::mt19937_64, here in
+// random/mt19937_64.h with a faster refill) produces identical raw output on
+// every platform, but the standard distributions (uniform_int_distribution, ...) differ between
 // libstdc++ and libc++, so every draw here is computed from raw 64-bit outputs.
 // Callers must make at most one draw per statement: C++ leaves the evaluation
 // order of function arguments unspecified, and compilers do differ.
 #pragma once
 
 #include <cstdint>
-#include <random>
 #include <span>
+
+#include "random/mt19937_64.h"
 
 namespace hublab {
 
@@ -57,7 +59,7 @@ class Rng {
 
  private:
   [[noreturn]] static void throw_below_zero();
-  std::mt19937_64 gen_;
+  Mt19937_64 gen_;
 };
 
 // SplitMix64 finaliser: a bijective 64-bit mix with good avalanche.

@@ -144,7 +144,7 @@ grep -q "memory-limit: must be a number in (0, 1048576\] MiB, not -5" err.txt &&
 # --force over a finished run leaves no summary of other episodes beside the new results
 "$hublab" experiment fruit -p random oracle -r 2 -n 30 -o forced -q >/dev/null || fail "a run to force over"
 [ -e forced/summary.json ] && [ -e forced/report.html ] && ok || fail "a finished run has its summary and report"
-slow=(experiment fruit -p random ats-posterior:queries=200 -r 30 -n 300 -j 2)  # a few seconds of work
+slow=(experiment fruit -p random ats-posterior:queries=500 -r 30 -n 1000 -j 2)  # about 4 s of work here (0.6 s at 200 queries x 300 steps ran out before the Ctrl-C)
 # interrupt ARGS...: runs hublab ARGS in the background (stderr to int.err), sends Ctrl-C after a second, checks exit 130.
 interrupt() {
   "$hublab" "$@" >/dev/null 2>int.err &

@@ -2,7 +2,10 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 #include <vector>
+
+#include "random/mt19937_64.h"
 
 using hublab::Rng;
 
@@ -11,6 +14,15 @@ TEST_CASE("raw output is std::mt19937_64's - identical on every platform") {
   for (int i = 1; i < 10000; ++i) rng.next();
   // The C++ standard fixes the 10000th output of a default-seeded mt19937_64.
   CHECK(rng.next() == 9981545732273789042ULL);
+}
+
+TEST_CASE("hublab's MT19937-64 gives std::mt19937_64's outputs, seed for seed, across many refills") {
+  for (std::uint64_t seed : {0ULL, 1ULL, 5489ULL, 0x9e3779b97f4a7c15ULL, ~0ULL}) {
+    std::mt19937_64 standard(seed);
+    hublab::Mt19937_64 ours(seed);
+    INFO("seed " << seed);
+    for (int i = 0; i < 5000; ++i) REQUIRE(ours() == standard());  // 16 refills of 312 words
+  }
 }
 
 TEST_CASE("uniform() lies in the unit interval from 0 up to 1 and is the top 53 bits of one output") {

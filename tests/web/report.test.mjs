@@ -44,6 +44,12 @@ test('hublab experiment writes a self-contained report.html that draws its summa
   assert.equal(await page.locator('#report-open').isVisible(), false);
   await page.locator('#report-smooth').check();
   await page.waitForTimeout(200);
+  // Every plot fits its figure (the first one was once drawn at the full row's width, then left
+  // overlapping its neighbour when the next figures split the row).
+  const overflowing = await page.$$eval('#report-figures figure', (figures) => figures
+    .filter((f) => { const c = f.querySelector('canvas'); return c && c.getBoundingClientRect().right > f.getBoundingClientRect().right + 1; })
+    .map((f) => f.querySelector('figcaption').textContent));
+  assert.deepEqual(overflowing, [], 'plots wider than their figures');
   await page.screenshot({ path: shot('report.png'), fullPage: true });
   assert.deepEqual(errors, []);
   await close();

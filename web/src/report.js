@@ -14,6 +14,16 @@
   const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
   const num = (v, d = 3) => (v === undefined || v === null || !Number.isFinite(v) ? '' : Math.abs(v) >= 100 ? v.toFixed(1) : v.toFixed(d));
   const plots = [];
+  // Each plot follows its own box: a plot drawn while it was the only figure
+  // spans the row, and the next figures shrink its grid cell without
+  // resizing the grid itself.
+  const resizer = new ResizeObserver(() => {
+    for (const [u, el] of plots) if (el.clientWidth > 0 && Math.abs(el.clientWidth - u.width) > 2) u.setSize({ width: el.clientWidth, height: 240 });
+  });
+  function track(u, el) {
+    plots.push([u, el]);
+    resizer.observe(el);
+  }
 
   function status(text, error) {
     const el = $('#report-status');
@@ -43,7 +53,7 @@
       axes: [{ label: 't', stroke: 'currentColor', grid: { stroke: '#8884' } }, { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
       series: [{ label: 't' }, ...series.map((s, i) => ({ label: s.label, stroke: COLORS[i % COLORS.length], width: 2, dash: s.label === 'oracle' ? [6, 4] : undefined }))],
     }, [x, ...series.map((s) => s.values)], el);
-    plots.push([u, el]);
+    track(u, el);
   }
 
   function barPlot(el, names, values, lo, hi, yLabel) {
@@ -57,7 +67,7 @@
         { label: '25%', stroke: '#888', paths: () => null, points: { show: true, size: 6 } },
         { label: '75%', stroke: '#888', paths: () => null, points: { show: true, size: 6 } }],
     }, [x, values, lo, hi], el);
-    plots.push([u, el]);
+    track(u, el);
   }
 
   // The first `labels` columns are names (left-aligned), the rest numbers.
@@ -81,7 +91,10 @@
   function render(s, source) {
     current = [s, source];
     check(s);
-    for (const [u] of plots.splice(0)) u.destroy();
+    for (const [u, el] of plots.splice(0)) {
+      resizer.unobserve(el);
+      u.destroy();
+    }
     $('#report-figures').replaceChildren();
     $('#report-tables').replaceChildren();
     // The experiment's own order (its config), not the JSON object's.
@@ -152,8 +165,6 @@
     zone.addEventListener('dragover', (e) => { e.preventDefault(); zone.classList.add('hx-drop'); });
     zone.addEventListener('dragleave', () => zone.classList.remove('hx-drop'));
     zone.addEventListener('drop', (e) => { e.preventDefault(); zone.classList.remove('hx-drop'); if (e.dataTransfer.files[0]) load(e.dataTransfer.files[0]); });
-    new ResizeObserver(() => { for (const [u, el] of plots) if (el.clientWidth > 0 && Math.abs(el.clientWidth - u.width) > 2) u.setSize({ width: el.clientWidth, height: 240 }); })
-      .observe($('#report-figures'));
   }
   window.hublabReport = { render };
   if (document.readyState === 'loading') document.addEventListener('DOMContentLoaded', start); else start();
