@@ -12,6 +12,7 @@ add_library(hublab_core STATIC
   scenario/task_select.cpp
   model/hub_model.cpp
   model/environment.cpp
+  estimation/rationality.cpp
   belief/product_belief.cpp
   belief/belief_summary.cpp
   belief/history_posteriors.cpp
@@ -30,6 +31,7 @@ add_library(hublab_core STATIC
   experiment/summary.cpp
   experiment/plan.cpp
   experiment/run_memory.cpp
+  experiment/rationality_study.cpp
   api/session_config.cpp
   api/episode_session.cpp
   api/catalog.cpp

@@ -26,6 +26,7 @@ add_library(hublab_native STATIC
   cli/run_command.cpp
   cli/bench_command.cpp
   cli/experiment_commands.cpp
+  cli/study_commands.cpp
   runner/results_file.cpp
   runner/progress.cpp
   runner/parallel_episodes.cpp

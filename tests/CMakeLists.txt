@@ -14,6 +14,7 @@ add_executable(hublab_core_tests
   scenario/scenario_json_test.cpp
   scenario/presets_test.cpp
   model/hub_model_test.cpp
+  estimation/rationality_test.cpp
   belief/product_belief_test.cpp
   belief/calibration_test.cpp
   belief/history_posteriors_test.cpp
@@ -21,6 +22,7 @@ add_executable(hublab_core_tests
   policy/oracle_test.cpp
   registry/policy_registry_test.cpp
   experiment/summary_test.cpp
+  experiment/rationality_study_test.cpp
   experiment/episode_test.cpp
   experiment/long_episodes_test.cpp
   scenario/strict_json_test.cpp

@@ -166,6 +166,11 @@ tail -c 1 interrupted/episodes.jsonl | od -c | grep -q '\\n' && ok || fail "no p
 node -e '
 const lines = require("fs").readFileSync(process.argv[1], "utf8").trim().split("\n").slice(1).map((l) => JSON.parse(l));
 process.exit(new Set(lines.map((r) => `${r.policy} ${r.task} ${r.run}`)).size === lines.length ? 0 : 1);' interrupted/episodes.jsonl && ok || fail "no episode twice after resume"
+# the rationality study (issue 10 section 1): a small run writes its table and summary; bad betas are refused, nothing written
+"$hublab" rationality -r 4 -n 60 -o rationality -q >rationality.out && [ -s rationality/summary.json ] && grep -q "paper's estimator" rationality/table.md &&
+  grep -q "The paper reports MSE 0.061" rationality.out && ok || fail "hublab rationality writes summary.json and table.md"
+expect_error 2 "betas: the largest must be above 0" -- "$hublab" rationality --betas 0 0 -o no_rationality -q
+[ ! -e no_rationality ] && ok || fail "a refused study writes nothing"
 # a grid too large is rejected from its counts at once (it once built 6.9 M distributions first: 18 s, 2.2 GB)
 sed 's/"items": \[/"items": ["c3", "c4", "c5", "c6", "c7", "c8", "c9", "c10", /; s/"arm_resolution": 4/"arm_resolution": 19/' fruit.json | tr -d '\n' >huge_grid.json
 expect_error 2 "grid: the exact belief needs 1.49 GiB, more than the memory limit of 600 MiB" -- "$hublab" validate huge_grid.json --memory-limit 600
