@@ -13,6 +13,7 @@ add_library(hublab_core STATIC
   model/hub_model.cpp
   model/environment.cpp
   estimation/rationality.cpp
+  estimation/query_bounds.cpp
   belief/product_belief.cpp
   belief/belief_summary.cpp
   belief/history_posteriors.cpp

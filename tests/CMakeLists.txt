@@ -15,6 +15,7 @@ add_executable(hublab_core_tests
   scenario/presets_test.cpp
   model/hub_model_test.cpp
   estimation/rationality_test.cpp
+  estimation/query_bounds_test.cpp
   belief/product_belief_test.cpp
   belief/calibration_test.cpp
   belief/history_posteriors_test.cpp

@@ -16,7 +16,7 @@ void add_list_commands(CLI::App& app, Action& action);        // list, show, val
 void add_run_command(CLI::App& app, Action& action);          // run
 void add_bench_command(CLI::App& app, Action& action);        // bench
 void add_experiment_commands(CLI::App& app, Action& action);  // experiment, merge
-void add_study_commands(CLI::App& app, Action& action);       // rationality
+void add_study_commands(CLI::App& app, Action& action);       // rationality, bounds
 
 // --memory-limit, shared by every command that loads a scenario (MiB).
 void add_memory_limit_option(CLI::App& command, double& mebibytes);

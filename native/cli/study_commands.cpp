@@ -1,7 +1,10 @@
-// hublab rationality: the paper's teacher-rationality experiment (section 4.2)
-// and the comparison with the rationality posterior, optionally over a sweep
-// of beta pairs and episode lengths. Prints a table and writes summary.json
-// and table.md into a results folder (whole files or nothing).
+// The paper's side studies as commands.
+// hublab rationality: the teacher-rationality experiment (section 4.2) and the
+// comparison with the rationality posterior, optionally over a sweep of beta
+// pairs and episode lengths. Prints a table and writes summary.json and
+// table.md into a results folder (whole files or nothing).
+// hublab bounds SCENARIO: Theorems 3.2 and 3.3 for the scenario's teachers,
+// as printed and corrected, beside the exact and simulated quantiles.
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -10,7 +13,9 @@
 #include "api/version.h"
 #include "cli/commands.h"
 #include "cli/output_file.h"
+#include "cli/scenario_source.h"
 #include "cli/validators.h"
+#include "estimation/query_bounds.h"
 #include "experiment/rationality_study.h"
 
 namespace hublab::cli {
@@ -84,9 +89,52 @@ int rationality(const RationalityArgs& a) {
   return 0;
 }
 
+struct BoundsArgs {
+  std::string scenario;
+  double confidence = 0.95;
+  int r = 0;  // 0: one correct answer per unordered pair
+  int trials = 100000;
+  std::uint64_t seed = 1;
+  double memory_limit = 4096;
+};
+
+int bounds(const BoundsArgs& a) {
+  const Scenario sc = load_scenario(a.scenario, limits_from(a.memory_limit));
+  const int pairs = sc.num_items() * (sc.num_items() - 1) / 2;
+  const int r = a.r > 0 ? a.r : pairs;
+  Rng rng(a.seed);
+  std::cout << "scenario " << sc.name << ": " << sc.num_items() << " items (" << pairs << " pairs), confidence " << a.confidence << ", r = " << r
+            << (a.r > 0 ? "" : " (one correct answer per pair)") << ", " << a.trials << " simulated trials per quantile\n\n"
+            << "| teacher | beta | worst accuracy p | Thm 3.2 as printed | corrected upper | exact quantile (r) | simulated (r) | Thm 3.3 as printed | corrected lower | exact quantile (pairs) | simulated (pairs) |\n"
+            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (int m = 0; m < sc.num_teachers(); ++m) {
+    const double p = worst_accuracy(sc, m);
+    std::cout << std::setprecision(4) << "| " << sc.teachers[static_cast<std::size_t>(m)].name << " | " << sc.teachers[static_cast<std::size_t>(m)].beta << " | "
+              << p << " | " << paper_upper_bound(r, p, a.confidence) << " | " << markov_upper_bound(r, p, a.confidence) << " | "
+              << negative_binomial_quantile(r, p, a.confidence) << " | " << simulated_quantile(r, p, a.confidence, a.trials, rng) << " | "
+              << paper_lower_bound(sc.num_items(), p, a.confidence) << " | " << markov_lower_bound(pairs, p, a.confidence) << " | "
+              << negative_binomial_quantile(pairs, p, a.confidence) << " | " << simulated_quantile(pairs, p, a.confidence, a.trials, rng) << " |\n";
+  }
+  std::cout << "\nAn upper bound must be at least the quantile beside it, a lower bound at most. Theorem 3.2 as printed,\n"
+               "r (1 - p) / (p kappa), falls as the confidence rises and is below the quantile; Theorem 3.3 as printed is\n"
+               "negative once the confidence exceeds p. Corrected (Markov's inequality used the right way round):\n"
+               "upper r + r (1 - p) / (p (1 - kappa)), lower kappa n / p for n pairs (docs/REPRODUCTION.md).\n";
+  return 0;
+}
+
 }  // namespace
 
 void add_study_commands(CLI::App& app, Action& action) {
+  static BoundsArgs b;
+  auto* bcmd = app.add_subcommand("bounds", "Theorems 3.2 and 3.3 (query complexity) for a scenario, beside exact and simulated quantiles");
+  bcmd->add_option("scenario", b.scenario, "Preset name or scenario file")->required();
+  bcmd->add_option("-k,--confidence", b.confidence, "Confidence kappa, in (0, 1)")->capture_default_str()->check(CLI::Range(1e-9, 1.0 - 1e-9));
+  bcmd->add_option("-r,--correct", b.r, "Correct answers needed (Theorem 3.2's r; default: one per pair)")->check(CLI::Range(1, 1'000'000));
+  bcmd->add_option("--trials", b.trials, "Simulated trials per quantile")->capture_default_str()->check(CLI::Range(1, 10'000'000));
+  bcmd->add_option("-s,--seed", b.seed, "Seed of the simulation")->capture_default_str()->check(seed_up_to(~std::uint64_t(0)));
+  add_memory_limit_option(*bcmd, b.memory_limit);
+  bcmd->callback([&action] { action = [] { return bounds(b); }; });
+
   static RationalityArgs a;
   auto* cmd = app.add_subcommand("rationality", "The paper's teacher-rationality estimation (section 4.2) against the rationality posterior");
   cmd->add_option("--betas", a.betas, "The teachers' true betas (the largest must be above 0)")->capture_default_str()->expected(1, 16)
