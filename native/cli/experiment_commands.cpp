@@ -2,7 +2,10 @@
 // and shardable; hublab merge: joins shards and summarises.
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -47,6 +50,10 @@ struct ExperimentArgs {
   bool force = false;
   bool quiet = false;
   double memory_limit = 4096;
+  // The cost sweep's knobs (Appendix C): the teachers' costs (empty: the
+  // scenario's), then multiplied by cost_scale.
+  std::vector<double> costs;
+  double cost_scale = 1.0;
 };
 
 // The default results folder's name for a scenario name: letters, digits,
@@ -84,6 +91,18 @@ void summarize_into(const ExperimentConfig& cfg, std::vector<EpisodeRecord> reco
             << ", report: " << (dir / "report.html").string() << "\n";
 }
 
+// Sets the teachers' costs to `costs` (if given), times `scale`.
+void scale_costs(Scenario& sc, const std::vector<double>& costs, double scale) {
+  if (!costs.empty() && costs.size() != sc.teachers.size())
+    throw ScenarioError("--costs", std::to_string(costs.size()) + " values for " + std::to_string(sc.teachers.size()) + " teachers");
+  if (!(scale >= 0.0) || !std::isfinite(scale)) throw ScenarioError("--multipliers", "each must be finite and >= 0");
+  for (std::size_t m = 0; m < sc.teachers.size(); ++m) {
+    const double base = costs.empty() ? sc.teachers[m].cost : costs[m];
+    if (!(base >= 0.0) || !std::isfinite(base)) throw ScenarioError("--costs", "each must be finite and >= 0");
+    sc.teachers[m].cost = base * scale;
+  }
+}
+
 std::vector<PolicyFactory> factories_for(const ExperimentConfig& cfg) {
   std::vector<PolicyFactory> out;
   for (const auto& p : cfg.policies) out.emplace_back(parse_policy_spec(p), cfg.scenario);
@@ -94,6 +113,7 @@ int experiment(const ExperimentArgs& a) {
   // Everything is checked before anything is written.
   ExperimentConfig cfg;
   cfg.scenario = load_scenario(a.scenario, limits_from(a.memory_limit));
+  scale_costs(cfg.scenario, a.costs, a.cost_scale);
   cfg.tasks = select_tasks(cfg.scenario, a.tasks);
   cfg.policies = a.policies.empty() ? suite_policies(cfg.scenario, a.suite) : a.policies;
   std::vector<std::string> sorted = cfg.policies;
@@ -248,6 +268,86 @@ int merge(const MergeArgs& a) {
   return 0;
 }
 
+// hublab cost-sweep (Appendix C): one experiment per multiplier of the
+// teachers' costs, each in its own folder (resumable like any experiment),
+// then the sweep's table, sweep.json and report.html.
+struct CostSweepArgs {
+  ExperimentArgs base;
+  std::vector<double> multipliers{0.0, 0.25, 0.5, 1.0, 2.0, 4.0};
+};
+
+std::string multiplier_text(double m) {
+  std::ostringstream s;
+  s << m;
+  return s.str();
+}
+
+int cost_sweep(CostSweepArgs a) {
+  if (a.multipliers.empty()) throw ScenarioError("--multipliers", "at least one");
+  std::vector<double> sorted = a.multipliers;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) throw ScenarioError("--multipliers", "a multiplier is listed twice");
+  const Scenario sc = load_scenario(a.base.scenario, limits_from(a.base.memory_limit));
+  if (a.base.costs.empty())  // Appendix C: teacher m costs m (1, 2, 3 for the three professors)
+    for (int m = 0; m < sc.num_teachers(); ++m) a.base.costs.push_back(m + 1.0);
+  for (double m : a.multipliers) {  // every setting is checked before the first runs
+    Scenario check = sc;
+    scale_costs(check, a.base.costs, m);
+  }
+  if (a.base.policies.empty()) a.base.policies = {"ats", "ats-posterior", "myopic", "naive"};
+  const fs::path dir = a.base.out.empty() ? fs::path("results") / (folder_name(sc.name) + "-cost-sweep") : fs::path(a.base.out);
+  nlohmann::ordered_json doc{{"kind", "cost-sweep"}, {"scenario", sc.name}, {"multipliers", a.multipliers}, {"base_costs", a.base.costs},
+                             {"policy_order", a.base.policies}, {"hublab_version", kVersion}};
+  std::vector<std::string> teachers;
+  for (const auto& t : sc.teachers) teachers.push_back(t.name);
+  doc["teachers"] = teachers;
+  nlohmann::ordered_json policies = nlohmann::ordered_json::object();
+  for (const auto& p : a.base.policies)
+    policies[p] = {{"discounted_return", nlohmann::json::array()}, {"se", nlohmann::json::array()}, {"queries_per_episode", nlohmann::json::array()},
+                   {"teacher_share", nlohmann::json::array()}};
+  for (double m : a.multipliers) {
+    ExperimentArgs e = a.base;
+    e.cost_scale = m;
+    e.out = (dir / ("x" + multiplier_text(m))).string();
+    if (!a.base.quiet) std::cerr << "hublab: cost multiplier " << m << " -> " << e.out << "\n";
+    if (const int status = experiment(e); status != 0) return status;  // interrupted: --resume continues the sweep
+    std::ifstream in(fs::path(e.out) / "summary.json");
+    const nlohmann::ordered_json summary = nlohmann::ordered_json::parse(in);
+    doc["tasks"] = summary["tasks"].size();
+    doc["runs"] = summary["config"]["runs"];
+    doc["steps"] = summary["steps"];
+    for (const auto& p : a.base.policies) {
+      const auto& metrics = summary["policies"][p]["metrics"];
+      policies[p]["discounted_return"].push_back(metrics["discounted_return"]["mean"]);
+      policies[p]["se"].push_back(metrics["discounted_return"]["se_task"]);
+      policies[p]["queries_per_episode"].push_back(metrics["query_frac"]["mean"].get<double>() * summary["steps"].get<double>());
+      policies[p]["teacher_share"].push_back(summary["policies"][p]["teacher_share"]);
+    }
+  }
+  doc["policies"] = policies;
+  std::ostringstream md;
+  md << "Cost sweep on " << sc.name << ": teacher costs";
+  for (double c : a.base.costs) md << " " << c;
+  md << " times the multiplier; mean discounted return +- SE over tasks, and queries per episode\n\n| policy |";
+  for (double m : a.multipliers) md << " x" << m << " |";
+  md << "\n|---|";
+  for (std::size_t i = 0; i < a.multipliers.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& p : a.base.policies) {
+    md << "| " << p << " |";
+    for (std::size_t i = 0; i < a.multipliers.size(); ++i)
+      md << std::fixed << std::setprecision(1) << " " << policies[p]["discounted_return"][i].get<double>() << " +- " << policies[p]["se"][i].get<double>()
+         << " (" << policies[p]["queries_per_episode"][i].get<double>() << " q) |";
+    md << "\n";
+  }
+  write_file_atomically((dir / "sweep.json").string(), doc.dump(1) + "\n");
+  write_file_atomically((dir / "sweep.md").string(), md.str());
+  write_file_atomically((dir / "report.html").string(), report_html(nlohmann::json::parse(doc.dump())));
+  std::cout << "\n" << md.str() << "\nsweep: " << (dir / "sweep.json").string() << ", table: " << (dir / "sweep.md").string()
+            << ", report: " << (dir / "report.html").string() << "\n";
+  return 0;
+}
+
 }  // namespace
 
 void add_experiment_commands(CLI::App& app, Action& action) {
@@ -278,6 +378,27 @@ void add_experiment_commands(CLI::App& app, Action& action) {
   cmd->callback([&action] {
     if (a.resume && a.force) throw CLI::ValidationError("--resume and --force exclude each other");
     action = [] { return experiment(a); };
+  });
+
+  static CostSweepArgs c;
+  auto* cs = app.add_subcommand("cost-sweep", "Appendix C: the experiment at each multiple of the teachers' costs, one folder each, and their sweep");
+  cs->add_option("scenario", c.base.scenario, "Preset name or scenario file")->required();
+  cs->add_option("--multipliers", c.multipliers, "Cost multipliers")->capture_default_str()->expected(1, 64);
+  cs->add_option("--costs", c.base.costs, "The teachers' costs before the multiplier (default: 1, 2, ..: teacher m costs m)")->expected(1, 64);
+  cs->add_option("-p,--policies", c.base.policies, "Policy specifications (default: ats ats-posterior myopic naive)");
+  cs->add_option("-t,--tasks", c.base.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
+  cs->add_option("-r,--runs", c.base.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, 1'000'000));
+  cs->add_option("-n,--steps", c.base.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, 10'000'000));
+  cs->add_option("-s,--seed", c.base.seed, "Master seed")->capture_default_str()->check(seed_up_to());
+  cs->add_option("-j,--jobs", c.base.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  cs->add_option("-o,--out", c.base.out, "Results folder (default: results/<scenario name>-cost-sweep)");
+  cs->add_flag("--resume", c.base.resume, "Continue an interrupted sweep");
+  cs->add_flag("--force", c.base.force, "Start over");
+  cs->add_flag("-q,--quiet", c.base.quiet, "No progress output");
+  add_memory_limit_option(*cs, c.base.memory_limit);
+  cs->callback([&action] {
+    if (c.base.resume && c.base.force) throw CLI::ValidationError("--resume and --force exclude each other");
+    action = [] { return cost_sweep(c); };
   });
 
   static MergeArgs m;

@@ -174,6 +174,10 @@ expect_error 2 "betas: the largest must be above 0" -- "$hublab" rationality --b
 # the query bounds (issue 10 section 5): the paper's instance, and a bad confidence refused
 "$hublab" bounds paper-recommendation --trials 2000 >bounds.out && grep -q "| Professor 3 | 50 | 1 | 0 | 3 | 3 | 3 |" bounds.out && ok || fail "hublab bounds prints the bounds beside the quantiles"
 expect_error 2 "confidence" -- "$hublab" bounds fruit -k 1.5
+# the cost sweep (issue 10 section 4): bad multipliers or costs are refused before anything runs
+expect_error 2 "multipliers: each must be finite and >= 0" -- "$hublab" cost-sweep fruit --multipliers 1 -1 -o no_sweep -q
+expect_error 2 "costs: 1 values for 2 teachers" -- "$hublab" cost-sweep fruit --costs 1 -o no_sweep -q
+[ ! -e no_sweep ] && ok || fail "a refused sweep writes nothing"
 # a grid too large is rejected from its counts at once (it once built 6.9 M distributions first: 18 s, 2.2 GB)
 sed 's/"items": \[/"items": ["c3", "c4", "c5", "c6", "c7", "c8", "c9", "c10", /; s/"arm_resolution": 4/"arm_resolution": 19/' fruit.json | tr -d '\n' >huge_grid.json
 expect_error 2 "grid: the exact belief needs 1.49 GiB, more than the memory limit of 600 MiB" -- "$hublab" validate huge_grid.json --memory-limit 600

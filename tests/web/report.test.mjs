@@ -70,3 +70,31 @@ test('the report page reads a summary.json by URL or file, and names what a wron
   assert.deepEqual(errors, []);
   await close();
 });
+
+test('hublab cost-sweep writes a report that plots return, queries and teacher split against the multiplier', async () => {
+  const dir = path.join(out, 'sweep');
+  const r = spawnSync(cli, ['cost-sweep', 'fruit', '--multipliers', '0', '1', '3', '-p', 'myopic', 'naive:T=20', '-r', '2', '-n', '60', '-o', dir, '-q'], { encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+  const sweep = JSON.parse(fs.readFileSync(path.join(dir, 'sweep.json'), 'utf8'));
+  assert.deepEqual(sweep.multipliers, [0, 1, 3]);
+  assert.deepEqual(sweep.base_costs, [1, 2], 'teacher m costs m by default');
+  // The sweep's numbers are each multiplier's own experiment summary.
+  const x3 = JSON.parse(fs.readFileSync(path.join(dir, 'x3', 'summary.json'), 'utf8'));
+  assert.equal(sweep.policies.myopic.discounted_return[2], x3.policies.myopic.metrics.discounted_return.mean);
+  const header = JSON.parse(fs.readFileSync(path.join(dir, 'x3', 'episodes.jsonl'), 'utf8').split('\n')[0]);
+  assert.deepEqual(header.config.scenario.teachers.map((t) => t.cost), [3, 6], 'costs 1 and 2, times 3');
+  const { page, errors, close } = await newPage(env.browser);
+  await page.goto(pathToFileURL(path.join(dir, 'report.html')).href);
+  await page.waitForFunction(() => /multipliers\./.test(document.getElementById('report-status').textContent));
+  assert.equal(await page.locator('#report-title').textContent(), 'Cost sweep: fruit');
+  const rows = await page.$$eval('#report-tables table:first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
+  assert.deepEqual(rows.map((row) => row[0]), ['myopic', 'naive:T=20']);
+  assert.equal(rows[1][3].split(' ')[0], sweep.policies['naive:T=20'].discounted_return[2].toFixed(1));
+  assert.equal(await page.$$eval('#report-figures canvas', (c) => c.length), 4, 'return, queries, and a teacher split per policy');
+  const overflowing = await page.$$eval('#report-figures figure', (figures) => figures
+    .filter((f) => f.querySelector('canvas').getBoundingClientRect().right > f.getBoundingClientRect().right + 1).length);
+  assert.equal(overflowing, 0);
+  await page.screenshot({ path: shot('report-sweep.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await close();
+});

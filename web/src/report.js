@@ -34,6 +34,13 @@
   // Checks the fields the view reads, naming the first one missing.
   function check(s) {
     if (!s || typeof s !== 'object') throw new Error('the file is not a JSON object');
+    if (s.kind === 'cost-sweep') {
+      for (const key of ['scenario', 'multipliers', 'base_costs', 'teachers', 'policies']) if (!(key in s)) throw new Error(`sweep.${key}: is required`);
+      for (const [name, p] of Object.entries(s.policies)) {
+        for (const key of ['discounted_return', 'se', 'queries_per_episode', 'teacher_share']) if (!(key in p)) throw new Error(`sweep.policies["${name}"].${key}: is required`);
+      }
+      return;
+    }
     for (const key of ['scenario', 'steps', 'policies', 'step_codes']) if (!(key in s)) throw new Error(`summary.${key}: is required (is this a summary.json from hublab experiment?)`);
     for (const [name, p] of Object.entries(s.policies)) {
       for (const key of ['metrics', 'curves', 'teacher_share']) if (!(key in p)) throw new Error(`summary.policies["${name}"].${key}: is required`);
@@ -47,11 +54,12 @@
     return f.querySelector('.hx-plot');
   }
 
-  function linePlot(el, x, series, yLabel) {
+  function linePlot(el, x, series, yLabel, xLabel = 't', points = false) {
     const u = new uPlot({
       width: Math.max(280, el.clientWidth || 480), height: 240, scales: { x: { time: false } },
-      axes: [{ label: 't', stroke: 'currentColor', grid: { stroke: '#8884' } }, { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
-      series: [{ label: 't' }, ...series.map((s, i) => ({ label: s.label, stroke: COLORS[i % COLORS.length], width: 2, dash: s.label === 'oracle' ? [6, 4] : undefined }))],
+      axes: [{ label: xLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }, { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
+      series: [{ label: xLabel }, ...series.map((s, i) => ({ label: s.label, stroke: COLORS[i % COLORS.length], width: 2,
+        dash: s.label === 'oracle' ? [6, 4] : undefined, points: { show: points, size: 6 } }))],
     }, [x, ...series.map((s) => s.values)], el);
     track(u, el);
   }
@@ -73,7 +81,7 @@
   // The first `labels` columns are names (left-aligned), the rest numbers.
   function table(caption, head, rows, labels = 1) {
     const t = document.createElement('table');
-    t.innerHTML = `<caption>${esc(caption)}</caption><thead><tr>${head.map((h) => `<th scope="col">${esc(h)}</th>`).join('')}</tr></thead>` +
+    t.innerHTML = `<caption>${esc(caption)}</caption><thead><tr>${head.map((h, i) => `<th scope="col"${i >= labels ? ' class="num"' : ''}>${esc(h)}</th>`).join('')}</tr></thead>` +
       `<tbody>${rows.map((r) => `<tr>${r.map((c, i) => (i === 0 ? `<th scope="row">${esc(c)}</th>` : i < labels ? `<td>${esc(c)}</td>` : `<td class="num">${esc(c)}</td>`)).join('')}</tr>`).join('')}</tbody>`;
     $('#report-tables').append(t);
   }
@@ -87,6 +95,30 @@
     return out;
   }
 
+  // A cost sweep (hublab cost-sweep, Appendix C): one experiment per cost multiplier.
+  function renderSweep(s, source) {
+    const names = s.policy_order ?? Object.keys(s.policies);
+    const x = s.multipliers;
+    $('#report-title').textContent = `Cost sweep: ${s.scenario}`;
+    const tasks = s.tasks ?? 0;
+    $('#report-meta').textContent = `Teacher costs ${s.base_costs.join(', ')} (${s.teachers.join(', ')}) times each multiplier; ` +
+      `${tasks} task${tasks === 1 ? '' : 's'} x ${s.runs ?? '?'} runs x ${s.steps ?? '?'} steps per multiplier${s.hublab_version ? `, hublab ${s.hublab_version}` : ''}. From ${source}.`;
+    $('#report-smooth').parentElement.hidden = true;  // no per-step rates here
+    table(`Mean discounted return${tasks > 1 ? ' +- SE over task means' : ''}, by cost multiplier`, ['policy', ...x.map((m) => `x${m}`)],
+      names.map((p) => [p, ...x.map((_, i) => `${num(s.policies[p].discounted_return[i], 1)}${tasks > 1 ? ` +- ${num(s.policies[p].se[i], 1)}` : ''}`)]));
+    table('Queries per episode, by cost multiplier', ['policy', ...x.map((m) => `x${m}`)],
+      names.map((p) => [p, ...x.map((_, i) => num(s.policies[p].queries_per_episode[i], 1))]));
+    linePlot(figure('Discounted return against the cost multiplier', 'plot-sweep-return'), x,
+      names.map((p) => ({ label: p, values: s.policies[p].discounted_return })), 'return', 'multiplier', true);
+    linePlot(figure('Queries per episode against the cost multiplier', 'plot-sweep-queries'), x,
+      names.map((p) => ({ label: p, values: s.policies[p].queries_per_episode })), 'queries', 'multiplier', true);
+    for (const p of names.slice(0, 4)) {
+      linePlot(figure(`Which teachers ${p} asks: share of its queries, against the multiplier`, `plot-sweep-share-${names.indexOf(p)}`), x,
+        s.teachers.map((t, k) => ({ label: t, values: s.policies[p].teacher_share.map((row) => row[k] ?? null) })), 'share', 'multiplier', true);
+    }
+    status(`${names.length} policies, ${x.length} multipliers.`);
+  }
+
   let current = null;
   function render(s, source) {
     current = [s, source];
@@ -97,6 +129,8 @@
     }
     $('#report-figures').replaceChildren();
     $('#report-tables').replaceChildren();
+    $('#report-smooth').parentElement.hidden = false;
+    if (s.kind === 'cost-sweep') return renderSweep(s, source);
     // The experiment's own order (its config), not the JSON object's.
     const names = (s.config?.policies ?? []).filter((p) => p in s.policies);
     for (const p of Object.keys(s.policies)) if (!names.includes(p)) names.push(p);
