@@ -236,6 +236,10 @@ nlohmann::json summary_to_json(const ExperimentSummary& s, const Scenario& sc) {
                              {"n_tasks", st.n_tasks}, {"n_episodes", st.n_episodes}};
     pj["teacher_share"] = p.teacher_share;
     pj["mean_queries_per_teacher"] = p.mean_queries;
+    // What the queries cost per episode, in the scenario's units (teacher costs x queries).
+    double spent = 0.0;
+    for (std::size_t m = 0; m < p.mean_queries.size() && m < sc.teachers.size(); ++m) spent += p.mean_queries[m] * sc.teachers[m].cost;
+    pj["mean_query_cost"] = spent;
     for (const auto& [key, sp] : {std::pair{"utility_l2", p.utility_l2}, std::pair{"arm_value_l2", p.arm_value_l2}})
       pj["l2"][key] = {{"mean", sp.mean}, {"median", sp.median}, {"q25", sp.q25}, {"q75", sp.q75}, {"n", sp.n}};
     pj["task_discounted_return"] = json::object();

@@ -1,5 +1,7 @@
 #include "scenario/presets.h"
 
+#include <cmath>
+
 #include "scenario/grid.h"
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
@@ -50,6 +52,50 @@ std::string paper_recommendation_json() {
   return scenario_to_json(base).dump(2);
 }
 
+// Section 4.1's COVID-19 vaccine trial. Only the items, arms, tests and
+// costs survive in the paper; every other number is an assumption, argued in
+// docs/REPRODUCTION.md ("The COVID-19 vaccine case study"):
+//   - utilities: each symptom's in {0, 5, 10}, the same levels for all, so
+//     that which symptom is worse is what the tests must reveal (with
+//     ranges ordered a priori, pulling arms alone would find the best vaccine
+//     and no test would ever be worth its cost); arm distributions at
+//     resolution 3 (10 per arm): 27 x 10^3 = 27,000 joint states, 4.6 times
+//     the recommendation HUB's 5,832 (the paper: "5 times more states");
+//   - the trial's truth: u = (10, 5, 0); Vaccine A (2/3, 1/3, 0), Vaccine B
+//     (1/3, 1/3, 1/3), no vaccine (0, 1/3, 2/3): A is best (8.33 against 5
+//     and 1.67);
+//   - costs: $1.20, $42 and $62 times 0.05 (the paper's);
+//   - betas from assumed sensitivities by Theorem 4.1 (covid_vaccine_json).
+constexpr const char* kCovidVaccine = R"({
+  "name": "covid-vaccine",
+  "description": "The paper's COVID-19 vaccine trial (section 4.1), reconstructed: symptoms as items, vaccines as arms, tests as teachers; all values but the costs are assumptions (docs/REPRODUCTION.md).",
+  "items": ["None", "Cough", "Fever"],
+  "arms": ["Vaccine A", "Vaccine B", "No vaccine"],
+  "teachers": [
+    {"name": "Survey", "beta": 0, "cost": 0.06},
+    {"name": "Antigen test", "beta": 0, "cost": 2.1},
+    {"name": "RT-PCR", "beta": 0, "cost": 3.1}
+  ],
+  "discount": 0.99,
+  "steps": 1000,
+  "grid": {"utility_levels": [0, 5, 10], "arm_resolution": 3},
+  "truth": {"name": "trial", "utility": [10, 5, 0], "arms": [[0.6666666666666666, 0.3333333333333333, 0], [0.3333333333333333, 0.3333333333333333, 0.3333333333333333], [0, 0.3333333333333333, 0.6666666666666666]]}
+})";
+
+// Theorem 4.1 as section 4.2 applies it to the tests: a test's sensitivity s
+// is the probability that it "prefers" a patient without COVID-19 (utility
+// u_max) to one with it (u_min), so s = sigmoid(beta (u_max - u_min)) and
+// beta = ln(s / (1 - s)) / (u_max - u_min). Assumed sensitivities (the
+// paper's figure with its values is lost): symptom survey 0.60, antigen test
+// 0.80, RT-PCR 0.95.
+std::string covid_vaccine_json() {
+  Scenario sc = parse_scenario(kCovidVaccine);
+  const double sensitivity[] = {0.60, 0.80, 0.95};
+  const double span = 10.0 - 0.0;  // u_max - u_min over the grid
+  for (std::size_t m = 0; m < sc.teachers.size(); ++m) sc.teachers[m].beta = std::log(sensitivity[m] / (1.0 - sensitivity[m])) / span;
+  return scenario_to_json(sc).dump(2);
+}
+
 }  // namespace
 
 const std::vector<int>& paper_task_ids() {
@@ -60,14 +106,16 @@ const std::vector<int>& paper_task_ids() {
 
 std::vector<PresetInfo> list_presets() {
   return {{"fruit", "the paper's Figure 1: apples and bananas, two arms, a noisy and an expert teacher"},
-          {"paper-recommendation", "the paper's main instance with its 20 tasks (PROTOCOL.md section 1)"}};
+          {"paper-recommendation", "the paper's main instance with its 20 tasks (PROTOCOL.md section 1)"},
+          {"covid-vaccine", "the paper's COVID-19 vaccine trial (section 4.1), reconstructed: tests as teachers at their costs"}};
 }
 
-bool is_preset(const std::string& name) { return name == "fruit" || name == "paper-recommendation"; }
+bool is_preset(const std::string& name) { return name == "fruit" || name == "paper-recommendation" || name == "covid-vaccine"; }
 
 std::string preset_json(const std::string& name) {
   if (name == "fruit") return kFruit;
   if (name == "paper-recommendation") return paper_recommendation_json();
+  if (name == "covid-vaccine") return covid_vaccine_json();
   throw ScenarioError("scenario", "unknown preset \"" + name + "\" (see `hublab list`)");
 }
 

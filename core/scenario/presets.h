@@ -4,6 +4,8 @@
 //   paper-recommendation  the paper's section 3 instance as its code ran it
 //                         (PROTOCOL.md section 1), with the 20 tasks of its
 //                         experiments named by their state ids.
+//   covid-vaccine         section 4.1's vaccine trial, reconstructed (every
+//                         value but the test costs is a documented assumption).
 #pragma once
 
 #include <string>

@@ -304,7 +304,7 @@ int cost_sweep(CostSweepArgs a) {
   nlohmann::ordered_json policies = nlohmann::ordered_json::object();
   for (const auto& p : a.base.policies)
     policies[p] = {{"discounted_return", nlohmann::json::array()}, {"se", nlohmann::json::array()}, {"queries_per_episode", nlohmann::json::array()},
-                   {"teacher_share", nlohmann::json::array()}};
+                   {"best_arm_frac", nlohmann::json::array()}, {"teacher_share", nlohmann::json::array()}};
   for (double m : a.multipliers) {
     ExperimentArgs e = a.base;
     e.cost_scale = m;
@@ -321,6 +321,7 @@ int cost_sweep(CostSweepArgs a) {
       policies[p]["discounted_return"].push_back(metrics["discounted_return"]["mean"]);
       policies[p]["se"].push_back(metrics["discounted_return"]["se_task"]);
       policies[p]["queries_per_episode"].push_back(metrics["query_frac"]["mean"].get<double>() * summary["steps"].get<double>());
+      policies[p]["best_arm_frac"].push_back(metrics["best_arm_frac"]["mean"]);
       policies[p]["teacher_share"].push_back(summary["policies"][p]["teacher_share"]);
     }
   }

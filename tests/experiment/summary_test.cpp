@@ -55,6 +55,8 @@ TEST_CASE("per-episode metrics and aggregates - by hand") {
   REQUIRE(a.teacher_share.size() == 3);
   CHECK(a.teacher_share[0] == Approx(1.0 / 3));
   CHECK(a.mean_queries[1] == Approx(1.0 / 3));
+  // What the queries cost per episode: t2 (0.5) once, t1 (0.1) once, t0 (0) once, over 3 episodes.
+  CHECK(summary_to_json(s, sc)["policies"]["A"]["mean_query_cost"].get<double>() == Approx((0.5 + 0.1 + 0.0) / 3));
   // Curves: step 2 best-arm frequency = (0 + 1 + 1) / 3; query frequency = 1/3.
   CHECK(a.curves.best_arm[1] == Approx(2.0 / 3));
   CHECK(a.curves.query[1] == Approx(1.0 / 3));

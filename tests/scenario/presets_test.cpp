@@ -1,6 +1,7 @@
 #include "scenario/presets.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "scenario/grid.h"
 #include "scenario/scenario_error.h"
@@ -58,6 +59,24 @@ TEST_CASE("any other state index decodes the same way - and includes the time di
   const auto first = select_tasks(sc, {"1"});
   CHECK(first[0].utility == std::vector<double>{-2, -2, -2});
   CHECK(first[0].arms[2] == std::vector<double>{0, 0, 1});
+}
+
+TEST_CASE("covid-vaccine: the paper's costs, betas from the assumed sensitivities by Theorem 4.1, about 5x the states") {
+  const Scenario sc = load_preset("covid-vaccine");
+  REQUIRE(sc.num_teachers() == 3);
+  CHECK(sc.teachers[0].cost == Approx(1.20 * 0.05));
+  CHECK(sc.teachers[1].cost == Approx(42 * 0.05));
+  CHECK(sc.teachers[2].cost == Approx(62 * 0.05));
+  // sigmoid(beta (u_max - u_min)) gives back each sensitivity.
+  const double sensitivity[] = {0.60, 0.80, 0.95};
+  for (int m = 0; m < 3; ++m) CHECK(1.0 / (1.0 + std::exp(-sc.teachers[static_cast<std::size_t>(m)].beta * 10.0)) == Approx(sensitivity[m]));
+  const HypothesisGrid grid(sc);
+  CHECK(grid.joint_size() == 27000.0);
+  REQUIRE(sc.tasks.size() == 1);
+  const HubState truth = grid.state_of(sc.tasks[0]);
+  CHECK(grid.best_arm(truth) == 0);  // Vaccine A
+  CHECK(grid.arm_value(truth, 0) == Approx(25.0 / 3.0));
+  CHECK(grid.arm_value(truth, 2) == Approx(5.0 / 3.0));
 }
 
 TEST_CASE("presets are listed and load and survive a JSON round trip") {

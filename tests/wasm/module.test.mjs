@@ -11,7 +11,7 @@ const { HublabError } = await wrapper();
 
 test('presets, policies with option schemas, suites and series names come out as plain JS values', () => {
   const presets = hub.presets().map((p) => p.name);
-  assert.deepEqual(presets, ['fruit', 'paper-recommendation']);
+  assert.deepEqual(presets, ['fruit', 'paper-recommendation', 'covid-vaccine']);
   const paper = hub.presetScenario('paper-recommendation');
   assert.equal(paper.items.length, 3);
   assert.equal(paper.tasks.length, 20);

@@ -90,7 +90,7 @@ test('hublab cost-sweep writes a report that plots return, queries and teacher s
   const rows = await page.$$eval('#report-tables table:first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
   assert.deepEqual(rows.map((row) => row[0]), ['myopic', 'naive:T=20']);
   assert.equal(rows[1][3].split(' ')[0], sweep.policies['naive:T=20'].discounted_return[2].toFixed(1));
-  assert.equal(await page.$$eval('#report-figures canvas', (c) => c.length), 4, 'return, queries, and a teacher split per policy');
+  assert.equal(await page.$$eval('#report-figures canvas', (c) => c.length), 5, 'return, queries, best arm, and a teacher split per policy');
   const overflowing = await page.$$eval('#report-figures figure', (figures) => figures
     .filter((f) => f.querySelector('canvas').getBoundingClientRect().right > f.getBoundingClientRect().right + 1).length);
   assert.equal(overflowing, 0);

@@ -112,6 +112,10 @@
       names.map((p) => ({ label: p, values: s.policies[p].discounted_return })), 'return', 'multiplier', true);
     linePlot(figure('Queries per episode against the cost multiplier', 'plot-sweep-queries'), x,
       names.map((p) => ({ label: p, values: s.policies[p].queries_per_episode })), 'queries', 'multiplier', true);
+    if (names.every((p) => Array.isArray(s.policies[p].best_arm_frac))) {
+      linePlot(figure('How often each policy pulls the truly best arm, against the cost multiplier', 'plot-sweep-best-arm'), x,
+        names.map((p) => ({ label: p, values: s.policies[p].best_arm_frac })), 'frequency', 'multiplier', true);
+    }
     for (const p of names.slice(0, 4)) {
       linePlot(figure(`Which teachers ${p} asks: share of its queries, against the multiplier`, `plot-sweep-share-${names.indexOf(p)}`), x,
         s.teachers.map((t, k) => ({ label: t, values: s.policies[p].teacher_share.map((row) => row[k] ?? null) })), 'share', 'multiplier', true);
@@ -147,8 +151,8 @@
       names.map((p) => [p, `${num(m(p, 'discounted_return').mean, 1)}${m(p, 'discounted_return').n_tasks > 1 ? ` +- ${num(m(p, 'discounted_return').se_task, 1)}` : ''}`,
         oracle ? num(m(p, 'discounted_return').mean / oracle) : '', num(m(p, 'return_over_max').mean), num(m(p, 'best_arm_frac_last100').mean),
         num(m(p, 'query_frac').mean), num(m(p, 'query_frac_first100').mean), num(m(p, 'utility_l2').mean), num(m(p, 'arm_value_l2').mean)]));
-    table('Teacher split: share of each policy\'s queries that went to each teacher (%)', ['policy', ...teachers],
-      names.map((p) => [p, ...(s.policies[p].teacher_share ?? []).map((v) => (Number.isFinite(v) ? (100 * v).toFixed(0) : ''))]));
+    table('Teacher split: share of each policy\'s queries that went to each teacher (%), and what its queries cost per episode', ['policy', ...teachers, 'query cost'],
+      names.map((p) => [p, ...(s.policies[p].teacher_share ?? []).map((v) => (Number.isFinite(v) ? (100 * v).toFixed(0) : '')), num(s.policies[p].mean_query_cost, 2)]));
     if (s.paired?.length) {
       table('Paired differences by task (a minus b): mean +- SE over tasks, and on how many tasks a was better', ['a', 'b', 'metric', 'a - b', 'a better'],
         s.paired.map((d) => [d.a, d.b, d.metric, `${d.mean >= 0 ? '+' : ''}${num(d.mean, 1)}${d.n_tasks > 1 ? ` +- ${num(d.se, 1)}` : ''}`, `${d.a_better}/${d.n_tasks}`]), 3);
