@@ -17,6 +17,7 @@ add_library(hublab_core STATIC
   belief/product_belief.cpp
   belief/belief_summary.cpp
   belief/history_posteriors.cpp
+  belief/particle_belief.cpp
   policy/policy.cpp
   policy/policy_options.cpp
   policy/baselines.cpp

@@ -19,6 +19,7 @@ add_executable(hublab_core_tests
   belief/product_belief_test.cpp
   belief/calibration_test.cpp
   belief/history_posteriors_test.cpp
+  belief/particle_belief_test.cpp
   policy/naive_test.cpp
   policy/oracle_test.cpp
   registry/policy_registry_test.cpp

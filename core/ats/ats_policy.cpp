@@ -25,12 +25,23 @@ AtsPolicy::AtsPolicy(const PolicyContext& ctx, AtsOptions options)
       planner_(planning_, seeded(options_.search, ctx.seed)),
       steps_(ctx.steps) {
   estimator_.set_exact_rewards(options_.exact_rewards);
+  // The filter's own stream, so that the planner's draws do not depend on it.
+  if (options_.filter_particles > 0) filter_ = std::make_unique<ParticleBelief>(ctx.model, options_.filter_particles, derive_seed(ctx.seed, {0xf1173e5ULL}));
 }
 
 int AtsPolicy::act(const ProductBelief& belief) {
   planning_.set_root_belief(belief);
   estimator_.begin_search(belief, planner_.planning_depth(), steps_ - step_);
-  last_action_ = planner_.plan([this](Rng& rng) { return planning_.sample_particle(rng); }, estimator_);
+  if (filter_) {
+    last_action_ = planner_.plan(
+        [this](Rng& rng) {
+          const std::size_t i = filter_->draw(rng);
+          return planning_.add_particle(filter_->utility(i), filter_->arms(i));
+        },
+        estimator_);
+  } else {
+    last_action_ = planner_.plan([this](Rng& rng) { return planning_.sample_particle(rng); }, estimator_);
+  }
   estimator_.end_search();
   last_search_ = planner_.summary();
   return last_action_;
@@ -38,6 +49,7 @@ int AtsPolicy::act(const ProductBelief& belief) {
 
 void AtsPolicy::observe(int action, const Observation& obs) {
   ++step_;
+  if (filter_) filter_->update(action, obs);
   planner_.advance(action, planning_.encode(obs));
 }
 
@@ -55,6 +67,9 @@ PolicyInsight AtsPolicy::inspect() const {
   in.action_nodes = last_search_.action_nodes;
   in.summary = "chose " + model_.action_name(last_action_) + " after " + std::to_string(last_search_.queries) + " simulations (" +
                (options_.search.final_criterion == planner::FinalCriterion::MaxQ ? "highest Q" : "most visits") + ")";
+  if (filter_)
+    in.summary += "; root particles from a " + std::to_string(filter_->size()) + "-particle filter holding " +
+                  std::to_string(filter_->distinct_states()) + " distinct states";
   return in;
 }
 
@@ -112,6 +127,10 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
                                             "create every observation child at once (needs backup=expected)");
   o.planning_discount = opts.get_double("gamma", -1.0, -1.0, 1.0, "discount inside the tree; -1: the scenario's (1: the paper's \"finite\" ATS)");
   o.exact_rewards = opts.get_bool("exact_rewards", o.leaf == LeafKind::Posterior, "tree rewards from each node's exact posterior");
+  const bool particles = opts.get_choice("belief", "exact", {"exact", "particles"},
+                                         "root particles from the exact belief, or from the original code's bootstrap particle filter") == "particles";
+  const int filter_size = opts.get_int("particles", 10'000, 1, 10'000'000, "belief=particles: the filter's size (the original's: 10,000)");
+  o.filter_particles = particles ? filter_size : 0;
   return o;
 }
 
@@ -130,6 +149,8 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discoun
   if (needs_posteriors(o.leaf) || o.exact_rewards)  // the posteriors, and each node's observation probability
     bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes, std::min(t.observation_nodes, t.action_nodes)) +
              16.0 * t.observation_nodes + 16.0 * steps;
+  // The filter: each particle's state twice (resampling) and its cumulative weight.
+  bytes += o.filter_particles * (2.0 * 4.0 * (1.0 + g.arms) + 8.0);
   return bytes;
 }
 

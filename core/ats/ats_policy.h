@@ -8,6 +8,7 @@
 #include "ats/hub_planning_model.h"
 #include "ats/leaf_values.h"
 #include "belief/history_posteriors.h"
+#include "belief/particle_belief.h"
 #include "planner/pomcpow.h"
 #include "policy/policy.h"
 #include "policy/policy_entry.h"
@@ -23,6 +24,10 @@ struct AtsOptions {
   // Tree rewards from each node's exact posterior instead of the particle's
   // (needs a leaf kind with posteriors; see HubLeafEstimator).
   bool exact_rewards = false;
+  // Root particles from the original code's particle filter of this many
+  // particles (belief/particle_belief.h) instead of the exact belief; 0: the
+  // exact belief. Leaf values that use posteriors still use exact ones.
+  int filter_particles = 0;
 };
 
 class AtsPolicy : public Policy {
@@ -39,6 +44,7 @@ class AtsPolicy : public Policy {
   AtsOptions options_;
   HubPlanningModel planning_;
   std::unique_ptr<HistoryPosteriors> posteriors_;
+  std::unique_ptr<ParticleBelief> filter_;  // belief=particles only
   HubLeafEstimator estimator_;
   planner::Pomcpow<HubPlanningModel> planner_;
   int steps_ = 0;

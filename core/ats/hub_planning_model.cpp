@@ -58,16 +58,25 @@ void HubPlanningModel::set_root_belief(const ProductBelief& belief) {
 
 HubPlanningModel::State HubPlanningModel::sample_particle(Rng& rng) {
   if (root_utility_cdf_.empty()) throw std::logic_error("HubPlanningModel: set_root_belief first");
+  const auto utility = static_cast<std::uint32_t>(sample_cdf(root_utility_cdf_, 0, root_utility_cdf_.size(), rng));
+  const std::size_t nd = model_.grid().num_distributions();
+  scratch_arms_.resize(static_cast<std::size_t>(arms_));
+  for (int k = 0; k < arms_; ++k)
+    scratch_arms_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(sample_cdf(root_arm_cdf_, static_cast<std::size_t>(k) * nd, nd, rng));
+  return add_particle(utility, scratch_arms_.data());
+}
+
+HubPlanningModel::State HubPlanningModel::add_particle(std::uint32_t utility, const std::uint32_t* arms) {
   const auto id = static_cast<State>(utility_.size());
-  utility_.push_back(static_cast<std::uint32_t>(sample_cdf(root_utility_cdf_, 0, root_utility_cdf_.size(), rng)));
+  utility_.push_back(utility);
   const std::size_t nd = model_.grid().num_distributions();
   const auto& u = model_.grid().utilities();
   const auto& d = model_.grid().distributions();
   int best = 0;
   for (int k = 0; k < arms_; ++k) {
-    const auto dist = static_cast<std::uint32_t>(sample_cdf(root_arm_cdf_, static_cast<std::size_t>(k) * nd, nd, rng));
+    const std::uint32_t dist = arms[k];
     arm_dist_.push_back(dist);
-    values_.push_back(value_table_.empty() ? u.row(utility_[id]).dot(d.row(dist)) : value_table_[utility_[id] * nd + dist]);
+    values_.push_back(value_table_.empty() ? u.row(utility).dot(d.row(dist)) : value_table_[utility * nd + dist]);
     if (values_.back() > values_[id * static_cast<std::size_t>(arms_) + static_cast<std::size_t>(best)]) best = k;
   }
   best_.push_back(best);

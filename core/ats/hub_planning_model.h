@@ -38,6 +38,9 @@ class HubPlanningModel {
   // cumulative weights: call set_root_belief first) and stores it.
   void set_root_belief(const ProductBelief& belief);
   State sample_particle(Rng& rng);
+  // Stores a given state (a utility vector and one distribution per arm, grid indices): a root
+  // particle drawn from another belief (ATS's belief=particles).
+  State add_particle(std::uint32_t utility, const std::uint32_t* arms);
   void clear_particles();
   // The bytes the model takes with `particles` root samples in its pool, from
   // the grid's counts alone (for sizing a run before it starts).
@@ -56,6 +59,7 @@ class HubPlanningModel {
 
  private:
   std::size_t sample_cdf(const std::vector<double>& cdf, std::size_t begin, std::size_t size, Rng& rng) const;
+  std::vector<std::uint32_t> scratch_arms_;  // sample_particle's draws
 
   const HubModel& model_;
   double discount_;

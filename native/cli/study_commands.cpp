@@ -17,6 +17,7 @@
 #include "cli/validators.h"
 #include "estimation/query_bounds.h"
 #include "experiment/rationality_study.h"
+#include "report/report_html.h"
 
 namespace hublab::cli {
 namespace {
@@ -67,7 +68,8 @@ int rationality(const RationalityArgs& a) {
     for (const auto& betas : std::vector<std::vector<double>>{{0.01, 1.0}, {0.1, 1.0}, {0.5, 2.0}, {1.0, 5.0}, {0.0, 0.5, 2.0}})
       for (int steps : {100, 300, 1000})
         if (!(betas == a.betas && steps == a.steps)) add(betas, steps);
-  nlohmann::ordered_json doc{{"experiment", "teacher rationality (paper section 4.2)"}, {"hublab_version", kVersion}, {"settings", nlohmann::ordered_json::array()}};
+  nlohmann::ordered_json doc{{"kind", "rationality"}, {"experiment", "teacher rationality (paper section 4.2)"}, {"hublab_version", kVersion},
+                             {"settings", nlohmann::ordered_json::array()}};
   std::ostringstream table;
   table << "| betas | steps | runs | answers per run | paper's estimator: MSE, scaled | (its pair tied in truth / not) | posterior means: MSE, scaled (same runs) | posterior means: MSE, absolute | runs without a paper estimate |\n"
         << "|---|---|---|---|---|---|---|---|---|\n";
@@ -84,8 +86,10 @@ int rationality(const RationalityArgs& a) {
   fs::create_directories(a.out);
   write_file_atomically((fs::path(a.out) / "summary.json").string(), doc.dump(1) + "\n");
   write_file_atomically((fs::path(a.out) / "table.md").string(), table.str());
+  write_file_atomically((fs::path(a.out) / "report.html").string(), report_html(nlohmann::json::parse(doc.dump())));
   std::cout << table.str() << "\nThe paper reports MSE 0.061 (the authors' notebook: 0.0616) for betas 0.01, 1 over 100 runs of 1000 steps.\n"
-            << "summary: " << (fs::path(a.out) / "summary.json").string() << ", table: " << (fs::path(a.out) / "table.md").string() << "\n";
+            << "summary: " << (fs::path(a.out) / "summary.json").string() << ", table: " << (fs::path(a.out) / "table.md").string()
+            << ", report: " << (fs::path(a.out) / "report.html").string() << "\n";
   return 0;
 }
 

@@ -202,7 +202,8 @@ TEST_CASE("every ATS variant plays reproducible episodes") {
   const Scenario sc = testing::irregular_scenario();
   for (const char* spec : {"ats:queries=200", "ats:queries=200,rollout=best-arm-particle", "ats:queries=200,rollout=random-arm",
                            "ats:queries=200,rollout=random-action", "ats-general:queries=200", "ats-posterior:queries=200",
-                           "ats-posterior:queries=200,reuse=1", "ats:queries=200,gamma=1", "myopic"}) {
+                           "ats-posterior:queries=200,reuse=1", "ats:queries=200,gamma=1",
+                           "ats:queries=200,rollout=best-arm-particle,belief=particles,particles=500", "myopic"}) {
     INFO(spec);
     const PolicyFactory f(parse_policy_spec(spec), sc);
     const auto m = std::make_shared<const HubModel>(sc, f.selection());

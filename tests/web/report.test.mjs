@@ -98,3 +98,21 @@ test('hublab cost-sweep writes a report that plots return, queries and teacher s
   assert.deepEqual(errors, []);
   await close();
 });
+
+test('hublab rationality writes a report that plots both estimators\' errors', async () => {
+  const dir = path.join(out, 'rationality');
+  const r = spawnSync(cli, ['rationality', '--sweep', '-r', '6', '-o', dir, '-q'], { encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+  const summary = JSON.parse(fs.readFileSync(path.join(dir, 'summary.json'), 'utf8'));
+  const { page, errors, close } = await newPage(env.browser);
+  await page.goto(pathToFileURL(path.join(dir, 'report.html')).href);
+  await page.waitForFunction(() => /settings\./.test(document.getElementById('report-status').textContent));
+  const rows = await page.$$eval('#report-tables table:first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
+  assert.equal(rows.length, summary.settings.length, 'one row per setting');
+  assert.equal(rows[0][3].split(' ')[0], summary.settings[0].paper_scaled_mse.mean.toFixed(4));
+  // The sweep has five beta settings, each at three step counts: one line plot each.
+  assert.equal(await page.$$eval('#report-figures canvas', (c) => c.length), 5);
+  await page.screenshot({ path: shot('report-rationality.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await close();
+});

@@ -34,6 +34,13 @@
   // Checks the fields the view reads, naming the first one missing.
   function check(s) {
     if (!s || typeof s !== 'object') throw new Error('the file is not a JSON object');
+    if (s.kind === 'rationality') {
+      if (!Array.isArray(s.settings) || !s.settings.length) throw new Error('rationality.settings: is required (a non-empty list)');
+      for (const [i, r] of s.settings.entries()) {
+        for (const key of ['betas', 'steps', 'runs', 'paper_scaled_mse', 'posterior_scaled_mse_same_runs']) if (!(key in r)) throw new Error(`rationality.settings[${i}].${key}: is required`);
+      }
+      return;
+    }
     if (s.kind === 'cost-sweep') {
       for (const key of ['scenario', 'multipliers', 'base_costs', 'teachers', 'policies']) if (!(key in s)) throw new Error(`sweep.${key}: is required`);
       for (const [name, p] of Object.entries(s.policies)) {
@@ -64,16 +71,16 @@
     track(u, el);
   }
 
-  function barPlot(el, names, values, lo, hi, yLabel) {
+  function barPlot(el, names, values, lo, hi, yLabel, labels = ['median', '25%', '75%']) {
     const x = names.map((_, i) => i);
     const u = new uPlot({
       width: Math.max(280, el.clientWidth || 480), height: 240, scales: { x: { time: false, range: [-0.6, names.length - 0.4] } },
       axes: [{ values: (_, ticks) => ticks.map((t) => names[t] ?? ''), splits: () => x, stroke: 'currentColor', grid: { show: false } },
         { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
       series: [{ label: 'policy', value: (_, i) => names[i] ?? '' },
-        { label: 'median', stroke: COLORS[0], fill: `${COLORS[0]}88`, paths: uPlot.paths.bars({ size: [0.6, 80] }), points: { show: false } },
-        { label: '25%', stroke: '#888', paths: () => null, points: { show: true, size: 6 } },
-        { label: '75%', stroke: '#888', paths: () => null, points: { show: true, size: 6 } }],
+        { label: labels[0], stroke: COLORS[0], fill: `${COLORS[0]}88`, paths: uPlot.paths.bars({ size: [0.6, 80] }), points: { show: false } },
+        { label: labels[1], stroke: '#888', paths: () => null, points: { show: true, size: 6 } },
+        { label: labels[2], stroke: '#888', paths: () => null, points: { show: true, size: 6 } }],
     }, [x, values, lo, hi], el);
     track(u, el);
   }
@@ -123,6 +130,42 @@
     status(`${names.length} policies, ${x.length} multipliers.`);
   }
 
+  // The teacher-rationality study (hublab rationality, section 4.2): the paper's estimator against the posterior.
+  function renderRationality(s, source) {
+    $('#report-title').textContent = 'Teacher rationality estimation (the paper\'s section 4.2)';
+    $('#report-meta').textContent = `${s.settings.length} setting${s.settings.length === 1 ? '' : 's'}: worlds drawn from the grid, the random policy, ` +
+      `mean squared error of each estimate over teachers, +- SE over runs${s.hublab_version ? `; hublab ${s.hublab_version}` : ''}. From ${source}. ` +
+      'The paper reports 0.061 for betas 0.01, 1 over 100 runs of 1000 steps.';
+    $('#report-smooth').parentElement.hidden = true;
+    const me = (m) => `${num(m.mean, 4)} +- ${num(m.se, 4)}`;
+    table('Mean squared error of the scaled estimates (largest beta = 1), and of the posterior means in absolute terms',
+      ['betas', 'steps', 'runs', "paper's estimator", 'posterior, same runs', 'posterior, absolute', 'runs without a paper estimate'],
+      s.settings.map((r) => [r.betas.join(', '), String(r.steps), String(r.runs), me(r.paper_scaled_mse), me(r.posterior_scaled_mse_same_runs),
+        me(r.posterior_absolute_mse ?? { mean: NaN, se: NaN }), String(r.paper_undefined_runs ?? 0)]));
+    // One figure per beta setting: error against steps (a bar pair where there is one step count).
+    const groups = new Map();
+    for (const r of s.settings) {
+      const key = r.betas.join(', ');
+      if (!groups.has(key)) groups.set(key, []);
+      groups.get(key).push(r);
+    }
+    for (const [key, rows] of groups) {
+      rows.sort((a, b) => a.steps - b.steps);
+      const id = `plot-rationality-${groups.size > 1 ? [...groups.keys()].indexOf(key) : 0}`;
+      if (rows.length > 1) {
+        linePlot(figure(`Betas ${key}: mean squared error (scaled) against steps`, id), rows.map((r) => r.steps),
+          [{ label: "paper's estimator", values: rows.map((r) => r.paper_scaled_mse.mean) },
+            { label: 'posterior', values: rows.map((r) => r.posterior_scaled_mse_same_runs.mean) }], 'MSE', 'steps', true);
+      } else {
+        const r = rows[0];
+        const est = [r.paper_scaled_mse, r.posterior_scaled_mse_same_runs];
+        barPlot(figure(`Betas ${key}, ${r.steps} steps: mean squared error (scaled), +- 1 SE`, id), ["paper's estimator", 'posterior'],
+          est.map((m) => m.mean), est.map((m) => m.mean - m.se), est.map((m) => m.mean + m.se), 'MSE', ['mean', '- 1 SE', '+ 1 SE']);
+      }
+    }
+    status(`${s.settings.length} settings.`);
+  }
+
   let current = null;
   function render(s, source) {
     current = [s, source];
@@ -135,6 +178,7 @@
     $('#report-tables').replaceChildren();
     $('#report-smooth').parentElement.hidden = false;
     if (s.kind === 'cost-sweep') return renderSweep(s, source);
+    if (s.kind === 'rationality') return renderRationality(s, source);
     // The experiment's own order (its config), not the JSON object's.
     const names = (s.config?.policies ?? []).filter((p) => p in s.policies);
     for (const p of Object.keys(s.policies)) if (!names.includes(p)) names.push(p);

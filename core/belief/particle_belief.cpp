@@ -1,0 +1,87 @@
+#include "belief/particle_belief.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "belief/product_belief.h"
+#include "random/cumulative_draw.h"
+
+namespace hublab {
+namespace {
+
+// Cumulative weights of an Eigen vector, for draw_cumulative.
+std::vector<double> cumulative(const Eigen::VectorXd& w) {
+  std::vector<double> c(static_cast<std::size_t>(w.size()));
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < w.size(); ++i) c[static_cast<std::size_t>(i)] = sum += w[i];
+  return c;
+}
+
+}  // namespace
+
+ParticleBelief::ParticleBelief(const HubModel& model, int particles, std::uint64_t seed)
+    : model_(model), arms_per_state_(model.num_arms()), rng_(seed) {
+  if (particles < 1) throw std::invalid_argument("ParticleBelief: needs at least one particle");
+  const ProductBelief prior(model);
+  const std::vector<double> u = cumulative(prior.utility_weights());
+  std::vector<std::vector<double>> d;
+  for (int k = 0; k < arms_per_state_; ++k) d.push_back(cumulative(prior.arm_weights(k)));
+  const auto n = static_cast<std::size_t>(particles);
+  utility_.resize(n);
+  arms_.resize(n * static_cast<std::size_t>(arms_per_state_));
+  for (std::size_t i = 0; i < n; ++i) {
+    utility_[i] = static_cast<std::uint32_t>(draw_cumulative(u.data(), u.size(), rng_));
+    for (int k = 0; k < arms_per_state_; ++k) {
+      const auto& c = d[static_cast<std::size_t>(k)];
+      arms_[i * static_cast<std::size_t>(arms_per_state_) + static_cast<std::size_t>(k)] =
+          static_cast<std::uint32_t>(draw_cumulative(c.data(), c.size(), rng_));
+    }
+  }
+}
+
+double ParticleBelief::likelihood(std::size_t i, int action, const Observation& obs) const {
+  // The state-independent factors (the pair's and the teacher's probability) cancel in the resampling.
+  const auto& grid = model_.grid();
+  if (model_.is_arm(action)) return grid.distributions()(static_cast<Eigen::Index>(arms(i)[action]), obs.item);
+  const QueryPair& q = model_.scenario().query_profile[static_cast<std::size_t>(obs.pair)];
+  const auto& u = grid.utilities();
+  const auto v = static_cast<Eigen::Index>(utility_[i]);
+  const double p = HubModel::prefer_second_probability(model_.scenario().teachers[static_cast<std::size_t>(obs.teacher)].beta, u(v, q.first),
+                                                       u(v, q.second));
+  return obs.label == 1 ? p : 1.0 - p;
+}
+
+void ParticleBelief::update(int action, const Observation& obs) {
+  const std::size_t n = utility_.size(), k = static_cast<std::size_t>(arms_per_state_);
+  cdf_.resize(n);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) cdf_[i] = total += likelihood(i, action, obs);
+  if (!(total > 0.0)) {
+    ++collapses_;
+    return;
+  }
+  next_utility_.resize(n);
+  next_arms_.resize(n * k);
+  for (std::size_t j = 0; j < n; ++j) {
+    const std::size_t i = draw_cumulative(cdf_.data(), n, rng_);
+    next_utility_[j] = utility_[i];
+    std::copy_n(arms_.begin() + static_cast<std::ptrdiff_t>(i * k), k, next_arms_.begin() + static_cast<std::ptrdiff_t>(j * k));
+  }
+  utility_.swap(next_utility_);
+  arms_.swap(next_arms_);
+}
+
+std::size_t ParticleBelief::distinct_states() const {
+  const std::size_t k = static_cast<std::size_t>(arms_per_state_);
+  std::vector<std::vector<std::uint32_t>> states;
+  states.reserve(utility_.size());
+  for (std::size_t i = 0; i < utility_.size(); ++i) {
+    std::vector<std::uint32_t> s{utility_[i]};
+    s.insert(s.end(), arms(i), arms(i) + k);
+    states.push_back(std::move(s));
+  }
+  std::sort(states.begin(), states.end());
+  return static_cast<std::size_t>(std::unique(states.begin(), states.end()) - states.begin());
+}
+
+}  // namespace hublab
