@@ -16,6 +16,7 @@ import { parseSpec, renderOptions } from './options.js';
 import { exportText, download, EXPORT_TYPES } from './export.js';
 import { busyMark, clearBusy, readBusy } from './busy.js';
 
+const DRAW_CHUNK = 2;      // figures drawn per task while playing (redraw's chunked mode)
 const DRAW_MS = 100;        // at most one frame per DRAW_MS: nobody sees 60 redraws a second of five plots
 const LOG_LINES = 200;
 const CUSTOM = '(custom)';
@@ -445,10 +446,9 @@ export class Explorer {
     });
     if (m.done) {
       this.setPlaying(false);
-      this.status(`Done: ${m.t} steps.`);
-    }
-    // At once when the run ends or the rows of t = 0 arrive: what the status says is what the page shows.
-    if (m.done || m.policies[0].from === 0) this.redraw(true);
+      // Said once every figure shows the last step: what the status says is what the page shows.
+      this.redraw(true, { chunked: true, then: () => this.status(`Done: ${m.t} steps.`) });
+    } else if (m.policies[0].from === 0) this.redraw(true);   // the rows of t = 0: at once
     else if (!this.config.turbo || !this.playing) this.scheduleDraw(!this.playing);
     else this.status(`Playing (turbo): step ${m.t} of ${this.info.steps}...`);
   }
@@ -520,42 +520,87 @@ export class Explorer {
     if (this.drawPending) return;
     this.drawPending = true;
     const wait = Math.max(0, DRAW_MS - (performance.now() - (this.lastDraw ?? 0)));
-    setTimeout(() => requestAnimationFrame(() => this.redraw()), wait);
+    setTimeout(() => requestAnimationFrame(() => this.redraw(false, { chunked: this.playing })), wait);
   }
 
-  redraw(withTables = false) {
+  // Draws every figure, the scoreboard and the planner view. With `chunked`
+  // (while playing, and the last frame of a run) the figures are drawn a few
+  // per animation frame, then `then` runs: on a machine whose cores the
+  // worker keeps busy, a frame that repaints every canvas at once spent up
+  // to 40 ms waiting for the compositor (Chromium's trace: "Commit"), a long
+  // task that delays input.
+  redraw(withTables = false, { chunked = false, then = null } = {}) {
     const start = performance.now();
     this.lastDraw = start;
     this.drawPending = false;
-    this.drawFrame();
-    if (withTables || this.tablesDue) { for (const f of Object.values(this.figures)) f.refreshTable(); this.tablesDue = false; }
-    this.timings.draw = Math.max(this.timings.draw, performance.now() - start);
+    const steps = this.drawSteps();
+    const finish = () => {
+      if (withTables || this.tablesDue) { for (const f of Object.values(this.figures)) f.refreshTable(); this.tablesDue = false; }
+      this.timings.draw = Math.max(this.timings.draw, performance.now() - start);
+      then?.();
+    };
+    if (!chunked) {
+      for (const step of steps) step();
+      finish();
+      return;
+    }
+    const run = (k) => {
+      for (const end = Math.min(k + DRAW_CHUNK, steps.length); k < end; ++k) steps[k]();
+      if (k < steps.length) requestAnimationFrame(() => run(k));   // the next frame: each frame paints and commits only a few canvases
+      else finish();
+    };
+    run(0);
   }
 
-  drawFrame() {
-    const d0 = this.data[0], x = d0.t, last = x.length - 1;
-    const labels = this.labels, oracle = this.data.at(-1);
-    const learners = this.data.slice(0, -1);
-    const at = (arr) => arr[this.cursor ?? last];
-    const tShown = this.cursor ?? x[last] ?? 0;
+  // The pieces of one frame, in order, each reading the data as it is when it runs.
+  drawSteps() {
+    const now = () => {   // the frame's quantities, from the data as it is now
+      const d0 = this.data[0], x = d0.t, last = x.length - 1;
+      return { d0, x, last, at: (arr) => arr[this.cursor ?? last], tShown: this.cursor ?? x[last] ?? 0,
+        learners: this.data.slice(0, -1), oracle: this.data.at(-1) };
+    };
+    const labels = this.labels;
     const list = (names, values) => names.map((n, i) => `${n} ${fmt(values[i])}`).join(', ');
-    const regret = learners.map((d) => d.reward.map((r, i) => oracle.reward[i] - r));
-    this.figures.reward.setData([x, ...this.data.map((d) => d.reward)], { summary: `At t = ${tShown}: ${list(labels, this.data.map((d) => at(d.reward)))}.` });
-    this.figures.regret.setData([x, ...regret], { summary: `Regret at t = ${tShown}: ${list(labels.slice(0, -1), regret.map(at))}.` });
-    this.figures.best.setData([x, ...d0.best], { summary: `At t = ${tShown}, P(best): ${list(this.info.arms, d0.best.map(at))} (truly best: ${this.info.arms[this.info.truth.best_arm] ?? '?'}).` });
-    this.figures.entropy.setData([x, ...learners.map((d) => d.entropy)], { summary: `Entropy at t = ${tShown}: ${list(labels.slice(0, -1), learners.map((d) => at(d.entropy)))} nats.` });
-    const truth = this.info.truth.utility;
-    this.figures.items.setData([x, ...d0.items.flatMap((it, j) => [it.mean, it.hi, it.lo, x.map(() => truth[j])])], {
-      summary: `At t = ${tShown}, posterior means: ${this.info.items.map((it, j) => `${it} ${fmt(at(d0.items[j].mean))} (true ${truth[j]})`).join(', ')}.`,
-      tableColumns: this.info.items.flatMap((_, j) => [4 * j, 4 * j + 3]),
-    });
-    this.figures.teachers.setData([x, ...d0.teachers], { summary: `Queries by t = ${tShown}: ${list(this.info.teachers, d0.teachers.map(at))}.` });
-    this.drawScoreboard();
-    if (this.cursor === null) this.showInsight(d0.insight, x[last]);
-    const scrub = this.part('scrub');
-    scrub.max = String(Math.max(0, last));
-    if (this.cursor === null) scrub.value = scrub.max;
-    for (const f of Object.values(this.figures)) f.setCursor(this.cursor);
+    return [
+      () => {
+        const { x, at, tShown } = now();
+        this.figures.reward.setData([x, ...this.data.map((d) => d.reward)], { summary: `At t = ${tShown}: ${list(labels, this.data.map((d) => at(d.reward)))}.` });
+      },
+      () => {
+        const { x, at, tShown, learners, oracle } = now();
+        const regret = learners.map((d) => d.reward.map((r, i) => oracle.reward[i] - r));
+        this.figures.regret.setData([x, ...regret], { summary: `Regret at t = ${tShown}: ${list(labels.slice(0, -1), regret.map(at))}.` });
+      },
+      () => {
+        const { d0, x, at, tShown } = now();
+        this.figures.best.setData([x, ...d0.best], { summary: `At t = ${tShown}, P(best): ${list(this.info.arms, d0.best.map(at))} (truly best: ${this.info.arms[this.info.truth.best_arm] ?? '?'}).` });
+      },
+      () => {
+        const { x, at, tShown, learners } = now();
+        this.figures.entropy.setData([x, ...learners.map((d) => d.entropy)], { summary: `Entropy at t = ${tShown}: ${list(labels.slice(0, -1), learners.map((d) => at(d.entropy)))} nats.` });
+      },
+      () => {
+        const { d0, x, at, tShown } = now();
+        const truth = this.info.truth.utility;
+        this.figures.items.setData([x, ...d0.items.flatMap((it, j) => [it.mean, it.hi, it.lo, x.map(() => truth[j])])], {
+          summary: `At t = ${tShown}, posterior means: ${this.info.items.map((it, j) => `${it} ${fmt(at(d0.items[j].mean))} (true ${truth[j]})`).join(', ')}.`,
+          tableColumns: this.info.items.flatMap((_, j) => [4 * j, 4 * j + 3]),
+        });
+      },
+      () => {
+        const { d0, x, at, tShown } = now();
+        this.figures.teachers.setData([x, ...d0.teachers], { summary: `Queries by t = ${tShown}: ${list(this.info.teachers, d0.teachers.map(at))}.` });
+      },
+      () => {
+        const { d0, x, last } = now();
+        this.drawScoreboard();
+        if (this.cursor === null) this.showInsight(d0.insight, x[last]);
+        const scrub = this.part('scrub');
+        scrub.max = String(Math.max(0, last));
+        if (this.cursor === null) scrub.value = scrub.max;
+        for (const f of Object.values(this.figures)) f.setCursor(this.cursor);
+      },
+    ];
   }
 
   drawScoreboard() {
