@@ -30,7 +30,7 @@ AtsPolicy::AtsPolicy(const PolicyContext& ctx, AtsOptions options)
 }
 
 int AtsPolicy::act(const ProductBelief& belief) {
-  planning_.set_root_belief(belief);
+  if (!filter_) planning_.set_root_belief(belief);  // root particles from the exact belief (the filter has its own)
   estimator_.begin_search(belief, planner_.planning_depth(), steps_ - step_);
   if (filter_) {
     last_action_ = planner_.plan(

@@ -1,6 +1,7 @@
 #include "ats/hub_planning_model.h"
 
 #include <algorithm>
+#include <span>
 #include <stdexcept>
 
 namespace hublab {
@@ -44,16 +45,13 @@ double HubPlanningModel::memory_bytes(const GridCounts& g, double particles) {
 }
 
 void HubPlanningModel::set_root_belief(const ProductBelief& belief) {
+  const auto span_of = [](const Eigen::VectorXd& w) { return std::span<const double>(w.data(), static_cast<std::size_t>(w.size())); };
   root_utility_cdf_.clear();
   root_utility_cdf_.reserve(static_cast<std::size_t>(belief.utility_weights().size()));
-  double c = 0.0;
-  for (Eigen::Index v = 0; v < belief.utility_weights().size(); ++v) root_utility_cdf_.push_back(c += belief.utility_weights()[v]);
+  append_running_sum(span_of(belief.utility_weights()), root_utility_cdf_);
   root_arm_cdf_.clear();
   root_arm_cdf_.reserve(static_cast<std::size_t>(arms_) * static_cast<std::size_t>(belief.arm_weights(0).size()));
-  for (int k = 0; k < arms_; ++k) {
-    c = 0.0;
-    for (Eigen::Index d = 0; d < belief.arm_weights(k).size(); ++d) root_arm_cdf_.push_back(c += belief.arm_weights(k)[d]);
-  }
+  for (int k = 0; k < arms_; ++k) append_running_sum(span_of(belief.arm_weights(k)), root_arm_cdf_);
 }
 
 HubPlanningModel::State HubPlanningModel::sample_particle(Rng& rng) {

@@ -9,11 +9,11 @@
 namespace hublab {
 namespace {
 
-// Cumulative weights of an Eigen vector, for draw_cumulative.
+// The cumulative table of a weight vector, for draw_cumulative.
 std::vector<double> cumulative(const Eigen::VectorXd& w) {
-  std::vector<double> c(static_cast<std::size_t>(w.size()));
-  double sum = 0.0;
-  for (Eigen::Index i = 0; i < w.size(); ++i) c[static_cast<std::size_t>(i)] = sum += w[i];
+  std::vector<double> c;
+  c.reserve(static_cast<std::size_t>(w.size()));
+  append_running_sum(std::span<const double>(w.data(), static_cast<std::size_t>(w.size())), c);
   return c;
 }
 
@@ -72,16 +72,17 @@ void ParticleBelief::update(int action, const Observation& obs) {
 }
 
 std::size_t ParticleBelief::distinct_states() const {
+  // Sort particle indices by state (utility, then arms), then count the runs: no per-particle allocation.
   const std::size_t k = static_cast<std::size_t>(arms_per_state_);
-  std::vector<std::vector<std::uint32_t>> states;
-  states.reserve(utility_.size());
-  for (std::size_t i = 0; i < utility_.size(); ++i) {
-    std::vector<std::uint32_t> s{utility_[i]};
-    s.insert(s.end(), arms(i), arms(i) + k);
-    states.push_back(std::move(s));
-  }
-  std::sort(states.begin(), states.end());
-  return static_cast<std::size_t>(std::unique(states.begin(), states.end()) - states.begin());
+  const auto less = [&](std::size_t a, std::size_t b) {
+    if (utility_[a] != utility_[b]) return utility_[a] < utility_[b];
+    return std::lexicographical_compare(arms(a), arms(a) + k, arms(b), arms(b) + k);
+  };
+  const auto same = [&](std::size_t a, std::size_t b) { return utility_[a] == utility_[b] && std::equal(arms(a), arms(a) + k, arms(b)); };
+  std::vector<std::size_t> order(utility_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), less);
+  return static_cast<std::size_t>(std::unique(order.begin(), order.end(), same) - order.begin());
 }
 
 }  // namespace hublab

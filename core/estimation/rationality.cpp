@@ -149,15 +149,16 @@ RationalityPosterior rationality_posterior(const AnswerCounts& counts, const Hyp
   RationalityPosterior post;
   post.candidates = candidates;
   std::vector<double> log_post(nc);
-  std::vector<double> terms(nu);
+  std::vector<double> terms(nu), base(nu);
   for (std::size_t m = 0; m < teachers; ++m) {
+    // log p(u) and the other teachers' evidence, which do not depend on teacher m's candidate.
+    for (std::size_t v = 0; v < nu; ++v) {
+      base[v] = std::log(utility_prior[v]);
+      for (std::size_t k = 0; k < teachers; ++k)
+        if (k != m) base[v] += log_z[k * nu + v];
+    }
     for (std::size_t c = 0; c < nc; ++c) {
-      for (std::size_t v = 0; v < nu; ++v) {
-        double others = 0.0;
-        for (std::size_t k = 0; k < teachers; ++k)
-          if (k != m) others += log_z[k * nu + v];
-        terms[v] = std::log(utility_prior[v]) + joint[(m * nu + v) * nc + c] + others;
-      }
+      for (std::size_t v = 0; v < nu; ++v) terms[v] = base[v] + joint[(m * nu + v) * nc + c];
       log_post[c] = log_sum_exp(terms);
     }
     const double total = log_sum_exp(log_post);

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstddef>
+#include <span>
+#include <vector>
 
 #include "random/rng.h"
 
@@ -22,6 +24,13 @@ inline std::size_t first_above(const double* cdf, std::size_t n, double target) 
     n -= half;
   }
   return static_cast<std::size_t>(base - cdf) + (*base <= target ? 1 : 0);
+}
+
+// Appends the running sum of `weights` to `out` (a cumulative table for
+// draw_cumulative; several tables may share one vector).
+inline void append_running_sum(std::span<const double> weights, std::vector<double>& out) {
+  double sum = 0.0;
+  for (double w : weights) out.push_back(sum += w);
 }
 
 // An index in [0, n), n >= 1, drawn with probability (cdf[i] - cdf[i - 1]) /

@@ -54,8 +54,9 @@ TEST_CASE("a large filter's marginals match the exact posterior") {
   for (std::size_t v = 0; v < freq.size(); ++v) {
     const double p = exact.utility_weights()[static_cast<Eigen::Index>(v)];
     INFO("utility vector " << v << ": exact " << p << ", filter " << freq[v]);
-    // Resampling six times adds variance beyond one multinomial draw: allow 5 se of n / 6 draws.
-    CHECK(std::abs(freq[v] - p) < 5.0 * std::sqrt(p * (1.0 - p) / (n / 6.0)) + 1e-12);
+    // The prior draw and six resamplings each add at most p (1 - p) / n of variance to the
+    // frequency: 5 standard errors of sqrt(7 p (1 - p) / n).
+    CHECK(std::abs(freq[v] - p) < 5.0 * std::sqrt(7.0 * p * (1.0 - p) / n) + 1e-12);
   }
 }
 
