@@ -1,26 +1,33 @@
 #!/usr/bin/env node
 // The explorer's measured goals (docs/PERFORMANCE.md), in Debian's Chromium through
 // playwright-core: first paint, time until Play is offered, and a 1000-step
-// ats-posterior episode (with the oracle) from Play to Done, three page loads;
-// then the time of a reset.
+// ats-posterior episode (with the oracle) from Play to Done with the main
+// thread's long tasks while playing, three page loads; then the time of a reset.
 // Needs web/dist (scripts/build-web.sh). Run: node scripts/bench-web.mjs
 // The server and browser are the browser tests' (tests/web/support.mjs).
-import { startBrowser } from '../tests/web/support.mjs';
+import { startBrowser, newPage } from '../tests/web/support.mjs';
 
 const env = await startBrowser();
 const browser = env.browser;
 for (let i = 0; i < 3; i++) {
-  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const { page, close } = await newPage(browser);   // collects long tasks (window.__longTasks)
   await page.goto(`${env.base}/index.html?scenario=paper-recommendation&task=1217&policy=ats-posterior&seed=1&steps=1000`);
   await page.waitForFunction(() => document.querySelector('[data-role=status]')?.textContent.includes('Press Play'));
   const paint = await page.evaluate(() => performance.getEntriesByType('paint').map((p) => [p.name, Math.round(p.startTime)]));
   const ready = await page.evaluate(() => Math.round(performance.now()));
+  const play = page.locator('[data-role=play]');
+  await play.waitFor();
+  const before = await page.evaluate(() => window.__longTasks.length);
   const t0 = Date.now();
-  await page.locator('[data-role=play]').click();
+  await play.click();
   await page.waitForFunction(() => document.querySelector('[data-role=status]').textContent.startsWith('Done'), null, { timeout: 60000 });
+  const seconds = (Date.now() - t0) / 1000;
+  await page.waitForTimeout(250);   // the last frame
   const timings = await page.evaluate(() => window.__hublab.timings);
-  console.log(`run ${i + 1}: 1000 steps in ${((Date.now() - t0) / 1000).toFixed(2)} s; paints ${JSON.stringify(paint)}; ready to play at ${ready} ms; longest message handling ${timings.progress.toFixed(1)} ms, frame ${timings.draw.toFixed(1)} ms`);
-  await page.close();
+  const long = await page.evaluate((n) => window.__longTasks.slice(n).map(Math.round), before);
+  console.log(`run ${i + 1}: 1000 steps in ${seconds.toFixed(2)} s; paints ${JSON.stringify(paint)}; ready to play at ${ready} ms; ` +
+    `longest message handling ${timings.progress.toFixed(1)} ms, drawing task ${timings.draw.toFixed(1)} ms; long tasks while playing ${JSON.stringify(long)} ms`);
+  await close();
 }
 // Resets: 50 reopenings of the same four episodes, each awaited, timed in the page.
 {

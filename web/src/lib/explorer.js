@@ -44,7 +44,12 @@ export class Explorer {
     this.figures = {};
     this.seedRuns = null;          // N-seed mode: per policy, the return curves of the seeds done
     this.pending = {};             // reply type -> [resolve], answered in order
-    this.timings = { progress: 0, draw: 0 };
+    this.timings = { progress: 0, draw: 0 };   // the longest progress handler and drawing task, ms (for the browser tests' report)
+    // What one main-thread task did while playing, counted rather than timed, so
+    // the browser tests can hold the page to it on a loaded machine: the most
+    // drawing steps run in one task while playing or finishing a run (at
+    // most DRAW_CHUNK), and how many such tasks there were.
+    this.work = { drawChunk: DRAW_CHUNK, mostStepsPerTask: 0, tasksWhilePlaying: 0 };
     root.classList.add('hx');
     root.innerHTML = viewHtml({ title });
     this.channel = client.connect((m) => this.onMessage(m));
@@ -448,7 +453,7 @@ export class Explorer {
       this.setPlaying(false);
       // Said once every figure shows the last step: what the status says is what the page shows.
       this.redraw(true, { chunked: true, then: () => this.status(`Done: ${m.t} steps.`) });
-    } else if (m.policies[0].from === 0) this.redraw(true);   // the rows of t = 0: at once
+    } else if (m.policies[0].from === 0) this.redraw(true, { chunked: this.playing });   // the rows of t = 0: now
     else if (!this.config.turbo || !this.playing) this.scheduleDraw(!this.playing);
     else this.status(`Playing (turbo): step ${m.t} of ${this.info.steps}...`);
   }
@@ -530,24 +535,26 @@ export class Explorer {
   // to 40 ms waiting for the compositor (Chromium's trace: "Commit"), a long
   // task that delays input.
   redraw(withTables = false, { chunked = false, then = null } = {}) {
-    const start = performance.now();
-    this.lastDraw = start;
+    this.lastDraw = performance.now();
     this.drawPending = false;
     const steps = this.drawSteps();
     const finish = () => {
       if (withTables || this.tablesDue) { for (const f of Object.values(this.figures)) f.refreshTable(); this.tablesDue = false; }
-      this.timings.draw = Math.max(this.timings.draw, performance.now() - start);
       then?.();
     };
-    if (!chunked) {
-      for (const step of steps) step();
-      finish();
-      return;
-    }
+    // Runs steps [k, end) as one task, timed and counted; the last task finishes.
+    const task = (k, end) => {
+      const start = performance.now();
+      for (let i = k; i < end; ++i) steps[i]();
+      if (end === steps.length) finish();
+      this.timings.draw = Math.max(this.timings.draw, performance.now() - start);
+      if (chunked || this.playing) { ++this.work.tasksWhilePlaying; this.work.mostStepsPerTask = Math.max(this.work.mostStepsPerTask, end - k); }
+    };
+    if (!chunked) { task(0, steps.length); return; }
     const run = (k) => {
-      for (const end = Math.min(k + DRAW_CHUNK, steps.length); k < end; ++k) steps[k]();
-      if (k < steps.length) requestAnimationFrame(() => run(k));   // the next frame: each frame paints and commits only a few canvases
-      else finish();
+      const end = Math.min(k + DRAW_CHUNK, steps.length);
+      task(k, end);
+      if (end < steps.length) requestAnimationFrame(() => run(end));   // the next frame: each frame paints and commits only a few canvases
     };
     run(0);
   }
@@ -642,7 +649,7 @@ export class Explorer {
     this.part('scrub').value = String(this.cursor ?? last);
     for (const li of this.all('[data-role=log] li')) li.classList.toggle('hx-current', Number(li.dataset.t) === this.cursor);
     if (this.cursor !== null) this.channel.send({ type: 'insight', t: Math.max(1, this.cursor) });
-    if (last >= 0) this.redraw();
+    if (last >= 0) this.redraw(false, { chunked: this.playing });   // Play shows the newest step: in chunks, like every frame while playing
   }
 
   showInsight(insight, t) {
