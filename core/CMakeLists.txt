@@ -26,6 +26,7 @@ add_library(hublab_core STATIC
   ats/hub_planning_model.cpp
   ats/leaf_values.cpp
   ats/ats_policy.cpp
+  ats/estimate_then_plan.cpp
   registry/policy_registry.cpp
   experiment/episode.cpp
   experiment/trace.cpp

@@ -31,6 +31,7 @@ add_executable(hublab_core_tests
   planner/pomcpow_test.cpp
   planner/leaf_estimators_test.cpp
   ats/ats_test.cpp
+  ats/estimate_then_plan_test.cpp
   api/episode_session_test.cpp
 )
 target_include_directories(hublab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -28,6 +28,7 @@ nlohmann::ordered_json scenario_facts(const Scenario& sc) {
           {"arms", sc.num_arms()},
           {"teachers", sc.num_teachers()},
           {"utility_vectors", count(utility_vectors)},
+          {"beta_profiles", count(beta_profile_count(sc.teachers))},  // unknown teachers' candidate combinations (1: every beta known)
           {"distributions_per_arm", count(distributions)},
           {"tasks", sc.tasks.size()},
           {"belief_bytes", count(std::ceil(belief_memory_bytes(sc)))}};
@@ -36,8 +37,9 @@ nlohmann::ordered_json scenario_facts(const Scenario& sc) {
 std::string scenario_facts_text(const Scenario& sc) {
   const auto f = scenario_facts(sc);
   return f["items"].dump() + " items, " + f["arms"].dump() + " arms, " + f["teachers"].dump() + " teachers, " +
-         f["utility_vectors"].dump() + " utility vectors x " + f["distributions_per_arm"].dump() + " distributions per arm, " +
-         f["tasks"].dump() + " tasks";
+         f["utility_vectors"].dump() + " utility vectors" +
+         (f["beta_profiles"] != 1 ? " x " + f["beta_profiles"].dump() + " combinations of the unknown betas" : std::string()) + " x " +
+         f["distributions_per_arm"].dump() + " distributions per arm, " + f["tasks"].dump() + " tasks";
 }
 
 nlohmann::ordered_json check_scenario_text(const std::string& text, const ValidationLimits& limits) {

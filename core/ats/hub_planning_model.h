@@ -95,8 +95,7 @@ inline planner::Transition<HubPlanningModel::State, HubPlanningModel::Observatio
   const auto pair = static_cast<int>(sample_cdf(pair_cdf_, 0, pair_cdf_.size(), rng));
   const auto& q = sc.query_profile[static_cast<std::size_t>(pair)];
   const auto& u = model_.grid().utilities();
-  const double p = HubModel::prefer_second_probability(sc.teachers[static_cast<std::size_t>(teacher)].beta,
-                                                       u(utility_[s], q.first), u(utility_[s], q.second));
+  const double p = HubModel::prefer_second_probability(model_.grid().teacher_beta(utility_[s], teacher), u(utility_[s], q.first), u(utility_[s], q.second));
   const int label = rng.bernoulli(p) ? 1 : 0;
   return {s, (teacher * pairs_ + pair) * 2 + label, 0.0 - sc.teachers[static_cast<std::size_t>(teacher)].cost};
 }
@@ -107,10 +106,9 @@ inline double HubPlanningModel::observation_weight(State, int action, State next
   const int label = o % 2;
   const int pair = (o / 2) % pairs_;
   const int teacher = (o / 2) / pairs_;
-  const auto& sc = model_.scenario();
-  const auto& q = sc.query_profile[static_cast<std::size_t>(pair)];
+  const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(pair)];
   const auto& u = model_.grid().utilities();
-  const double beta = sc.teachers[static_cast<std::size_t>(teacher)].beta;
+  const double beta = model_.grid().teacher_beta(utility_[next], teacher);
   const double ui = u(utility_[next], q.first), uj = u(utility_[next], q.second);
   return label == 1 ? HubModel::prefer_second_probability(beta, ui, uj) : HubModel::prefer_second_probability(beta, uj, ui);
 }

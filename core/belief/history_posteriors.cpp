@@ -29,13 +29,23 @@ HistoryPosteriors::HistoryPosteriors(const HubModel& model)
   item_likelihood_.reserve(n * nd_);
   for (int i = 0; i < items_; ++i)
     for (std::size_t r = 0; r < nd_; ++r) item_likelihood_.push_back(grid.distributions()(static_cast<Eigen::Index>(r), i));
-  for (const auto& t : model.scenario().teachers)
+  // Per teacher, over (candidate beta, winner level, loser level): one candidate when its beta is known.
+  beta_level_.resize(static_cast<std::size_t>(model.num_teachers()));
+  for (int m = 0; m < model.num_teachers(); ++m) {
+    const auto& betas = grid.beta_values(m);
+    if (betas.size() > 1) {
+      auto& bl = beta_level_[static_cast<std::size_t>(m)];
+      bl.reserve(nu_);
+      for (std::size_t v = 0; v < nu_; ++v) bl.push_back(static_cast<std::uint16_t>(grid.beta_level_of(v, m)));
+    }
     for (int w = 0; w < items_; ++w)
       for (int l = 0; l < items_; ++l) {
         answer_offset_.push_back(answer_likelihood_.size());
-        for (double uw : grid.levels(w))
-          for (double ul : grid.levels(l)) answer_likelihood_.push_back(sigmoid(t.beta * (uw - ul)));
+        for (double beta : betas)
+          for (double uw : grid.levels(w))
+            for (double ul : grid.levels(l)) answer_likelihood_.push_back(sigmoid(beta * (uw - ul)));
       }
+  }
 }
 
 double HistoryPosteriors::memory_bytes(const GridCounts& g, double nodes, double parents) {
@@ -45,7 +55,9 @@ double HistoryPosteriors::memory_bytes(const GridCounts& g, double nodes, double
   const double node_records = capacity(nodes) * (sizeof(Node) + 4.0 * (k + 1.0));
   // The root's factors, then one factor per parent, in either pool (each pool rounds up to whole chunks).
   const double factors = 8.0 * (nu + k * nd + parents * std::max(nu, nd)) + ChunkedSlots::memory_bytes(std::max(nu, nd), 2.0);
-  const double tables = 2.0 * n * nu + 8.0 * n * nd + 8.0 * g.teachers * n * n * g.max_levels * g.max_levels + 8.0 * std::max(nu, nd);
+  // Per utility hypothesis its levels and (at most one per teacher) candidate indices; the answer tables.
+  const double tables = 2.0 * (n + g.teachers) * nu + 8.0 * n * nd +
+                        8.0 * g.teachers * n * n * g.max_beta_candidates * g.max_levels * g.max_levels + 8.0 * std::max(nu, nd);
   return stats + node_records + factors + tables;
 }
 
@@ -164,7 +176,13 @@ double HistoryPosteriors::weigh(const double* src, double* dst, int action, cons
   const std::uint16_t* lw = level_[static_cast<std::size_t>(winner)].data();
   const std::uint16_t* ll = level_[static_cast<std::size_t>(loser)].data();
   const std::size_t loser_levels = model_.grid().levels(loser).size();
-  for (std::size_t v = 0; v < nu_; ++v) total += (dst[v] = src[v] * table[lw[v] * loser_levels + ll[v]]);
+  const auto& bl = beta_level_[static_cast<std::size_t>(o.teacher)];
+  if (bl.empty()) {  // a known beta
+    for (std::size_t v = 0; v < nu_; ++v) total += (dst[v] = src[v] * table[lw[v] * loser_levels + ll[v]]);
+    return total;
+  }
+  const std::size_t level_pairs = model_.grid().levels(winner).size() * loser_levels;
+  for (std::size_t v = 0; v < nu_; ++v) total += (dst[v] = src[v] * table[bl[v] * level_pairs + lw[v] * loser_levels + ll[v]]);
   return total;
 }
 

@@ -17,9 +17,11 @@
 // node one factor, not |U| + K D doubles.
 //
 // Answer likelihoods sigmoid(beta (u_w - u_l)) depend on v only through the
-// levels of w and l: they are tabulated per (teacher, winner, loser) over
-// level pairs, and each utility vector's levels are stored once (|U| N small
-// integers), so no table grows with |U| times the pairs.
+// levels of w and l (and, for a teacher of unknown rationality, the beta
+// candidate v names): they are tabulated per (teacher, winner, loser) over
+// (candidate,) level pairs, and each utility hypothesis's levels are stored
+// once (|U| N small integers, plus |U| per unknown teacher), so no table
+// grows with |U| times the pairs.
 #pragma once
 
 #include <cstdint>
@@ -95,7 +97,8 @@ class HistoryPosteriors {
   std::size_t mean_d_offset_ = 0, values_offset_ = 0;
   std::vector<std::vector<std::uint16_t>> level_;  // [item][v]: level index of item in utility vector v
   std::vector<double> item_likelihood_;            // [item][d] = d(item)
-  std::vector<double> answer_likelihood_;          // [(teacher * N + winner) * N + loser][level_w * L_l + level_l]
+  std::vector<std::vector<std::uint16_t>> beta_level_;  // [teacher][v]: candidate index of its beta (empty: beta known)
+  std::vector<double> answer_likelihood_;          // [(teacher * N + winner) * N + loser][(candidate * L_w + level_w) * L_l + level_l]
   std::vector<std::size_t> answer_offset_;         // where each (teacher, winner, loser) table starts
   std::vector<Node> nodes_;
   std::vector<int> factor_ids_;  // [node][K + 1]; -1: the node's own changed factor, not stored

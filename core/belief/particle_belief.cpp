@@ -46,8 +46,7 @@ double ParticleBelief::likelihood(std::size_t i, int action, const Observation& 
   const QueryPair& q = model_.scenario().query_profile[static_cast<std::size_t>(obs.pair)];
   const auto& u = grid.utilities();
   const auto v = static_cast<Eigen::Index>(utility_[i]);
-  const double p = HubModel::prefer_second_probability(model_.scenario().teachers[static_cast<std::size_t>(obs.teacher)].beta, u(v, q.first),
-                                                       u(v, q.second));
+  const double p = HubModel::prefer_second_probability(grid.teacher_beta(utility_[i], obs.teacher), u(v, q.first), u(v, q.second));
   return obs.label == 1 ? p : 1.0 - p;
 }
 

@@ -47,6 +47,13 @@ ProductBelief::ProductBelief(const HubModel& model) : model_(&model) {
     for (Eigen::Index v = 0; v < nu; ++v)
       for (int i = 0; i < grid.num_items(); ++i)
         utility_[v] *= prior.utility[static_cast<std::size_t>(i)][static_cast<std::size_t>(grid.level_of(static_cast<std::size_t>(v), i))];
+  // Unknown betas: each teacher's prior over its candidates, independent of the utilities.
+  const auto& teachers = model.scenario().teachers;
+  for (int m = 0; m < model.num_teachers(); ++m) {
+    const auto& beta_prior = teachers[static_cast<std::size_t>(m)].beta_prior;
+    if (!teachers[static_cast<std::size_t>(m)].beta_unknown() || beta_prior.empty()) continue;
+    for (Eigen::Index v = 0; v < nu; ++v) utility_[v] *= beta_prior[static_cast<std::size_t>(grid.beta_level_of(static_cast<std::size_t>(v), m))];
+  }
   utility_ /= utility_.sum();
   const auto nd = static_cast<Eigen::Index>(grid.num_distributions());
   for (int k = 0; k < grid.num_arms(); ++k)
@@ -74,13 +81,13 @@ void ProductBelief::update_preference(int teacher, int pair, int label) {
       (label != 0 && label != 1))
     throw std::out_of_range("ProductBelief::update_preference: teacher, pair or label out of range");
   const auto& q = sc.query_profile[static_cast<std::size_t>(pair)];
-  const double beta = sc.teachers[static_cast<std::size_t>(teacher)].beta;
-  const auto& u = model_->grid().utilities();
-  // The preferred item's utility minus the other's, times beta.
+  const auto& grid = model_->grid();
+  const auto& u = grid.utilities();
+  // The preferred item's utility minus the other's, times the teacher's beta under the hypothesis.
   const int winner = label == 1 ? q.second : q.first;
   const int loser = label == 1 ? q.first : q.second;
   for (Eigen::Index v = 0; v < utility_.size(); ++v)
-    scratch_[v] = utility_[v] * sigmoid(beta * (u(v, winner) - u(v, loser)));
+    scratch_[v] = utility_[v] * sigmoid(grid.teacher_beta(static_cast<std::size_t>(v), teacher) * (u(v, winner) - u(v, loser)));
   if (!normalise(scratch_)) throw std::domain_error("observation has probability zero under the belief");
   utility_.swap(scratch_);
 }
@@ -90,6 +97,18 @@ Eigen::VectorXd ProductBelief::item_marginal(int item) const {
   Eigen::VectorXd m = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(grid.levels(item).size()));
   for (Eigen::Index v = 0; v < utility_.size(); ++v) m[grid.level_of(static_cast<std::size_t>(v), item)] += utility_[v];
   return m;
+}
+
+Eigen::VectorXd ProductBelief::beta_marginal(int teacher) const {
+  const auto& grid = model_->grid();
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(grid.beta_values(teacher).size()));
+  for (Eigen::Index v = 0; v < utility_.size(); ++v) m[grid.beta_level_of(static_cast<std::size_t>(v), teacher)] += utility_[v];
+  return m;
+}
+
+double ProductBelief::mean_beta(int teacher) const {
+  const auto& values = model_->grid().beta_values(teacher);
+  return beta_marginal(teacher).dot(Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
 }
 
 Eigen::VectorXd ProductBelief::mean_utility() const { return model_->grid().utilities().transpose() * utility_; }

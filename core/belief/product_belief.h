@@ -10,6 +10,12 @@
 // grid of 6 items at 5 levels with 8 arms at resolution 4 (about 10^21 joint
 // states) costs a few hundred kilobytes.
 //
+// When some teachers' rationality is unknown, the utility factor is over
+// utility hypotheses (a utility vector and a beta for each such teacher; see
+// scenario/grid.h): answers depend on both, pulls on neither, so the product
+// form and everything below hold unchanged, and the agent learns who is an
+// expert from the same answers that teach it the utilities.
+//
 // Because u and every d_k are independent under the posterior,
 //   E[u . d_k] = E[u] . E[d_k]   and   E[(u . d_k)^2] = <E[u u^T], E[d_k d_k^T]>,
 // which gives each arm's expected value and standard deviation exactly.
@@ -35,13 +41,17 @@ class ProductBelief {
   void update_preference(int teacher, int pair, int label);
 
   const HubModel& model() const { return *model_; }
-  // Posterior probability of each utility vector (sums to 1).
+  // Posterior probability of each utility hypothesis (sums to 1).
   const Eigen::VectorXd& utility_weights() const { return utility_; }
   // Posterior probability of each candidate distribution of `arm` (sums to 1).
   const Eigen::VectorXd& arm_weights(int arm) const { return arms_[static_cast<std::size_t>(arm)]; }
 
   // Posterior probability of each utility level of `item`.
   Eigen::VectorXd item_marginal(int item) const;
+  // Posterior probability of each of the teacher's candidate betas (one entry, 1, when its beta is known).
+  Eigen::VectorXd beta_marginal(int teacher) const;
+  // The teacher's posterior mean beta (its beta when known).
+  double mean_beta(int teacher) const;
   // Posterior mean utility of every item.
   Eigen::VectorXd mean_utility() const;
   // Posterior mean distribution of `arm`.

@@ -45,6 +45,12 @@ Episode::Episode(std::shared_ptr<const HubModel> model, const PolicyFactory& fac
   record_.task = task.name;
   record_.run = run;
   record_.codes.reserve(static_cast<std::size_t>(steps));
+  if (model_->grid().has_unknown_betas()) {
+    record_.true_beta_probability.resize(static_cast<std::size_t>(model_->num_teachers()));
+    for (int m = 0; m < model_->num_teachers(); ++m)
+      if (model_->scenario().teachers[static_cast<std::size_t>(m)].beta_unknown())
+        record_.true_beta_probability[static_cast<std::size_t>(m)].reserve(static_cast<std::size_t>(steps));
+  }
 }
 
 const StepTrace& Episode::step() {
@@ -58,6 +64,9 @@ const StepTrace& Episode::step() {
   record_.sampled_discounted += discount_ * out.reward;
   record_.sampled_undiscounted += out.reward;
   record_.codes.push_back(step_code(*model_, action, out.observation));
+  for (int m = 0; m < static_cast<int>(record_.true_beta_probability.size()); ++m)
+    if (model_->scenario().teachers[static_cast<std::size_t>(m)].beta_unknown())
+      record_.true_beta_probability[static_cast<std::size_t>(m)].push_back(belief_.beta_marginal(m)[model_->grid().beta_level_of(truth_.utility, m)]);
   last_ = StepTrace{t_, action, out.observation, out.reward, out.expected_reward};
   return last_;
 }

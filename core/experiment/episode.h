@@ -38,6 +38,11 @@ struct EpisodeRecord {
   double sampled_undiscounted = 0.0;  // the same without discount
   std::vector<double> utility_estimate;    // the policy's final estimates
   std::vector<double> arm_value_estimate;
+  // When some teachers' betas are unknown, per teacher: after each step, the
+  // posterior probability of its true beta, the exact belief's under what this
+  // policy's actions revealed (empty for a teacher of known beta, and for
+  // every teacher when all betas are known).
+  std::vector<std::vector<double>> true_beta_probability;
 };
 
 // What one step did.

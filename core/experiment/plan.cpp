@@ -123,14 +123,16 @@ ExperimentConfig config_from_json(const nlohmann::json& doc) {
 }
 
 nlohmann::json record_to_json(const EpisodeRecord& r) {
-  return {{"policy", r.policy},
-          {"task", r.task},
-          {"run", r.run},
-          {"sampled_discounted", r.sampled_discounted},
-          {"sampled_undiscounted", r.sampled_undiscounted},
-          {"utility_estimate", r.utility_estimate},
-          {"arm_value_estimate", r.arm_value_estimate},
-          {"codes", r.codes}};
+  nlohmann::json doc = {{"policy", r.policy},
+                        {"task", r.task},
+                        {"run", r.run},
+                        {"sampled_discounted", r.sampled_discounted},
+                        {"sampled_undiscounted", r.sampled_undiscounted},
+                        {"utility_estimate", r.utility_estimate},
+                        {"arm_value_estimate", r.arm_value_estimate},
+                        {"codes", r.codes}};
+  if (!r.true_beta_probability.empty()) doc["true_beta_probability"] = r.true_beta_probability;
+  return doc;
 }
 
 std::string record_to_line(const EpisodeRecord& r) {
@@ -144,7 +146,9 @@ std::string record_to_line(const EpisodeRecord& r) {
   }
   line += "],\"policy\":" + json(r.policy).dump() + ",\"run\":" + json(r.run).dump() +
           ",\"sampled_discounted\":" + json(r.sampled_discounted).dump() + ",\"sampled_undiscounted\":" + json(r.sampled_undiscounted).dump() +
-          ",\"task\":" + json(r.task).dump() + ",\"utility_estimate\":" + json(r.utility_estimate).dump() + "}";
+          ",\"task\":" + json(r.task).dump();
+  if (!r.true_beta_probability.empty()) line += ",\"true_beta_probability\":" + json(r.true_beta_probability).dump();
+  line += ",\"utility_estimate\":" + json(r.utility_estimate).dump() + "}";
   return line;
 }
 
@@ -157,6 +161,12 @@ EpisodeRecord record_from_json(const nlohmann::json& d) {
   r.sampled_undiscounted = finite_number(member(d, "record", "sampled_undiscounted"), "record.sampled_undiscounted");
   r.utility_estimate = numbers(member(d, "record", "utility_estimate"), "record.utility_estimate");
   r.arm_value_estimate = numbers(member(d, "record", "arm_value_estimate"), "record.arm_value_estimate");
+  if (d.contains("true_beta_probability")) {
+    const nlohmann::json& per_teacher = d["true_beta_probability"];
+    if (!per_teacher.is_array()) throw ScenarioError("record.true_beta_probability", "must be an array (one per teacher)");
+    for (std::size_t m = 0; m < per_teacher.size(); ++m)
+      r.true_beta_probability.push_back(numbers(per_teacher[m], "record.true_beta_probability[" + std::to_string(m) + "]"));
+  }
   const nlohmann::json& codes = member(d, "record", "codes");
   if (!codes.is_array()) throw ScenarioError("record.codes", "must be an array");
   r.codes.reserve(codes.size());
@@ -179,6 +189,12 @@ void check_record(const ExperimentConfig& cfg, const EpisodeRecord& r) {
     if (c >= codes) throw ScenarioError(what, "step code " + std::to_string(c) + " is not an action of the scenario");
   if (r.utility_estimate.size() != cfg.scenario.items.size() || r.arm_value_estimate.size() != cfg.scenario.arms.size())
     throw ScenarioError(what, "its estimates do not match the scenario's items and arms");
+  const bool hidden = beta_profile_count(cfg.scenario.teachers) > 1.0;
+  if (r.true_beta_probability.size() != (hidden ? cfg.scenario.teachers.size() : 0))
+    throw ScenarioError(what, "its probabilities of the true betas are not one list per teacher (some betas unknown) or none (all known)");
+  for (std::size_t m = 0; m < r.true_beta_probability.size(); ++m)
+    if (r.true_beta_probability[m].size() != (cfg.scenario.teachers[m].beta_unknown() ? r.codes.size() : 0))
+      throw ScenarioError(what, "its probabilities of teacher " + cfg.scenario.teachers[m].name + "'s true beta are not one per step (unknown beta) or none (known)");
 }
 
 }  // namespace hublab

@@ -30,7 +30,10 @@ Scenario rationality_study_scenario(const std::vector<double>& betas) {
   for (std::size_t m = 0; m < betas.size(); ++m) {
     std::string name = "teacher ";
     name += std::to_string(m + 1);
-    sc.teachers.push_back({name, betas[m], 0.0});
+    Teacher t;
+    t.name = name;
+    t.beta = betas[m];
+    sc.teachers.push_back(t);
   }
   sc.utility_levels.assign(sc.items.size(), {0.0, 2.0, 4.0, 6.0, 8.0, 10.0});
   sc.prior = Prior{};

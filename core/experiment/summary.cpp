@@ -92,6 +92,11 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
   ExperimentSummary out;
   out.steps = steps;
   out.discount = sc.discount;
+  out.unknown_betas = grid.has_unknown_betas();
+  for (int m = 0; m < sc.num_teachers(); ++m)
+    if (out.expert_teacher < 0 || sc.teachers[static_cast<std::size_t>(m)].beta > sc.teachers[static_cast<std::size_t>(out.expert_teacher)].beta)
+      out.expert_teacher = m;
+  const std::size_t expert_code = static_cast<std::size_t>(k_arms + out.expert_teacher);
   for (const auto& t : tasks) out.tasks.push_back(t.name);
 
   // values[p][metric][task] -> per-episode values
@@ -108,6 +113,8 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
     for (std::size_t j = 0; j < points; ++j) c.t.push_back(std::min(steps, static_cast<int>(j + 1) * bin));
     for (auto* v : {&c.expected_reward, &c.discounted_cumulative, &c.best_arm, &c.query}) v->assign(points, 0.0);
     c.action.assign(static_cast<std::size_t>(n_codes), std::vector<double>(points, 0.0));
+    if (out.unknown_betas)
+      for (const auto& t : sc.teachers) c.true_beta_probability.emplace_back(t.beta_unknown() ? points : 0, 0.0);
   }
 
   const int window = std::min(100, steps);
@@ -117,6 +124,11 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
     if (pi == policy_index.end()) throw std::invalid_argument("record of unknown policy " + rec.policy);
     if (ti == task_index.end()) throw std::invalid_argument("record of unknown task " + rec.task);
     if (static_cast<int>(rec.codes.size()) != steps) throw std::invalid_argument("record with a step count other than the experiment's");
+    if (rec.true_beta_probability.size() != (out.unknown_betas ? sc.teachers.size() : 0))
+      throw std::invalid_argument("record without one list of probabilities of the true beta per teacher (some betas are unknown) or with them (none is)");
+    for (std::size_t m = 0; m < rec.true_beta_probability.size(); ++m)
+      if (rec.true_beta_probability[m].size() != (sc.teachers[m].beta_unknown() ? rec.codes.size() : 0))
+        throw std::invalid_argument("record without one probability of " + sc.teachers[m].name + "'s true beta per step");
     const TaskFacts& f = facts[ti->second];
     PolicySummary& ps = summaries[pi->second];
     ++ps.episodes;
@@ -137,6 +149,8 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
       ps.curves.best_arm[ts] += best ? 1.0 : 0.0;
       ps.curves.query[ts] += arm ? 0.0 : 1.0;
       ps.curves.action[static_cast<std::size_t>(code)][ts] += 1.0;
+      for (std::size_t m = 0; m < rec.true_beta_probability.size(); ++m)
+        if (!rec.true_beta_probability[m].empty()) ps.curves.true_beta_probability[m][ts] += rec.true_beta_probability[m][static_cast<std::size_t>(t)];
       if (!arm) queries_by_teacher[pi->second][static_cast<std::size_t>(code - k_arms)] += 1.0;
       best_all += best;
       q_all += !arm;
@@ -166,6 +180,11 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
       c.discounted_cumulative[j] /= n;
       for (auto* v : {&c.expected_reward, &c.best_arm, &c.query}) (*v)[j] /= in_bin;
       for (auto& row : c.action) row[j] /= in_bin;
+      if (out.unknown_betas) {
+        for (auto& row : c.true_beta_probability)
+          if (!row.empty()) row[j] /= in_bin;
+        c.expert_share.push_back(c.query[j] > 0.0 ? c.action[expert_code][j] / c.query[j] : std::nan(""));
+      }
     }
     for (std::size_t m = 0; m < nm; ++m) {
       std::vector<double> task_means, all;
@@ -227,6 +246,12 @@ nlohmann::json summary_to_json(const ExperimentSummary& s, const Scenario& sc) {
                      std::to_string(kMaxCurvePoints) + " steps, one point per bin of curve_bin steps (the mean over the bin; "
                      "discounted_cumulative at its last step), curve_t the last step of each point"}};
   doc["curve_bin"] = curve_bin_width(s.steps);
+  if (s.unknown_betas) {
+    doc["unknown_betas"] = true;
+    doc["expert_teacher"] = sc.teachers[static_cast<std::size_t>(s.expert_teacher)].name;
+    doc["conventions"]["true_beta_probability"] = "per teacher (empty for a known beta), per point: the agents' mean exact posterior probability of its true beta";
+    doc["conventions"]["expert_share"] = "per point, the share of queries that went to expert_teacher (the highest true beta); null without queries";
+  }
   json policies = json::object();
   for (const auto& p : s.policies) {
     json pj;
@@ -251,6 +276,12 @@ nlohmann::json summary_to_json(const ExperimentSummary& s, const Scenario& sc) {
                     {"best_arm", p.curves.best_arm},
                     {"query", p.curves.query},
                     {"action", p.curves.action}};
+    if (s.unknown_betas) {
+      pj["curves"]["true_beta_probability"] = p.curves.true_beta_probability;
+      json share = json::array();  // NaN (a point without queries) as null
+      for (double x : p.curves.expert_share) share.push_back(std::isnan(x) ? json(nullptr) : json(x));
+      pj["curves"]["expert_share"] = share;
+    }
     policies[p.label] = pj;
   }
   doc["policies"] = policies;

@@ -53,6 +53,12 @@ struct Curves {
   std::vector<double> best_arm;               // frequency of pulling a best arm
   std::vector<double> query;                  // frequency of querying
   std::vector<std::vector<double>> action;    // [code][t]: frequency of each step code
+  // With some betas unknown (else empty): per teacher, the agents' mean
+  // posterior probability of its true beta (empty for a known one), and the
+  // share of the point's queries that went to the expert (the teacher of the
+  // highest true beta; NaN without queries).
+  std::vector<std::vector<double>> true_beta_probability;
+  std::vector<double> expert_share;
 };
 
 struct PolicySummary {
@@ -78,6 +84,8 @@ struct PairedDifference {
 struct ExperimentSummary {
   int steps = 0;
   double discount = 1.0;
+  bool unknown_betas = false;  // some teacher's beta is hidden (the curves then hold the beta figures)
+  int expert_teacher = -1;     // the teacher of the highest true beta (the lowest index on ties)
   std::vector<std::string> tasks;
   std::vector<PolicySummary> policies;
   std::vector<PairedDifference> paired;  // every pair of policies, discounted and undiscounted return

@@ -76,8 +76,7 @@ Observation HubModel::sample_observation(const HubState& s, int action, Rng& rng
   obs.pair = static_cast<int>(rng.categorical(pair_probabilities_));
   const auto& q = scenario_->query_profile[static_cast<std::size_t>(obs.pair)];
   const auto& u = grid_->utilities();
-  const double p = prefer_second_probability(scenario_->teachers[static_cast<std::size_t>(obs.teacher)].beta,
-                                             u(s.utility, q.first), u(s.utility, q.second));
+  const double p = prefer_second_probability(grid_->teacher_beta(s.utility, obs.teacher), u(s.utility, q.first), u(s.utility, q.second));
   obs.label = rng.bernoulli(p) ? 1 : 0;
   return obs;
 }
@@ -93,7 +92,7 @@ double HubModel::observation_probability(const HubState& s, int action, const Ob
   if (selection_ == Selection::Specific && obs.teacher != teacher_of(action)) return 0.0;
   const auto& q = scenario_->query_profile[static_cast<std::size_t>(obs.pair)];
   const auto& u = grid_->utilities();
-  const double beta = scenario_->teachers[static_cast<std::size_t>(obs.teacher)].beta;
+  const double beta = grid_->teacher_beta(s.utility, obs.teacher);
   const double u_first = u(s.utility, q.first), u_second = u(s.utility, q.second);
   // Label 0 as sigmoid of the negated gap, not 1 - p: exact for large beta.
   const double p_label = obs.label == 1 ? prefer_second_probability(beta, u_first, u_second)

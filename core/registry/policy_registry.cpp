@@ -1,6 +1,7 @@
 #include "registry/policy_registry.h"
 
 #include "ats/ats_policy.h"
+#include "ats/estimate_then_plan.h"
 #include "policy/baselines.h"
 #include "policy/myopic.h"
 #include "policy/naive.h"
@@ -15,6 +16,7 @@ const std::vector<PolicyEntry>& entries() {
   static const std::vector<PolicyEntry> all = {
       random_policy_entry(),  random_arms_policy_entry(), naive_policy_entry(),         oracle_policy_entry(),
       myopic_policy_entry(),  ats_policy_entry(),         ats_general_policy_entry(),   ats_posterior_policy_entry(),
+      estimate_then_plan_policy_entry(),
   };
   return all;
 }

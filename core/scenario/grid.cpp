@@ -21,6 +21,17 @@ HypothesisGrid::HypothesisGrid(const Scenario& scenario)
     strides_.push_back(count);
     count *= lv.size();
   }
+  plain_utility_vectors_ = count;
+  for (const auto& t : scenario.teachers) {
+    beta_strides_.push_back(count);
+    if (!t.beta_unknown()) {
+      beta_values_.push_back({t.beta});
+      continue;
+    }
+    beta_values_.push_back(t.beta_candidates);
+    true_beta_offset_ += beta_candidate_index(t).value_or(0) * count;
+    count *= t.beta_candidates.size();
+  }
   utilities_.resize(static_cast<Eigen::Index>(count), num_items_);
   for (std::size_t v = 0; v < count; ++v)
     for (int i = 0; i < num_items_; ++i)
@@ -37,9 +48,14 @@ int HypothesisGrid::level_of(std::size_t v, int item) const {
   return static_cast<int>((v / strides_[i]) % levels_[i].size());
 }
 
+int HypothesisGrid::beta_level_of(std::size_t h, int teacher) const {
+  const auto m = static_cast<std::size_t>(teacher);
+  return beta_values_[m].size() == 1 ? 0 : static_cast<int>((h / beta_strides_[m]) % beta_values_[m].size());
+}
+
 std::optional<std::uint32_t> HypothesisGrid::find_utility(const std::vector<double>& values) const {
   if (values.size() != static_cast<std::size_t>(num_items_)) return std::nullopt;
-  std::size_t index = 0;
+  std::size_t index = true_beta_offset_;
   for (std::size_t i = 0; i < values.size(); ++i) {
     std::optional<std::size_t> level;
     for (std::size_t l = 0; l < levels_[i].size(); ++l)
@@ -99,9 +115,9 @@ HubState HypothesisGrid::state_from_index(std::uint64_t one_based_index) const {
   // which the modulus discards).
   std::uint64_t rest = one_based_index - 1;
   HubState state;
-  const std::uint64_t nu = num_utility_vectors();
+  const std::uint64_t nu = plain_utility_vectors_;
   const std::uint64_t nd = num_distributions();
-  state.utility = static_cast<std::uint32_t>(rest % nu);
+  state.utility = static_cast<std::uint32_t>(rest % nu + true_beta_offset_);
   rest /= nu;
   for (int k = 0; k < num_arms_; ++k) {
     state.arms.push_back(static_cast<std::uint32_t>(rest % nd));

@@ -4,8 +4,16 @@
 //
 // A state of the HUB-POMDP (Definition 4.1) is a utility vector and one
 // distribution per arm. It is stored as indices: `utility` into the table of
-// utility vectors (mixed radix, first item fastest) and `arms[k]` into the
-// shared list of candidate distributions.
+// utility hypotheses and `arms[k]` into the shared list of candidate
+// distributions.
+//
+// A utility hypothesis is a utility vector and, when some teachers'
+// rationality is unknown (Teacher::beta_candidates), one candidate beta for
+// each of them: the answers' likelihood depends on both, and on nothing else,
+// so they form one factor of the belief. Its index is mixed radix, the items'
+// level indices first (first item fastest), then the unknown teachers'
+// candidate indices (first teacher fastest). With every beta known the
+// hypotheses are exactly the utility vectors.
 #pragma once
 
 #include <Eigen/Core>
@@ -35,30 +43,47 @@ class HypothesisGrid {
 
   int num_items() const { return num_items_; }
   int num_arms() const { return num_arms_; }
+  // The number of utility hypotheses |U|: utility vectors times beta profiles.
   std::size_t num_utility_vectors() const { return static_cast<std::size_t>(utilities_.rows()); }
+  // The number of beta profiles B (1 when every teacher's beta is known).
+  std::size_t num_beta_profiles() const { return num_utility_vectors() / plain_utility_vectors_; }
+  bool has_unknown_betas() const { return num_beta_profiles() > 1; }
+  // Teacher m's rationality under utility hypothesis h: its beta when known,
+  // else the candidate h names.
+  double teacher_beta(std::size_t h, int teacher) const {
+    const auto& c = beta_values_[static_cast<std::size_t>(teacher)];
+    return c.size() == 1 ? c[0] : c[(h / beta_strides_[static_cast<std::size_t>(teacher)]) % c.size()];
+  }
+  // The index of that candidate among the teacher's beta_candidates (0 when known).
+  int beta_level_of(std::size_t h, int teacher) const;
+  // The teacher's candidate betas (one value, its beta, when known).
+  const std::vector<double>& beta_values(int teacher) const { return beta_values_[static_cast<std::size_t>(teacher)]; }
   std::size_t num_distributions() const { return static_cast<std::size_t>(distributions_.rows()); }
 
-  // Row v is utility vector v (one column per item).
+  // Row h is utility hypothesis h's utility vector (one column per item).
   const Eigen::MatrixXd& utilities() const { return utilities_; }
   // Row d is candidate distribution d (one column per item).
   const RowMajorMatrix& distributions() const { return distributions_; }
-  // The level index of item i in utility vector v.
+  // The level index of item i in utility hypothesis v.
   int level_of(std::size_t v, int item) const;
   const std::vector<double>& levels(int item) const { return levels_[static_cast<std::size_t>(item)]; }
 
+  // The hypothesis of these utility values and the teachers' true betas.
   std::optional<std::uint32_t> find_utility(const std::vector<double>& values) const;
   std::optional<std::uint32_t> find_distribution(const std::vector<double>& probabilities) const;
 
   // The state of a task. Throws ScenarioError (field `field`) if it is off the grid.
   HubState state_of(const Task& task, const std::string& field = "task") const;
-  // The task (values) of a state.
+  // The task (values) of a state. A task holds no betas: the world's are the
+  // teachers' `beta`, and state_of(task_of(s)) == s only for those.
   Task task_of(const HubState& state, std::string name) const;
 
-  // Number of joint states |U| * D^K (a double: it overflows integers quickly).
+  // Number of joint states |U| * D^K, |U| counting utility hypotheses (a double: it overflows integers quickly).
   double joint_size() const;
   // The paper's decoding of a 1-based state index s (PROTOCOL.md section 1):
   // i = s - 1, r = i mod joint_size, utility = r mod |U|, and the remaining
-  // quotient is the arm indices in mixed radix, first arm fastest.
+  // quotient is the arm indices in mixed radix, first arm fastest. Here |U|
+  // counts utility vectors alone; the betas are the teachers' true ones.
   HubState state_from_index(std::uint64_t one_based_index) const;
 
   // Expected utility dot(u, d_k) of pulling arm k in `state`.
@@ -71,6 +96,10 @@ class HypothesisGrid {
   int num_arms_ = 0;
   std::vector<std::vector<double>> levels_;
   std::vector<std::size_t> strides_;
+  std::size_t plain_utility_vectors_ = 1;         // utility vectors, without beta profiles
+  std::vector<std::vector<double>> beta_values_;  // [teacher]: candidates, or {beta} when known
+  std::vector<std::size_t> beta_strides_;         // [teacher]: the place value of its candidate index (unknown teachers)
+  std::size_t true_beta_offset_ = 0;              // the hypothesis index's part for the true betas
   Eigen::MatrixXd utilities_;
   RowMajorMatrix distributions_;
 };

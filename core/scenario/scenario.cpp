@@ -1,6 +1,7 @@
 #include "scenario/scenario.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 
 namespace hublab {
@@ -68,14 +69,49 @@ double utility_vector_count(const std::vector<std::vector<double>>& utility_leve
   return count;
 }
 
+std::optional<std::size_t> beta_candidate_index(const Teacher& t) {
+  for (std::size_t c = 0; c < t.beta_candidates.size(); ++c)
+    if (std::abs(t.beta_candidates[c] - t.beta) <= 1e-9) return c;
+  return std::nullopt;
+}
+
+double prior_mean_beta(const Teacher& t) {
+  if (!t.beta_unknown()) return t.beta;
+  double total = 0.0, weighted = 0.0;
+  for (std::size_t c = 0; c < t.beta_candidates.size(); ++c) {
+    const double w = t.beta_prior.empty() ? 1.0 : t.beta_prior[c];
+    total += w;
+    weighted += w * t.beta_candidates[c];
+  }
+  return weighted / total;
+}
+
+Scenario with_hidden_betas(Scenario sc, const std::vector<double>& candidates) {
+  sc.name += "-hidden-betas";
+  for (auto& t : sc.teachers) {
+    t.beta_candidates = candidates;
+    t.beta_prior.clear();
+  }
+  return sc;
+}
+
+double beta_profile_count(const std::vector<Teacher>& teachers) {
+  double count = 1.0;
+  for (const auto& t : teachers)
+    if (t.beta_unknown()) count *= static_cast<double>(t.beta_candidates.size());
+  return count;
+}
+
 GridCounts grid_counts(const Scenario& sc) {
   GridCounts g;
-  g.utility_vectors = utility_vector_count(sc.utility_levels);
+  g.utility_vectors = utility_vector_count(sc.utility_levels) * beta_profile_count(sc.teachers);
   g.distributions = sc.arm_resolution > 0 ? simplex_grid_size(sc.num_items(), sc.arm_resolution) : static_cast<double>(sc.arm_distributions.size());
   g.items = sc.num_items();
   g.arms = sc.num_arms();
   g.teachers = sc.num_teachers();
   for (const auto& levels : sc.utility_levels) g.max_levels = std::max(g.max_levels, static_cast<double>(levels.size()));
+  for (const auto& t : sc.teachers)
+    g.max_beta_candidates = std::max(g.max_beta_candidates, static_cast<double>(t.beta_candidates.size()));
   g.pairs = sc.query_profile.empty() ? g.items * (g.items - 1.0) : static_cast<double>(sc.query_profile.size());
   return g;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,10 +12,19 @@ namespace hublab {
 
 // A Boltzmann-rational teacher: prefers item i over j with probability
 // sigmoid(beta * (u_i - u_j)); each query costs `cost` (subtracted from reward).
+//
+// The agents know `beta` unless `beta_candidates` is given: then the teacher's
+// rationality is part of the hidden state (the paper's footnote in section
+// 4.2), one of the candidates with the prior `beta_prior`, and `beta` is the
+// simulated world's true value, which must be one of the candidates (as a
+// task's utilities must lie on the grid). Only the environment reads it then.
 struct Teacher {
   std::string name;
   double beta = 0.0;  // rationality, >= 0 (0: answers uniformly at random)
   double cost = 0.0;  // query cost, >= 0
+  std::vector<double> beta_candidates;  // empty: beta is known; else at least 2, strictly increasing, each >= 0
+  std::vector<double> beta_prior;       // one weight per candidate (empty: uniform)
+  bool beta_unknown() const { return !beta_candidates.empty(); }
 };
 
 // One ordered comparison the query profile can pose. The answer (label) is 1
@@ -90,13 +100,31 @@ double simplex_grid_size(int num_items, int resolution);
 // as a double for the same reason.
 double utility_vector_count(const std::vector<std::vector<double>>& utility_levels);
 
+// The index of the teacher's true beta among its candidates (within 1e-9,
+// as grid values are compared); nullopt when it is none of them or known.
+std::optional<std::size_t> beta_candidate_index(const Teacher& teacher);
+
+// What an agent takes the teacher's beta to be before any answer: its beta
+// when known, else the prior mean of its candidates (never the hidden truth).
+double prior_mean_beta(const Teacher& teacher);
+
+// `scenario` with every teacher's rationality hidden among `candidates`
+// (uniform prior) and "-hidden-betas" added to its name. The true betas stay
+// the scenario's: validate_scenario then requires each to be a candidate.
+Scenario with_hidden_betas(Scenario scenario, const std::vector<double>& candidates);
+
+// The number of beta profiles B: the product of the unknown teachers'
+// candidate counts (1 when every beta is known).
+double beta_profile_count(const std::vector<Teacher>& teachers);
+
 // The sizes that decide a HUB's memory, as doubles (sizing never overflows):
-// |U| utility vectors, D candidate distributions per arm, N items, K arms,
+// |U| utility hypotheses (utility vectors times beta profiles), D candidate distributions per arm, N items, K arms,
 // M teachers, |Q| query pairs. D is counted from arm_resolution when the list
 // is generated, so the counts can be taken before the list exists.
 struct GridCounts {
   double utility_vectors = 0, distributions = 0, items = 0, arms = 0, teachers = 0, pairs = 0;
   double max_levels = 0;  // the most utility levels of any item
+  double max_beta_candidates = 1;  // the most candidate betas of any teacher (1: known)
 };
 GridCounts grid_counts(const Scenario& scenario);
 

@@ -168,12 +168,18 @@ Scenario scenario_from_json(const json& doc, const ValidationLimits& limits) {
   const json& teachers = array(doc["teachers"], "teachers");
   for (std::size_t m = 0; m < teachers.size(); ++m) {
     const std::string f = at("teachers", m);
-    require_keys(teachers[m], f, {"name", "beta", "cost"});
+    require_keys(teachers[m], f, {"name", "beta", "cost", "beta_candidates", "beta_prior"});
     if (!teachers[m].contains("beta")) throw ScenarioError(f + ".beta", "is required");
     Teacher t;
     t.name = teachers[m].contains("name") ? string(teachers[m]["name"], f + ".name") : "teacher " + std::to_string(m + 1);
     t.beta = number(teachers[m]["beta"], f + ".beta");
     t.cost = teachers[m].contains("cost") ? number(teachers[m]["cost"], f + ".cost") : 0.0;
+    if (teachers[m].contains("beta_candidates")) t.beta_candidates = numbers(teachers[m]["beta_candidates"], f + ".beta_candidates");
+    if (teachers[m].contains("beta_prior")) {
+      if (!teachers[m].contains("beta_candidates")) throw ScenarioError(f + ".beta_prior", "needs beta_candidates (a prior over which values?)");
+      const json& prior = teachers[m]["beta_prior"];
+      if (!(prior.is_string() && prior.get<std::string>() == "uniform")) t.beta_prior = numbers(prior, f + ".beta_prior");
+    }
     sc.teachers.push_back(t);
   }
   if (doc.contains("discount")) sc.discount = number(doc["discount"], "discount");
@@ -212,7 +218,14 @@ json scenario_to_json(const Scenario& sc) {
   doc["items"] = sc.items;
   doc["arms"] = sc.arms;
   doc["teachers"] = json::array();
-  for (const auto& t : sc.teachers) doc["teachers"].push_back({{"name", t.name}, {"beta", t.beta}, {"cost", t.cost}});
+  for (const auto& t : sc.teachers) {
+    json teacher = {{"name", t.name}, {"beta", t.beta}, {"cost", t.cost}};
+    if (t.beta_unknown()) {
+      teacher["beta_candidates"] = t.beta_candidates;
+      teacher["beta_prior"] = t.beta_prior.empty() ? json("uniform") : json(t.beta_prior);
+    }
+    doc["teachers"].push_back(std::move(teacher));
+  }
   doc["discount"] = sc.discount;
   doc["steps"] = sc.steps;
   doc["query_profile"] = json::array();

@@ -85,7 +85,26 @@ void validate_grid(const Scenario& sc, const ValidationLimits& limits) {
     if (seen.size() != sc.arm_distributions.size()) throw ScenarioError("grid.arm_distributions", "contains a distribution twice");
   }
   check_belief_memory(belief_memory_bytes(sc), limits);
-  if (utility_vector_count(sc.utility_levels) > 4.0e9) throw ScenarioError("grid.utility_levels", "more than 2^32 utility vectors");
+  if (grid_counts(sc).utility_vectors > 4.0e9)
+    throw ScenarioError("grid.utility_levels", "more than 2^32 utility hypotheses (utility vectors times the unknown teachers' beta candidates)");
+}
+
+// An unknown rationality: candidates strictly increasing and >= 0, the prior
+// one weight each, and the true beta one of them with positive prior (else it
+// could never be learned).
+void validate_beta_candidates(const Teacher& t, const std::string& f) {
+  if (!t.beta_unknown()) return;
+  const auto& c = t.beta_candidates;
+  if (c.size() < 2) throw ScenarioError(f + ".beta_candidates", "needs at least 2 values (a known beta is given as beta alone)");
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    require_finite(c[i], at(f + ".beta_candidates", i));
+    if (c[i] < 0.0) throw ScenarioError(at(f + ".beta_candidates", i), "rationality must be >= 0");
+    if (i > 0 && !(c[i] > c[i - 1])) throw ScenarioError(at(f + ".beta_candidates", i), "candidates must be strictly increasing");
+  }
+  if (!t.beta_prior.empty()) require_weights(t.beta_prior, c.size(), f + ".beta_prior");
+  const auto truth = beta_candidate_index(t);
+  if (!truth) throw ScenarioError(f + ".beta", "the true beta must be one of beta_candidates");
+  if (!t.beta_prior.empty() && t.beta_prior[*truth] == 0.0) throw ScenarioError(f + ".beta", "the true beta has zero prior probability");
 }
 
 void validate_prior(const Scenario& sc) {
@@ -185,6 +204,7 @@ void validate_scenario(const Scenario& sc, const ValidationLimits& limits) {
     if (!teacher_names.insert(t.name).second) throw ScenarioError(f + ".name", "duplicate name \"" + t.name + "\"");
     require_finite(t.beta, f + ".beta");
     if (t.beta < 0.0) throw ScenarioError(f + ".beta", "rationality must be >= 0");
+    validate_beta_candidates(t, f);
     require_finite(t.cost, f + ".cost");
     if (t.cost < 0.0) throw ScenarioError(f + ".cost", "query cost must be >= 0");
   }

@@ -29,6 +29,7 @@
 #include "runner/results_file.h"
 #include "scenario/scenario_error.h"
 #include "scenario/task_select.h"
+#include "scenario/validate.h"
 
 namespace hublab::cli {
 namespace {
@@ -54,6 +55,8 @@ struct ExperimentArgs {
   // scenario's), then multiplied by cost_scale.
   std::vector<double> costs;
   double cost_scale = 1.0;
+  // Section 2 of issue 10: every teacher's beta hidden among these candidates (empty: known).
+  std::vector<double> hidden_betas;
 };
 
 // The default results folder's name for a scenario name: letters, digits,
@@ -114,6 +117,14 @@ int experiment(const ExperimentArgs& a) {
   ExperimentConfig cfg;
   cfg.scenario = load_scenario(a.scenario, limits_from(a.memory_limit));
   scale_costs(cfg.scenario, a.costs, a.cost_scale);
+  if (!a.hidden_betas.empty()) {
+    cfg.scenario = with_hidden_betas(cfg.scenario, a.hidden_betas);
+    try {
+      validate_scenario(cfg.scenario, limits_from(a.memory_limit));
+    } catch (const ScenarioError& e) {  // said in the option's terms
+      throw ScenarioError("--hide-betas", e.field() + ": " + e.reason());
+    }
+  }
   cfg.tasks = select_tasks(cfg.scenario, a.tasks);
   cfg.policies = a.policies.empty() ? suite_policies(cfg.scenario, a.suite) : a.policies;
   std::vector<std::string> sorted = cfg.policies;
@@ -368,6 +379,10 @@ void add_experiment_commands(CLI::App& app, Action& action) {
   cmd->add_option("-t,--tasks", a.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
   cmd->add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, 1'000'000));
   cmd->add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, 10'000'000));
+  cmd->add_option("--hide-betas", a.hidden_betas,
+                  "Hide every teacher's beta among these candidates (uniform prior; each true beta must be one): the agents "
+                  "learn who is an expert. Results go to results/<scenario>-hidden-betas")
+      ->expected(2, 64);
   cmd->add_option("-s,--seed", a.seed, "Master seed: with the task and run it fixes each episode")->capture_default_str()->check(seed_up_to());
   cmd->add_option("-j,--jobs", a.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
   cmd->add_option("-o,--out", a.out, "Results folder (default: results/<scenario name>)");

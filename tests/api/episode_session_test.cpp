@@ -98,7 +98,7 @@ TEST_CASE("the catalog reports presets, checks scenarios without throwing, and l
   CHECK(check_scenario_text("{", {})["ok"] == false);
   const Scenario sc = load_preset("paper-recommendation");
   const auto policies = policies_json(sc);
-  CHECK(policies.size() == 8);
+  CHECK(policies.size() == 9);
   CHECK(policies[2]["options"][0]["key"] == "T");
   CHECK(policies[2]["options"][0]["max"] == 100'000'000);
   CHECK(suites_json(sc)[0]["policies"].size() == 10);

@@ -32,6 +32,15 @@ Scenario tiny() {
   })");
 }
 
+// tiny() with the teacher's rationality unknown: 0 or 1.5 (truly 1.5), prior
+// 1:1, so an answer also says how far to trust the next: 8 utility hypotheses.
+Scenario tiny_hidden_beta() {
+  Scenario sc = tiny();
+  sc.name = "tiny-hidden-beta";
+  sc.teachers[0].beta_candidates = {0.0, 1.5};
+  return parse_scenario(scenario_to_json(sc).dump());
+}
+
 // P(o | b, a) by summing over the grid states, the slow way.
 double predictive(const HubModel& m, const ProductBelief& b, int action, const Observation& o) {
   double p = 0.0;
@@ -87,8 +96,9 @@ double exact_q(const HubModel& m, const ProductBelief& b, int a, int d, int dept
 }  // namespace
 
 TEST_CASE("the planning model's observations follow the HUB model's (5 standard errors)") {
-  const Scenario sc = testing::irregular_scenario();
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()})
   for (Selection sel : {Selection::Specific, Selection::General}) {
+    INFO(sc.name);
     const HubModel m(sc, sel);
     HubPlanningModel pm(m, m.discount());
     ProductBelief b(m);
@@ -119,7 +129,8 @@ TEST_CASE("the planning model's observations follow the HUB model's (5 standard 
 }
 
 TEST_CASE("history posteriors equal the product belief and give exact predictive probabilities") {
-  const Scenario sc = testing::irregular_scenario();
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()}) {
+  INFO(sc.name);
   const HubModel m(sc, Selection::Specific);
   HistoryPosteriors hp(m);
   ProductBelief b(m);
@@ -138,13 +149,14 @@ TEST_CASE("history posteriors equal the product belief and give exact predictive
     for (int k = 0; k < m.num_arms(); ++k) CHECK(hp.arm_values(node)[k] == Approx(b.arm_value_mean(k)).margin(1e-12));
     CHECK(hp.greedy_arm(node) == b.best_arm());
   }
+  }
 }
 
 TEST_CASE("ats-posterior's root values equal the exact expectimax on a tiny HUB") {
-  const Scenario sc = tiny();
-  const HubModel m(sc, Selection::Specific);
+  for (const Scenario& sc : {tiny(), tiny_hidden_beta()})
   for (int depth : {1, 2}) {
-    INFO("depth " << depth);
+    const HubModel m(sc, Selection::Specific);
+    INFO(sc.name << " depth " << depth);
     const PolicyFactory f(parse_policy_spec("ats-posterior:queries=30000,c=10000,depth=" + std::to_string(depth)), sc);
     auto policy = f.make(PolicyContext{m, 9, 0, sc.steps, nullptr, {}});
     ProductBelief b(m);
@@ -167,7 +179,8 @@ TEST_CASE("ats-posterior's root values equal the exact expectimax on a tiny HUB"
 }
 
 TEST_CASE("myopic takes the action of the best exact one-step lookahead") {
-  const Scenario sc = testing::irregular_scenario();
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()}) {
+  INFO(sc.name);
   const HubModel m(sc, Selection::Specific);
   MyopicPolicy myopic(PolicyContext{m, 1, 0, 20, nullptr, {}});
   ProductBelief b(m);
@@ -196,15 +209,16 @@ TEST_CASE("myopic takes the action of the best exact one-step lookahead") {
     b.update(a, o);
     myopic.observe(a, o);
   }
+  }
 }
 
-TEST_CASE("every ATS variant plays reproducible episodes") {
-  const Scenario sc = testing::irregular_scenario();
+TEST_CASE("every ATS variant plays reproducible episodes, betas known or not") {
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()})
   for (const char* spec : {"ats:queries=200", "ats:queries=200,rollout=best-arm-particle", "ats:queries=200,rollout=random-arm",
                            "ats:queries=200,rollout=random-action", "ats-general:queries=200", "ats-posterior:queries=200",
                            "ats-posterior:queries=200,reuse=1", "ats:queries=200,gamma=1",
                            "ats:queries=200,rollout=best-arm-particle,belief=particles,particles=500", "myopic"}) {
-    INFO(spec);
+    INFO(sc.name << " " << spec);
     const PolicyFactory f(parse_policy_spec(spec), sc);
     const auto m = std::make_shared<const HubModel>(sc, f.selection());
     const auto a = run_episode(f, m, sc.tasks[0], 4, 0, 25);

@@ -18,25 +18,54 @@ namespace {
 // The joint posterior computed the slow way: the prior of each state times the
 // product of the likelihoods of all observations, with the likelihoods written
 // out from the paper's definitions (not taken from the model or the belief).
+// A teacher of unknown rationality adds its candidate to the state: the
+// states are (utility vector, each such teacher's candidate, arms), numbered
+// as scenario/grid.h documents (items' levels, then candidates) only to name
+// them to the belief.
 struct BruteForce {
   const HubModel& m;
   std::vector<HubState> states;
   std::vector<double> weights;
+  std::vector<std::vector<double>> betas;  // [state][teacher]
 
   explicit BruteForce(const HubModel& model) : m(model) {
     const auto& g = m.grid();
-    const auto& prior = m.scenario().prior;
+    const auto& sc = m.scenario();
+    const auto& prior = sc.prior;
     const auto nd = static_cast<std::uint32_t>(g.num_distributions());
-    for (std::uint32_t u = 0; u < g.num_utility_vectors(); ++u)
-      for (std::uint32_t d0 = 0; d0 < nd; ++d0)
-        for (std::uint32_t d1 = 0; d1 < nd; ++d1) {
-          double w = 1.0;
-          for (int i = 0; i < g.num_items(); ++i)
-            w *= prior.utility.empty() ? 1.0 : prior.utility[static_cast<std::size_t>(i)][static_cast<std::size_t>(g.level_of(u, i))];
-          w *= prior.arms.empty() ? 1.0 : prior.arms[0][d0] * prior.arms[1][d1];
-          states.push_back({u, {d0, d1}});
-          weights.push_back(w);
+    std::uint32_t plain = 1;
+    for (const auto& lv : sc.utility_levels) plain *= static_cast<std::uint32_t>(lv.size());
+    // Every beta profile: one candidate index per unknown teacher (known ones: 0), first teacher fastest.
+    std::vector<std::vector<std::size_t>> profiles{{}};
+    for (const auto& t : sc.teachers) {
+      std::vector<std::vector<std::size_t>> next;
+      const std::size_t n = t.beta_unknown() ? t.beta_candidates.size() : 1;
+      for (std::size_t c = 0; c < n; ++c)
+        for (auto p : profiles) {
+          p.push_back(c);
+          next.push_back(p);
         }
+      profiles = next;
+    }
+    for (std::size_t b = 0; b < profiles.size(); ++b)
+      for (std::uint32_t u = 0; u < plain; ++u)
+        for (std::uint32_t d0 = 0; d0 < nd; ++d0)
+          for (std::uint32_t d1 = 0; d1 < nd; ++d1) {
+            double w = 1.0;
+            for (int i = 0; i < g.num_items(); ++i)
+              w *= prior.utility.empty() ? 1.0 : prior.utility[static_cast<std::size_t>(i)][static_cast<std::size_t>(g.level_of(u, i))];
+            w *= prior.arms.empty() ? 1.0 : prior.arms[0][d0] * prior.arms[1][d1];
+            std::vector<double> beta;
+            for (std::size_t t = 0; t < sc.teachers.size(); ++t) {
+              const auto& teacher = sc.teachers[t];
+              const std::size_t c = profiles[b][t];
+              beta.push_back(teacher.beta_unknown() ? teacher.beta_candidates[c] : teacher.beta);
+              if (teacher.beta_unknown() && !teacher.beta_prior.empty()) w *= teacher.beta_prior[c];
+            }
+            states.push_back({static_cast<std::uint32_t>(u + plain * b), {d0, d1}});
+            weights.push_back(w);
+            betas.push_back(beta);
+          }
     normalise();
   }
   void normalise() {
@@ -52,7 +81,7 @@ struct BruteForce {
         lik = g.distributions()(states[s].arms[static_cast<std::size_t>(action)], o.item);
       } else {
         const auto& q = m.scenario().query_profile[static_cast<std::size_t>(o.pair)];
-        const double b = m.scenario().teachers[static_cast<std::size_t>(o.teacher)].beta;
+        const double b = betas[s][static_cast<std::size_t>(o.teacher)];
         const double ui = g.utilities()(states[s].utility, q.first), uj = g.utilities()(states[s].utility, q.second);
         const double p_second = std::exp(b * uj) / (std::exp(b * ui) + std::exp(b * uj));
         lik = o.label == 1 ? p_second : 1.0 - p_second;
@@ -98,12 +127,27 @@ void check_against(const ProductBelief& b, const BruteForce& bf) {
   }
   CHECK(b.probability(b.map_state()) == Approx(bf.weights[best]).margin(tol));
   CHECK(b.entropy() == Approx(h).margin(1e-10));
+  // Each teacher's beta: posterior probability of each candidate, and the mean.
+  for (int t = 0; t < bf.m.num_teachers(); ++t) {
+    const auto& teacher = bf.m.scenario().teachers[static_cast<std::size_t>(t)];
+    const std::vector<double> values = teacher.beta_unknown() ? teacher.beta_candidates : std::vector<double>{teacher.beta};
+    const Eigen::VectorXd marginal = b.beta_marginal(t);
+    REQUIRE(marginal.size() == static_cast<Eigen::Index>(values.size()));
+    double mean = 0;
+    for (std::size_t c = 0; c < values.size(); ++c) {
+      double p = 0;
+      for (std::size_t s = 0; s < bf.states.size(); ++s) p += bf.betas[s][static_cast<std::size_t>(t)] == values[c] ? bf.weights[s] : 0.0;
+      CHECK(marginal[static_cast<Eigen::Index>(c)] == Approx(p).margin(tol));
+      mean += p * values[c];
+    }
+    CHECK(b.mean_beta(t) == Approx(mean).margin(1e-12));
+  }
 }
 
 }  // namespace
 
 TEST_CASE("the product belief equals the brute-force joint posterior (specific and general)") {
-  for (const Scenario& sc : {testing::irregular_scenario(), testing::uniform_scenario()}) {
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::uniform_scenario(), testing::hidden_beta_scenario()}) {
     for (Selection sel : {Selection::Specific, Selection::General}) {
       const HubModel m(sc, sel);
       for (std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {

@@ -5,6 +5,7 @@
 #include "experiment/plan.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
+#include "support/small_scenarios.h"
 
 using namespace hublab;
 
@@ -122,7 +123,7 @@ TEST_CASE("shards partition the plan and configs and records round-trip through 
 }
 
 TEST_CASE("a results record read back is checked, not converted (found by fuzz_results_file)") {
-  const EpisodeRecord good{"random", "figure-1", 0, {0, 1, 2}, 1.5, 2.0, {5.0, 5.0}, {5.0, 5.0}};
+  const EpisodeRecord good{"random", "figure-1", 0, {0, 1, 2}, 1.5, 2.0, {5.0, 5.0}, {5.0, 5.0}, {}};
   nlohmann::json j = record_to_json(good);
   CHECK(record_to_json(record_from_json(j)) == j);
   j["run"] = 2.2e45;  // a JSON float read as an int was undefined behaviour
@@ -160,4 +161,44 @@ TEST_CASE("a results header does not carry the scenario's description") {
   const std::string header = config_to_json(c).dump();
   CHECK(header.size() < 10000);
   CHECK(config_from_json(nlohmann::json::parse(header)).scenario.items == c.scenario.items);
+}
+
+TEST_CASE("with hidden betas a record keeps, per teacher and step, the belief's probability of its true beta") {
+  const Scenario sc = testing::hidden_beta_scenario();
+  const auto m = std::make_shared<const HubModel>(sc, Selection::Specific);
+  const PolicyFactory f(parse_policy_spec("random"), sc);
+  Episode episode(m, f, sc.tasks[0], 5, 0, 40);
+  ProductBelief mirror(*m);
+  std::vector<std::vector<double>> want(3);
+  while (!episode.done()) {
+    const StepTrace& s = episode.step();
+    mirror.update(s.action, s.observation);
+    want[0].push_back(mirror.beta_marginal(0)[1]);  // t1 is truly 0.7, its second candidate
+    want[2].push_back(mirror.beta_marginal(2)[0]);  // t0 truly 0, its first
+  }
+  const EpisodeRecord r = episode.record();
+  REQUIRE(r.true_beta_probability.size() == 3);
+  CHECK(r.true_beta_probability[0] == want[0]);
+  CHECK(r.true_beta_probability[1].empty());  // t2's beta is known
+  CHECK(r.true_beta_probability[2] == want[2]);
+  CHECK(record_to_line(r) == record_to_json(r).dump());
+  const EpisodeRecord back = record_from_json(nlohmann::json::parse(record_to_line(r)));
+  CHECK(back.true_beta_probability == r.true_beta_probability);
+  // A results file's record must carry them exactly so.
+  ExperimentConfig c;
+  c.scenario = sc;
+  c.tasks = sc.tasks;
+  c.policies = {"random"};
+  c.runs = 1;
+  c.steps = 40;
+  CHECK_NOTHROW(check_record(c, back));
+  EpisodeRecord bad = back;
+  bad.true_beta_probability[1].push_back(0.5);
+  CHECK_THROWS_WITH(check_record(c, bad), Catch::Contains("t2's true beta"));
+  bad = back;
+  bad.true_beta_probability.pop_back();
+  CHECK_THROWS_AS(check_record(c, bad), ScenarioError);
+  bad = back;
+  bad.true_beta_probability.clear();
+  CHECK_THROWS_AS(check_record(c, bad), ScenarioError);
 }

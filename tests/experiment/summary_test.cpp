@@ -138,3 +138,32 @@ TEST_CASE("curves past kMaxCurvePoints steps are bin means, with the cumulative 
   CHECK(doc["curve_t"].size() == points);
   CHECK(doc["policies"]["A"]["curves"]["best_arm"].size() == points);
 }
+
+TEST_CASE("with hidden betas: the mean probability of each true beta and the expert's share of queries - by hand") {
+  // hidden_beta_scenario: teachers t1 (0.7, hidden), t2 (2, known: the expert), t0 (0, hidden); codes 2, 3, 4.
+  const Scenario sc = testing::hidden_beta_scenario();
+  EpisodeRecord a = record("A", "t", 0, {2, 3, 0, 3});
+  EpisodeRecord b = record("A", "t", 1, {3, 4, 1, 1});
+  a.true_beta_probability = {{0.5, 0.6, 0.6, 0.7}, {}, {0.5, 0.5, 0.5, 0.5}};
+  b.true_beta_probability = {{0.5, 0.5, 0.5, 0.5}, {}, {0.5, 0.4, 0.3, 0.2}};
+  const ExperimentSummary s = summarize(sc, {sc.tasks[0]}, {"A"}, 4, {a, b});
+  CHECK(s.unknown_betas);
+  CHECK(s.expert_teacher == 1);
+  const Curves& c = s.find("A")->curves;
+  REQUIRE(c.true_beta_probability.size() == 3);
+  CHECK(c.true_beta_probability[0] == std::vector<double>{0.5, 0.55, 0.55, 0.6});
+  CHECK(c.true_beta_probability[1].empty());
+  CHECK(c.true_beta_probability[2][1] == Approx(0.45));
+  CHECK(c.true_beta_probability[2][3] == Approx(0.35));
+  // Step 1: queries to t1 and t2 (half to the expert); 2: to t2 and t0; 3: none; 4: t2 only.
+  REQUIRE(c.expert_share.size() == 4);
+  CHECK(c.expert_share[0] == 0.5);
+  CHECK(c.expert_share[1] == 0.5);
+  CHECK(std::isnan(c.expert_share[2]));
+  CHECK(c.expert_share[3] == 1.0);
+  const auto doc = summary_to_json(s, sc);
+  CHECK(doc["expert_teacher"] == "t2");
+  CHECK(doc["policies"]["A"]["curves"]["expert_share"][2].is_null());
+  // A record without them is refused.
+  CHECK_THROWS_AS(summarize(sc, {sc.tasks[0]}, {"A"}, 4, {record("A", "t", 0, {2, 3, 0, 3})}), std::invalid_argument);
+}

@@ -36,6 +36,21 @@ TEST_CASE("the Boltzmann preference matches equation 1 of the paper") {
   CHECK(HubModel::prefer_second_probability(50.0, -2.0, 8.0) == 1.0);
 }
 
+TEST_CASE("a teacher of unknown rationality answers with the state's beta: the truth's in the world") {
+  const Scenario sc = testing::hidden_beta_scenario();
+  const HubModel m(sc, Selection::Specific);
+  const HubState truth = m.grid().state_of(sc.tasks[0]);
+  const auto& q = sc.query_profile[0];
+  const double gap = sc.tasks[0].utility[static_cast<std::size_t>(q.second)] - sc.tasks[0].utility[static_cast<std::size_t>(q.first)];
+  // t1 is truly 0.7, t0 truly 0 (a coin flip), whatever their candidates.
+  CHECK(m.observation_probability(truth, m.query_action(0), {-1, 0, 1, 0}) == Approx(m.query_pair_probability(0) / (1.0 + std::exp(-0.7 * gap))));
+  CHECK(m.observation_probability(truth, m.query_action(2), {-1, 0, 1, 2}) == Approx(m.query_pair_probability(0) * 0.5));
+  // The same utilities with t1's candidate 3 instead.
+  HubState other = truth;
+  other.utility += 12;  // t1's candidate index 1 -> 2
+  CHECK(m.observation_probability(other, m.query_action(0), {-1, 0, 1, 0}) == Approx(m.query_pair_probability(0) / (1.0 + std::exp(-3.0 * gap))));
+}
+
 TEST_CASE("observation probabilities sum to one for every state and action - both selection modes") {
   const Scenario sc = testing::irregular_scenario();
   for (Selection sel : {Selection::Specific, Selection::General}) {

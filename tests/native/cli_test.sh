@@ -40,6 +40,12 @@ printf '{"items": ["a",' >broken.json
 expect_error 2 "not valid JSON" -- "$hublab" validate broken.json
 expect_error 2 "policy naive.T" -- "$hublab" run fruit -p naive:T=-3
 expect_error 2 "unknown policy" -- "$hublab" experiment fruit -p bogus -o exp_bad
+# Hidden betas: each true beta must be a candidate, and nothing is written when it is not.
+expect_error 2 "^hublab: error: --hide-betas: teachers\[0\].beta: the true beta must be one of beta_candidates" -- \
+  "$hublab" experiment fruit --hide-betas 1 5 -o exp_hidden_bad
+[ ! -e exp_hidden_bad ] && ok || fail "a refused --hide-betas wrote its folder"
+"$hublab" experiment fruit --hide-betas 0.2 5 -p myopic -r 1 -n 20 -o exp_hidden -q >/dev/null &&
+  grep -q '"true_beta_probability":\[\[' exp_hidden/episodes.jsonl && ok || fail "--hide-betas records the true betas' probabilities"
 [ ! -e exp_bad ] && ok || fail "a rejected experiment created its folder"
 expect_error 2 "run: 0 not in range\|--runs" -- "$hublab" experiment fruit -r 0 -o exp_bad
 expect_error 2 "grid: the exact belief needs" -- "$hublab" validate --memory-limit 0.001 paper-recommendation

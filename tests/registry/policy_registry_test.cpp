@@ -88,7 +88,7 @@ TEST_CASE("every policy lists its options from the getters that parse them") {
   const auto all = list_policies(sc);
   std::vector<std::string> names;
   for (const auto& p : all) names.push_back(p.name);
-  CHECK(names == std::vector<std::string>{"random", "random-arms", "naive", "oracle", "myopic", "ats", "ats-general", "ats-posterior"});
+  CHECK(names == std::vector<std::string>{"random", "random-arms", "naive", "oracle", "myopic", "ats", "ats-general", "ats-posterior", "estimate-then-plan"});
   for (const auto& p : all) {
     INFO(p.name);
     CHECK(!p.summary.empty());
@@ -133,7 +133,9 @@ TEST_CASE("every policy lists its options from the getters that parse them") {
 TEST_CASE("every policy shows what it thinks through inspect()") {
   const Scenario sc = load_preset("paper-recommendation");
   for (const auto& info : list_policies(sc)) {
-    const std::string spec = info.name.rfind("ats", 0) == 0 ? info.name + ":queries=200" : info.name == "naive" ? "naive:T=3" : info.name;
+    const std::string spec = info.name.rfind("ats", 0) == 0 ? info.name + ":queries=200"
+                             : info.name == "naive" || info.name == "estimate-then-plan" ? info.name + ":T=3"
+                                                                                         : info.name;
     INFO(spec);
     const PolicyFactory f(parse_policy_spec(spec), sc);
     const HubModel m(sc, f.selection());

@@ -64,3 +64,31 @@ TEST_CASE("arm values and the best arm") {
   CHECK(grid.arm_value(s, 1) == Approx(1.0));   // (0, 1, 0)
   CHECK(grid.best_arm(s) == 0);
 }
+
+TEST_CASE("unknown betas: hypotheses are the utility vectors times the candidates, items' levels first") {
+  const Scenario sc = testing::hidden_beta_scenario();
+  const HypothesisGrid grid(sc);
+  // 12 utility vectors, t1 of 3 candidates (place value 12), t2 known, t0 of 2 candidates (place value 36).
+  REQUIRE(grid.num_utility_vectors() == 72);
+  CHECK(grid.num_beta_profiles() == 6);
+  CHECK(grid.has_unknown_betas());
+  CHECK_FALSE(HypothesisGrid(testing::irregular_scenario()).has_unknown_betas());
+  CHECK(grid.joint_size() == 72.0 * 6 * 6);
+  const std::size_t h = 5 + 12 * (2 + 3 * 1);  // utility vector 5, t1's beta 3, t0's beta 5
+  for (int i = 0; i < 3; ++i) CHECK(grid.utilities()(static_cast<Eigen::Index>(h), i) == grid.utilities()(5, i));
+  CHECK(grid.level_of(h, 1) == grid.level_of(5, 1));
+  CHECK(grid.teacher_beta(h, 0) == 3.0);
+  CHECK(grid.teacher_beta(h, 1) == 2.0);
+  CHECK(grid.teacher_beta(h, 2) == 5.0);
+  CHECK(grid.beta_level_of(h, 0) == 2);
+  CHECK(grid.beta_level_of(h, 1) == 0);
+  CHECK(grid.beta_level_of(h, 2) == 1);
+  // A task's state carries the teachers' true betas (t1: 0.7, t0: 0); the paper's decoding too.
+  const HubState truth = grid.state_of(sc.tasks[0]);
+  CHECK(grid.teacher_beta(truth.utility, 0) == 0.7);
+  CHECK(grid.teacher_beta(truth.utility, 2) == 0.0);
+  CHECK(truth.utility == *HypothesisGrid(testing::irregular_scenario()).find_utility(sc.tasks[0].utility) + 12u * 1u);
+  const HubState s = grid.state_from_index(1 + 5 + 12 * (3 + 6 * 2));
+  CHECK(s.utility == 5u + 12u);
+  CHECK(grid.state_of(grid.task_of(s, "x")) == s);
+}

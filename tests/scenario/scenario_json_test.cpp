@@ -139,6 +139,28 @@ TEST_CASE("grids too large for the memory limit are rejected - large product gri
   CHECK_THROWS_WITH(validate_scenario(sc, tight), Catch::Contains("grid"));
 }
 
+TEST_CASE("unknown betas: candidates, their prior and the true beta are checked by name") {
+  const auto hidden = [](json& d) { d["teachers"][0]["beta_candidates"] = {0.0, 1.0, 4.0}; };
+  CHECK(field_of_error(hidden) == "(accepted)");
+  CHECK(field_of_error([&](json& d) { hidden(d); d["teachers"][0]["beta_prior"] = {1, 0, 1}; }) == "teachers[0].beta");
+  CHECK(field_of_error([&](json& d) { hidden(d); d["teachers"][0]["beta"] = 2.0; }) == "teachers[0].beta");
+  CHECK(field_of_error([&](json& d) { hidden(d); d["teachers"][0]["beta_prior"] = {1, 1}; }) == "teachers[0].beta_prior");
+  CHECK(field_of_error([&](json& d) { hidden(d); d["teachers"][0]["beta_prior"] = {1, -1, 1}; }) == "teachers[0].beta_prior[1]");
+  CHECK(field_of_error([&](json& d) { hidden(d); d["teachers"][0]["beta_prior"] = "flat"; }) == "teachers[0].beta_prior");
+  CHECK(field_of_error([](json& d) { d["teachers"][0]["beta_candidates"] = {1.0}; }) == "teachers[0].beta_candidates");
+  CHECK(field_of_error([](json& d) { d["teachers"][0]["beta_candidates"] = {1.0, 0.5}; }) == "teachers[0].beta_candidates[1]");
+  CHECK(field_of_error([](json& d) { d["teachers"][0]["beta_candidates"] = {-1.0, 1.0}; }) == "teachers[0].beta_candidates[0]");
+  CHECK(field_of_error([](json& d) { d["teachers"][0]["beta_candidates"] = "some"; }) == "teachers[0].beta_candidates");
+  CHECK(field_of_error([](json& d) { d["teachers"][1]["beta_prior"] = {1, 1}; }) == "teachers[1].beta_prior");
+  const Scenario sc = scenario_from_json([&] { json d = base(); hidden(d); d["teachers"][1]["beta_candidates"] = {3.0, 30.0}; return d; }());
+  CHECK(grid_counts(sc).utility_vectors == 27.0 * 3 * 2);
+  CHECK(prior_mean_beta(sc.teachers[0]) == Approx(5.0 / 3.0));
+  CHECK(prior_mean_beta(sc.teachers[1]) == Approx(16.5));
+  json out = scenario_to_json(sc);
+  CHECK(out["teachers"][0]["beta_prior"] == "uniform");
+  CHECK(scenario_to_json(scenario_from_json(out)) == out);
+}
+
 TEST_CASE("scenario_to_json round-trips every field") {
   json doc = base();
   doc["query_profile"] = {{{"pair", {"z", "x"}}, {"weight", 2.5}}, {{"pair", {"x", "y"}}}};

@@ -21,6 +21,15 @@ Scenario irregular_scenario() {
   })");
 }
 
+Scenario hidden_beta_scenario() {
+  Scenario sc = irregular_scenario();
+  sc.name = "hidden-beta";
+  sc.teachers[0].beta_candidates = {0.0, 0.7, 3.0};
+  sc.teachers[0].beta_prior = {1.0, 2.0, 1.0};
+  sc.teachers[2].beta_candidates = {0.0, 5.0};
+  return parse_scenario(scenario_to_json(sc).dump());  // through the file format, validated
+}
+
 Scenario uniform_scenario() {
   return parse_scenario(R"({
     "name": "uniform",

@@ -99,6 +99,29 @@ test('hublab cost-sweep writes a report that plots return, queries and teacher s
   await close();
 });
 
+test('with --hide-betas the report plots the expert\'s share of queries and how each beta is learned', async () => {
+  const dir = path.join(out, 'hidden');
+  const r = spawnSync(cli, ['experiment', 'fruit', '--hide-betas', '0.2', '1', '5', '-p', 'myopic', 'estimate-then-plan:T=10', 'oracle', '-r', '2', '-n', '60', '-o', dir, '-q'],
+    { encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+  const s = JSON.parse(fs.readFileSync(path.join(dir, 'summary.json'), 'utf8'));
+  assert.equal(s.scenario, 'fruit-hidden-betas');
+  assert.equal(s.expert_teacher, 'expert');
+  assert.equal(s.policies.myopic.curves.true_beta_probability.length, 2);
+  for (const row of s.policies.myopic.curves.true_beta_probability) {
+    assert.equal(row.length, 60);
+    assert.ok(row.every((p) => p >= 0 && p <= 1));
+  }
+  const { page, errors, close } = await newPage(env.browser);
+  await page.goto(pathToFileURL(path.join(dir, 'report.html')).href);
+  await page.waitForFunction(() => /policies\./.test(document.getElementById('report-status').textContent));
+  for (const id of ['plot-expert-share', 'plot-beta-0', 'plot-beta-1']) assert.equal(await page.$$eval(`#${id} canvas`, (c) => c.length), 1, id);
+  assert.match(await page.locator('#plot-expert-share').evaluate((el) => el.parentElement.textContent), /truly expert teacher \(expert\)/);
+  await page.screenshot({ path: shot('report-hidden-betas.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await close();
+});
+
 test('hublab rationality writes a report that plots both estimators\' errors', async () => {
   const dir = path.join(out, 'rationality');
   const r = spawnSync(cli, ['rationality', '--sweep', '-r', '6', '-o', dir, '-q'], { encoding: 'utf8' });

@@ -215,6 +215,17 @@
       linePlot(figure(`Which teacher ${p} asks, per step (the paper's Figure 6)`, `plot-teachers-${names.indexOf(p)}`), x,
         codes.map(([c, i]) => ({ label: c.slice(4), values: smooth(rows[i] ?? []) })), 'rate');
     }
+    if (s.unknown_betas) {
+      // Teachers of unknown rationality (hublab experiment --hide-betas): who is asked, and what the agents learn of each beta.
+      const learners = names.filter((p) => p !== 'oracle');
+      linePlot(figure(`Share of each policy's queries that go to the truly expert teacher (${s.expert_teacher}), per step (gaps: no query)`, 'plot-expert-share'), x,
+        learners.map((p) => ({ label: p, values: s.policies[p].curves.expert_share ?? [] })), 'share', 't', true);   // points: a lone query between gaps is a point
+      teachers.forEach((name, m) => {
+        if (!(s.policies[learners[0]]?.curves.true_beta_probability?.[m]?.length)) return;   // a known beta
+        linePlot(figure(`Posterior probability of ${name}'s true beta, mean over episodes`, `plot-beta-${m}`), x,
+          learners.map((p) => ({ label: p, values: s.policies[p].curves.true_beta_probability[m] })), 'probability');
+      });
+    }
     const l2 = (key) => names.map((p) => s.policies[p].l2?.[key] ?? {});
     barPlot(figure('Utility estimate error ||u_hat - u||_2 at the end: median, quartiles (the paper\'s Figure 5)', 'plot-l2'), names,
       l2('utility_l2').map((q) => q.median), l2('utility_l2').map((q) => q.q25), l2('utility_l2').map((q) => q.q75), 'L2 error');

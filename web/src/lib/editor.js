@@ -53,7 +53,8 @@ export class ScenarioEditor {
     const result = await this.check(JSON.stringify(scenario));
     if (result.ok) {
       const f = result.facts;
-      this.setCheck(`Valid: ${f.items} items, ${f.arms} arms, ${f.teachers} teachers, ${f.utility_vectors} utility vectors x ${f.distributions_per_arm} distributions per arm, ${f.tasks} tasks.`, false);
+      const betas = f.beta_profiles > 1 ? ` x ${f.beta_profiles} combinations of the unknown betas` : '';
+      this.setCheck(`Valid: ${f.items} items, ${f.arms} arms, ${f.teachers} teachers, ${f.utility_vectors} utility vectors${betas} x ${f.distributions_per_arm} distributions per arm, ${f.tasks} tasks.`, false);
     } else {
       this.setCheck(result.message, true);
     }
@@ -83,7 +84,11 @@ export class ScenarioEditor {
     const levels = (i) => (Array.isArray(s.grid?.utility_levels?.[0]) ? s.grid.utility_levels[i] : s.grid?.utility_levels) ?? [];
     let html = `<div class="hx-form-row"><label>Steps ${num('steps', s.steps, 'min="1" max="100000"')}</label><label>Discount ${num('discount', s.discount, 'min="0" max="1"')}</label></div>`;
     html += '<table class="hx-form-table"><caption>Teachers</caption><thead><tr><th scope="col">teacher</th><th scope="col">beta</th><th scope="col">cost</th></tr></thead><tbody>';
-    s.teachers.forEach((t, i) => { html += `<tr><th scope="row">${escapeHtml(t.name ?? `teacher ${i + 1}`)}</th><td>${num(`teachers.${i}.beta`, t.beta, 'min="0" aria-label="beta"')}</td><td>${num(`teachers.${i}.cost`, t.cost, 'min="0" aria-label="cost"')}</td></tr>`; });
+    s.teachers.forEach((t, i) => {
+      // A hidden beta (beta_candidates): the value here is the world's truth, which the agents must learn.
+      const hidden = Array.isArray(t.beta_candidates) ? ` <small>true; hidden among ${escapeHtml(t.beta_candidates.join(', '))}</small>` : '';
+      html += `<tr><th scope="row">${escapeHtml(t.name ?? `teacher ${i + 1}`)}</th><td>${num(`teachers.${i}.beta`, t.beta, 'min="0" aria-label="beta"')}${hidden}</td><td>${num(`teachers.${i}.cost`, t.cost, 'min="0" aria-label="cost"')}</td></tr>`;
+    });
     html += '</tbody></table>';
     if (task) {
       html += `<table class="hx-form-table"><caption>The world "${escapeHtml(task.name ?? '')}": true utilities</caption><tbody>`;
