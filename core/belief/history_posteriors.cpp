@@ -7,6 +7,37 @@
 #include <utility>
 
 namespace hublab {
+namespace {
+
+// What normalising by `total` multiplies each weight by: 1 / total, unless
+// that is not finite (an observation the parent all but rules out can have a
+// total below 1 / DBL_MAX; its inverse would be +inf, turning weights into inf
+// or NaN), in which case 0 says "divide instead". Multiplying lets the adds
+// of the passes below overlap instead of waiting on a division each.
+double inverse_or_zero(double total) {
+  const double inv = 1.0 / total;
+  return std::isfinite(inv) ? inv : 0.0;
+}
+
+// w[i] normalised by `total` (inverse: inverse_or_zero(total)), the one
+// arithmetic every normalisation here uses, so that a factor computed twice
+// has the same bits.
+inline double normalised(double w, double total, double inverse) { return inverse != 0.0 ? w * inverse : w / total; }
+
+// dst[v] = src[v] * likelihood(v) for v < n, and their sum, as four running
+// sums (v mod 4) added pairwise at the end: four chains of adds that overlap,
+// where one sum in v order waits on every add before it.
+template <typename Likelihood>
+double weigh_pass(const double* src, double* dst, std::size_t n, Likelihood likelihood) {
+  double s[4] = {};
+  std::size_t v = 0;
+  for (; v + 4 <= n; v += 4)
+    for (std::size_t j = 0; j < 4; ++j) s[j] += (dst[v + j] = src[v + j] * likelihood(v + j));
+  for (; v < n; ++v) s[0] += (dst[v] = src[v] * likelihood(v));
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
+}  // namespace
 
 HistoryPosteriors::HistoryPosteriors(const HubModel& model)
     : model_(model), nu_(model.grid().num_utility_vectors()), nd_(model.grid().num_distributions()),
@@ -151,21 +182,16 @@ double HistoryPosteriors::derive(int node, int parent, int action, const Observa
 double HistoryPosteriors::bayes(const double* src, double* dst, int action, const Observation& o) const {
   const double total = weigh(src, dst, action, o);
   if (!(total > 0.0)) return 0.0;
-  // Divide, not multiply by 1 / total: an observation the parent all but
-  // rules out can have total below 1 / DBL_MAX (a long episode concentrates an
-  // arm's weights), and its inverse would be +inf, turning weights into
-  // inf or NaN (0 * inf) and every value computed from them into NaN.
   const std::size_t n = model_.is_arm(action) ? nd_ : nu_;
-  for (std::size_t i = 0; i < n; ++i) dst[i] /= total;
+  const double inverse = inverse_or_zero(total);
+  for (std::size_t i = 0; i < n; ++i) dst[i] = normalised(dst[i], total, inverse);
   return total;
 }
 
 double HistoryPosteriors::weigh(const double* src, double* dst, int action, const Observation& o) const {
-  double total = 0.0;
   if (model_.is_arm(action)) {
     const double* lik = item_likelihood_.data() + static_cast<std::size_t>(o.item) * nd_;
-    for (std::size_t i = 0; i < nd_; ++i) total += (dst[i] = src[i] * lik[i]);
-    return total;
+    return weigh_pass(src, dst, nd_, [lik](std::size_t r) { return lik[r]; });
   }
   const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(o.pair)];
   const int winner = o.label == 1 ? q.second : q.first;
@@ -176,14 +202,11 @@ double HistoryPosteriors::weigh(const double* src, double* dst, int action, cons
   const std::uint16_t* lw = level_[static_cast<std::size_t>(winner)].data();
   const std::uint16_t* ll = level_[static_cast<std::size_t>(loser)].data();
   const std::size_t loser_levels = model_.grid().levels(loser).size();
-  const auto& bl = beta_level_[static_cast<std::size_t>(o.teacher)];
-  if (bl.empty()) {  // a known beta
-    for (std::size_t v = 0; v < nu_; ++v) total += (dst[v] = src[v] * table[lw[v] * loser_levels + ll[v]]);
-    return total;
-  }
+  const std::uint16_t* bl = beta_level_[static_cast<std::size_t>(o.teacher)].data();
+  if (beta_level_[static_cast<std::size_t>(o.teacher)].empty())  // a known beta
+    return weigh_pass(src, dst, nu_, [=](std::size_t v) { return table[lw[v] * loser_levels + ll[v]]; });
   const std::size_t level_pairs = model_.grid().levels(winner).size() * loser_levels;
-  for (std::size_t v = 0; v < nu_; ++v) total += (dst[v] = src[v] * table[bl[v] * level_pairs + lw[v] * loser_levels + ll[v]]);
-  return total;
+  return weigh_pass(src, dst, nu_, [=](std::size_t v) { return table[bl[v] * level_pairs + lw[v] * loser_levels + ll[v]]; });
 }
 
 const double* HistoryPosteriors::factor(int node, int f) {
@@ -232,21 +255,38 @@ double HistoryPosteriors::try_derive(int node, int parent, int action, const Obs
 namespace {
 
 // For N items at once, m_i = sum over v of w[v] * col_i[v] in one pass (and,
-// if Divide, w[v] /= total first): N independent sums, each in v order (the
-// same bits as N passes of one sum each), whose adds overlap instead of
-// waiting on one another; the divisions hide behind them.
+// if Divide, w[v] normalised by total first): per item two running sums (even
+// and odd v) added at the end, 2 N independent chains of adds that overlap
+// instead of waiting on one another.
 template <int N, bool Divide>
 void mean_block(double* w, double total, std::size_t n, const double* const* cols, double* means) {
-  double m[N] = {};
-  for (std::size_t v = 0; v < n; ++v) {
-    double x = w[v];
-    if constexpr (Divide) w[v] = x = x / total;
-    for (int i = 0; i < N; ++i) m[i] += x * cols[i][v];
+  double inverse = Divide ? inverse_or_zero(total) : 1.0;
+  if (inverse == 0.0) {  // the rare total whose inverse overflows: divide first, then the plain pass
+    for (std::size_t v = 0; v < n; ++v) w[v] /= total;
+    inverse = 1.0;
   }
-  for (int i = 0; i < N; ++i) means[i] = m[i];
+  double sums[N][2] = {};  // per item, the even and the odd v
+  std::size_t v = 0;
+  for (; v + 2 <= n; v += 2) {
+    double x0 = w[v], x1 = w[v + 1];
+    if (Divide && inverse != 1.0) {
+      w[v] = x0 = x0 * inverse;
+      w[v + 1] = x1 = x1 * inverse;
+    }
+    for (int i = 0; i < N; ++i) {
+      sums[i][0] += x0 * cols[i][v];
+      sums[i][1] += x1 * cols[i][v + 1];
+    }
+  }
+  if (v < n) {
+    double x = w[v];
+    if (Divide && inverse != 1.0) w[v] = x = x * inverse;
+    for (int i = 0; i < N; ++i) sums[i][0] += x * cols[i][v];
+  }
+  for (int i = 0; i < N; ++i) means[i] = sums[i][0] + sums[i][1];
 }
 
-constexpr int kMeanBlock = 8;  // accumulators in registers: 8 of x86-64's 16 (and wasm's locals)
+constexpr int kMeanBlock = 6;  // items per pass, two accumulators each: 12 of x86-64's 16 vector registers (and wasm's locals)
 using MeanKernel = void (*)(double*, double, std::size_t, const double* const*, double*);
 template <bool Divide, std::size_t... I>
 constexpr std::array<MeanKernel, kMeanBlock> mean_kernels(std::index_sequence<I...>) {
@@ -258,7 +298,7 @@ constexpr auto kMeanOnly = mean_kernels<false>(std::make_index_sequence<kMeanBlo
 }  // namespace
 
 void HistoryPosteriors::mean_of_factor(int f, double* w, double total, double* stats) const {
-  // x / 1 is x exactly: a total of 1 needs no division (the bits are the same).
+  // x / 1 is x exactly: a total of 1 needs no normalisation (the bits are the same).
   if (f == 0) {  // E[u], one pass over w per block of items
     const auto& u = model_.grid().utilities();
     for (int first = 0; first < items_; first += kMeanBlock) {
@@ -271,8 +311,10 @@ void HistoryPosteriors::mean_of_factor(int f, double* w, double total, double* s
     return;
   }
   // E[d_k] of arm k = f - 1
-  if (total != 1.0)
-    for (std::size_t r = 0; r < nd_; ++r) w[r] /= total;
+  if (total != 1.0) {
+    const double inverse = inverse_or_zero(total);
+    for (std::size_t r = 0; r < nd_; ++r) w[r] = normalised(w[r], total, inverse);
+  }
   double* mean = stats + mean_d_offset_ + static_cast<std::size_t>(f - 1) * static_cast<std::size_t>(items_);
   const auto& d = model_.grid().distributions();
   for (int i = 0; i < items_; ++i) mean[i] = 0.0;
