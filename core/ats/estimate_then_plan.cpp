@@ -21,19 +21,14 @@ std::vector<double> level_weights(const Scenario& sc, int item) {
   return w;
 }
 
-// The HUB of `model` with every teacher's beta known: the estimates for the
-// unknown ones. The grid's list of distributions is written back (the model's
-// copy of a generated list drops it) so that the new model builds the same grid.
-Scenario with_known_betas(const HubModel& model, const std::vector<double>& betas) {
-  Scenario sc = model.scenario();
+// The HUB of `model` planned with `betas` as if known. The grid's list of
+// distributions is written back (the model's copy of a generated list drops
+// it) so that the new model builds the same grid.
+Scenario estimated_hub(const HubModel& model, const std::vector<double>& betas) {
+  Scenario sc = with_known_betas(model.scenario(), betas);
   if (sc.arm_distributions.empty()) {
     const auto& d = model.grid().distributions();
     for (Eigen::Index r = 0; r < d.rows(); ++r) sc.arm_distributions.emplace_back(d.row(r).begin(), d.row(r).end());
-  }
-  for (std::size_t m = 0; m < sc.teachers.size(); ++m) {
-    sc.teachers[m].beta = betas[m];
-    sc.teachers[m].beta_candidates.clear();
-    sc.teachers[m].beta_prior.clear();
   }
   sc.tasks.clear();  // the planner needs no world
   return sc;
@@ -103,7 +98,7 @@ void EstimateThenPlanPolicy::estimate_and_plan() {
     else if (te.defined && gap > 0.0) betas_.push_back(std::max(0.0, te.beta_hat) / gap);
     else betas_.push_back(prior_mean_beta(t));
   }
-  estimated_model_ = std::make_shared<const HubModel>(with_known_betas(model_, betas_), Selection::Specific);
+  estimated_model_ = std::make_shared<const HubModel>(estimated_hub(model_, betas_), Selection::Specific);
   belief_ = std::make_unique<ProductBelief>(*estimated_model_);
   for (const auto& [action, obs] : history_) belief_->update(action, obs);
   history_.clear();
@@ -144,9 +139,7 @@ PolicyEntry estimate_then_plan_policy_entry() {
             o.planner = inner.configure(inner_options, sc);  // the estimated HUB has the same shape as `sc`
             PolicyRecipe r{[o](const PolicyContext& ctx) { return std::make_unique<EstimateThenPlanPolicy>(ctx, o); }};
             // The planner's, plus the second model and belief (over utility vectors alone).
-            Scenario known = sc;
-            for (auto& t : known.teachers) t.beta_candidates.clear(), t.beta_prior.clear();
-            r.memory_bytes = [planner = o.planner.memory_bytes, second = belief_memory_bytes(known)](int steps) {
+            r.memory_bytes = [planner = o.planner.memory_bytes, second = belief_memory_bytes(with_known_betas(sc))](int steps) {
               return second + (planner ? planner(steps) : 0.0);
             };
             return r;

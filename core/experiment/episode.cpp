@@ -48,8 +48,10 @@ Episode::Episode(std::shared_ptr<const HubModel> model, const PolicyFactory& fac
   if (model_->grid().has_unknown_betas()) {
     record_.true_beta_probability.resize(static_cast<std::size_t>(model_->num_teachers()));
     for (int m = 0; m < model_->num_teachers(); ++m)
-      if (model_->scenario().teachers[static_cast<std::size_t>(m)].beta_unknown())
+      if (model_->scenario().teachers[static_cast<std::size_t>(m)].beta_unknown()) {
         record_.true_beta_probability[static_cast<std::size_t>(m)].reserve(static_cast<std::size_t>(steps));
+        true_beta_levels_.emplace_back(m, model_->grid().beta_level_of(truth_.utility, m));
+      }
   }
 }
 
@@ -64,9 +66,8 @@ const StepTrace& Episode::step() {
   record_.sampled_discounted += discount_ * out.reward;
   record_.sampled_undiscounted += out.reward;
   record_.codes.push_back(step_code(*model_, action, out.observation));
-  for (int m = 0; m < static_cast<int>(record_.true_beta_probability.size()); ++m)
-    if (model_->scenario().teachers[static_cast<std::size_t>(m)].beta_unknown())
-      record_.true_beta_probability[static_cast<std::size_t>(m)].push_back(belief_.beta_marginal(m)[model_->grid().beta_level_of(truth_.utility, m)]);
+  for (const auto& [m, level] : true_beta_levels_)
+    record_.true_beta_probability[static_cast<std::size_t>(m)].push_back(belief_.beta_marginal(m)[level]);
   last_ = StepTrace{t_, action, out.observation, out.reward, out.expected_reward};
   return last_;
 }

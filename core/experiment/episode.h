@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "belief/product_belief.h"
@@ -99,6 +100,7 @@ class Episode {
   double discount_ = 1.0;  // gamma^t
   StepTrace last_;
   EpisodeRecord record_;
+  std::vector<std::pair<int, int>> true_beta_levels_;  // (teacher, its true beta's candidate index), unknown teachers only
 };
 
 // Runs one episode to the end and returns its record.

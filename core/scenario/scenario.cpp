@@ -95,6 +95,15 @@ Scenario with_hidden_betas(Scenario sc, const std::vector<double>& candidates) {
   return sc;
 }
 
+Scenario with_known_betas(Scenario sc, const std::vector<double>& betas) {
+  for (std::size_t m = 0; m < sc.teachers.size(); ++m) {
+    if (!betas.empty()) sc.teachers[m].beta = betas[m];
+    sc.teachers[m].beta_candidates.clear();
+    sc.teachers[m].beta_prior.clear();
+  }
+  return sc;
+}
+
 double beta_profile_count(const std::vector<Teacher>& teachers) {
   double count = 1.0;
   for (const auto& t : teachers)

@@ -113,6 +113,10 @@ double prior_mean_beta(const Teacher& teacher);
 // the scenario's: validate_scenario then requires each to be a candidate.
 Scenario with_hidden_betas(Scenario scenario, const std::vector<double>& candidates);
 
+// `scenario` with every teacher's rationality known: teacher m's beta set to
+// betas[m] (empty: each keeps its beta), candidates and their prior dropped.
+Scenario with_known_betas(Scenario scenario, const std::vector<double>& betas = {});
+
 // The number of beta profiles B: the product of the unknown teachers'
 // candidate counts (1 when every beta is known).
 double beta_profile_count(const std::vector<Teacher>& teachers);
