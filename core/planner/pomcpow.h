@@ -395,15 +395,15 @@ class Pomcpow {
   // The bytes a tree of size `t` takes: the node vectors (the expected
   // backup's values counted whatever the backup) at the capacity
   // doubling gives them (the next power of two), the particles (a state, a
-  // reward and a weight each), and each node's three particle vectors at
-  // least one small allocation each.
+  // reward and a weight each), each node's three particle vectors at least
+  // one small allocation each, and the buffers kept from earlier searches.
   static double memory_bytes(const TreeSize& t, int num_actions) {
     constexpr double kSmallAllocation = 32.0;
     const auto capacity = [](double n) { return std::exp2(std::ceil(std::log2(std::max(n, 1.0)))); };
     const double nodes = t.observation_nodes;
     return capacity(nodes) * (sizeof(ObsNode) + sizeof(NodeValue) + sizeof(NodeBelief)) + capacity(nodes * num_actions) * sizeof(int) +
            capacity(t.action_nodes) * sizeof(ActNode) + nodes * 3.0 * kSmallAllocation +
-           t.particles * (sizeof(State) + 2.0 * sizeof(double));
+           (t.particles + static_cast<double>(kKeptParticles)) * (sizeof(State) + 2.0 * sizeof(double));
   }
 
  private:
@@ -416,11 +416,16 @@ class Pomcpow {
     act_.clear();
     tried_.clear();
     dropped_ = 0;
-    // Node slots keep their particle buffers for the next search, except large
-    // ones: a slot that once held a busy node (a reused root gathers thousands
+    // Node slots keep their particle buffers for the next search (growing them
+    // again took a tenth of an ATS search), up to kKeptParticles particles in
+    // all: a slot that once held a busy node (a reused root gathers thousands
     // of particles) would otherwise keep that memory forever.
-    for (auto& b : beliefs_)
-      if (b.states.capacity() > kKeptParticles) b = NodeBelief{};
+    std::size_t kept = 0;
+    for (auto& b : beliefs_) {
+      const std::size_t capacity = b.states.capacity();
+      if (kept + capacity > kKeptParticles) b = NodeBelief{};
+      else kept += capacity;
+    }
     root_ = new_obs_node(Observation{});
   }
 
@@ -526,7 +531,8 @@ class Pomcpow {
     act_.push_back(a);
   }
 
-  static constexpr std::size_t kKeptParticles = 16;
+  // The particle buffers kept between searches, in particles (each a state, a reward and a weight).
+  static constexpr std::size_t kKeptParticles = std::size_t{1} << 16;
 
   // sqrt(log n) and 1 / sqrt(n), the two factors of UCB's bonus, for n < UcbTables::kSize.
   static double sqrt_log_of(const UcbTables& t, int n) {

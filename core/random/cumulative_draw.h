@@ -11,19 +11,26 @@
 namespace hublab {
 
 // The first index i in [0, n) with cdf[i] > target, or n if there is none:
-// std::upper_bound's answer on a non-decreasing cdf, found by halving without
-// branches (the comparison picks the half by a conditional move), because
-// the planner's draws land at unpredictable places and a mispredicted branch
-// per halving cost more than the search itself.
+// std::upper_bound's answer on a non-decreasing cdf. The planner's draws land
+// at unpredictable places, so a branch per step would be mispredicted half
+// the time; and a branchless halving is one long chain of dependent loads
+// (each probe's address waits for the last comparison), which was a fifth of
+// an ATS search. So each step probes three quarter points at once (three
+// independent loads; the comparisons, true for a prefix of them, count how
+// many quarters to skip), halving the chain's length, and the last few
+// entries are counted.
 inline std::size_t first_above(const double* cdf, std::size_t n, double target) {
-  if (n == 0) return 0;
-  const double* base = cdf;
-  while (n > 1) {  // the answer lies in [base, base + n]
-    const std::size_t half = n / 2;
-    base = base[half] <= target ? base + half : base;
-    n -= half;
+  const double* base = cdf;  // every entry before base is <= target; every entry from base + n on is > target
+  while (n >= 4) {
+    const std::size_t q = n / 4;
+    const std::size_t skip = static_cast<std::size_t>(base[q] <= target) + static_cast<std::size_t>(base[2 * q] <= target) +
+                             static_cast<std::size_t>(base[3 * q] <= target);
+    base += skip * q;
+    n -= 3 * q;  // >= q: covers the quarter the answer lies in, or the rest after the last probe
   }
-  return static_cast<std::size_t>(base - cdf) + (*base <= target ? 1 : 0);
+  std::size_t below = 0;
+  for (std::size_t i = 0; i < n; ++i) below += base[i] <= target ? 1 : 0;
+  return static_cast<std::size_t>(base - cdf) + below;
 }
 
 // Appends the running sum of `weights` to `out` (a cumulative table for

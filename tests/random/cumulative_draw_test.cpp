@@ -11,7 +11,10 @@ using namespace hublab;
 
 TEST_CASE("first_above finds std::upper_bound's index, ties and zero weights included") {
   Rng rng(42);
-  for (std::size_t n = 0; n <= 70; ++n) {
+  std::vector<std::size_t> sizes;
+  for (std::size_t n = 0; n <= 70; ++n) sizes.push_back(n);
+  for (std::size_t n : {127, 128, 129, 255, 256, 257, 511, 512, 1000, 4097}) sizes.push_back(n);  // the planner's large nodes
+  for (const std::size_t n : sizes) {
     for (int trial = 0; trial < 40; ++trial) {
       // Running sums of weights that are often zero (ties) or small integers.
       std::vector<double> cdf;
