@@ -144,7 +144,7 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discoun
   const double query_outcomes = 2.0 * g.pairs * (selection == Selection::General ? g.teachers : 1.0);
   const planner::TreeSize t = planner::tree_size_bound(o.search, gamma, static_cast<int>(std::min(g.items, query_outcomes)),
                                                        static_cast<int>(std::min(std::max(g.items, query_outcomes), 1e9)), steps);
-  double bytes = planner::Pomcpow<HubPlanningModel>::memory_bytes(t, actions) +
+  double bytes = planner::Pomcpow<HubPlanningModel>::memory_bytes(t, actions, o.search.reuse_tree) +
                  HubPlanningModel::memory_bytes(g, t.particles / std::max(1, planner::planning_depth(o.search, gamma)));
   if (needs_posteriors(o.leaf) || o.exact_rewards)  // the posteriors, and each node's observation probability
     bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes, std::min(t.observation_nodes, t.action_nodes)) +

@@ -45,10 +45,12 @@
 #include <concepts>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
 #include "planner/pomcpow_options.h"
+#include "planner/search_arena.h"
 #include "random/cumulative_draw.h"
 #include "random/rng.h"
 
@@ -320,17 +322,17 @@ class Pomcpow {
     TreeSummary t;
     t.queries = queries_;
     t.observation_nodes = obs_.size();
-    t.action_nodes = act_.size();
+    t.action_nodes = action_nodes_;
     const ObsNode& r = obs_[static_cast<std::size_t>(root_)];
     for (int i = 0; i < r.n_tried; ++i) {
-      const ActNode& a = act_[static_cast<std::size_t>(tried_[static_cast<std::size_t>(r.tried_begin + i)])];
+      const ActNode& a = act_[static_cast<std::size_t>(r.act_begin + i)];
       t.root.push_back({a.action, a.n, a.v});
     }
     for (int h = root_; h >= 0;) {  // follow the most visited action, then observation
       int best = -1;
       const ObsNode& node = obs_[static_cast<std::size_t>(h)];
       for (int i = 0; i < node.n_tried; ++i) {
-        const int ha = tried_[static_cast<std::size_t>(node.tried_begin + i)];
+        const int ha = node.act_begin + i;
         if (best < 0 || act_[static_cast<std::size_t>(ha)].n > act_[static_cast<std::size_t>(best)].n) best = ha;
       }
       if (best < 0 || act_[static_cast<std::size_t>(best)].n == 0) break;
@@ -351,8 +353,8 @@ class Pomcpow {
     int total_n = 0;         // N(h)
     int count = 0;           // M(hao): times generated
     int next_sibling = -1;   // next child of the same action node
-    int tried_begin = 0;     // this node's slots in tried_
-    int n_tried = 0;
+    int act_begin = -1;      // this node's block of num_actions() slots in act_, once it has an action
+    int n_tried = 0;         // its action nodes: act_begin .. act_begin + n_tried - 1
     Observation label{};
   };
   // Backup::Expected only, kept apart so that sampled searches walk 24-byte
@@ -372,17 +374,19 @@ class Pomcpow {
   };
   // The weighted particle belief of one observation node.
   struct NodeBelief {
-    std::vector<State> states;
-    std::vector<double> rewards;
-    std::vector<double> cdf;  // running sum of weights
+    struct Particle {
+      State state;
+      double reward;
+    };
+    explicit NodeBelief(SearchArena* arena) : particles(ArenaAllocator<Particle>(arena)), cdf(ArenaAllocator<double>(arena)) {}
+    std::vector<Particle, ArenaAllocator<Particle>> particles;  // a drawn particle's state and reward share a cache line
+    std::vector<double, ArenaAllocator<double>> cdf;            // running sum of weights, apart: the draw searches it
     void clear() {
-      states.clear();
-      rewards.clear();
+      particles.clear();
       cdf.clear();
     }
     void push(const State& s, double r, double w) {
-      states.push_back(s);
-      rewards.push_back(r);
+      particles.push_back({s, r});
       cdf.push_back((cdf.empty() ? 0.0 : cdf.back()) + w);
     }
     std::size_t sample(Rng& rng) const { return draw_cumulative(cdf.data(), cdf.size(), rng); }
@@ -393,17 +397,19 @@ class Pomcpow {
   int planning_depth() const { return planner::planning_depth(opt_, model_.discount()); }
 
   // The bytes a tree of size `t` takes: the node vectors (the expected
-  // backup's values counted whatever the backup) at the capacity
-  // doubling gives them (the next power of two), the particles (a state, a
-  // reward and a weight each), each node's three particle vectors at least
-  // one small allocation each, and the buffers kept from earlier searches.
-  static double memory_bytes(const TreeSize& t, int num_actions) {
-    constexpr double kSmallAllocation = 32.0;
+  // backup's values counted whatever the backup; a block of num_actions
+  // action nodes per expanded observation node) at the capacity
+  // doubling gives them (the next power of two), and the particles (a state,
+  // a reward and a weight each) in the arena: vectors grown by doubling
+  // leave up to as much again behind, and the arena's blocks double too;
+  // with `reuse_tree` a second arena takes the kept particles at each step.
+  static double memory_bytes(const TreeSize& t, int num_actions, bool reuse_tree) {
     const auto capacity = [](double n) { return std::exp2(std::ceil(std::log2(std::max(n, 1.0)))); };
     const double nodes = t.observation_nodes;
-    return capacity(nodes) * (sizeof(ObsNode) + sizeof(NodeValue) + sizeof(NodeBelief)) + capacity(nodes * num_actions) * sizeof(int) +
-           capacity(t.action_nodes) * sizeof(ActNode) + nodes * 3.0 * kSmallAllocation +
-           (t.particles + static_cast<double>(kKeptParticles)) * (sizeof(State) + 2.0 * sizeof(double));
+    const double blocks = std::min(nodes, t.action_nodes);  // a node's block comes with its first action node
+    return capacity(nodes) * (sizeof(ObsNode) + sizeof(NodeValue) + sizeof(NodeBelief)) + capacity(blocks * num_actions) * sizeof(ActNode) +
+           (reuse_tree ? 2.0 : 1.0) * (4.0 * t.particles * (sizeof(typename NodeBelief::Particle) + sizeof(double)) +
+                                       static_cast<double>(SearchArena::kFirstBlock));
   }
 
  private:
@@ -414,18 +420,12 @@ class Pomcpow {
     obs_.clear();
     values_.clear();
     act_.clear();
-    tried_.clear();
+    action_nodes_ = 0;
     dropped_ = 0;
-    // Node slots keep their particle buffers for the next search (growing them
-    // again took a tenth of an ATS search), up to kKeptParticles particles in
-    // all: a slot that once held a busy node (a reused root gathers thousands
-    // of particles) would otherwise keep that memory forever.
-    std::size_t kept = 0;
-    for (auto& b : beliefs_) {
-      const std::size_t capacity = b.states.capacity();
-      if (kept + capacity > kKeptParticles) b = NodeBelief{};
-      else kept += capacity;
-    }
+    // The particles of the last search are dead: the node slots start empty
+    // and the arena is reused from its start.
+    for (auto& b : beliefs_) b = NodeBelief(arena_.get());
+    arena_->reset();
     root_ = new_obs_node(Observation{});
   }
 
@@ -433,12 +433,10 @@ class Pomcpow {
     const int id = static_cast<int>(obs_.size());
     ObsNode node;
     node.label = label;
-    node.tried_begin = static_cast<int>(tried_.size());
-    tried_.resize(tried_.size() + static_cast<std::size_t>(model_.num_actions()), -1);
     obs_.push_back(node);
     if (opt_.backup == Backup::Expected) values_.emplace_back();
     if (keep_particles_) {
-      if (beliefs_.size() < obs_.size()) beliefs_.emplace_back();
+      if (beliefs_.size() < obs_.size()) beliefs_.emplace_back(arena_.get());
       beliefs_[static_cast<std::size_t>(id)].clear();  // reuse the capacity of an earlier search
     }
     return id;
@@ -447,9 +445,7 @@ class Pomcpow {
   // Keeps the subtree below observation node `h` and renumbers it (advance()).
   void keep_subtree(int h) {
     std::vector<int>& new_obs = scratch_obs_ids_;
-    std::vector<int>& new_act = scratch_act_ids_;
     new_obs.assign(obs_.size(), -1);
-    new_act.assign(act_.size(), -1);
     std::vector<int>& stack = scratch_stack_;
     stack.assign(1, h);
     while (!stack.empty()) {  // mark what is reachable
@@ -457,53 +453,75 @@ class Pomcpow {
       stack.pop_back();
       new_obs[static_cast<std::size_t>(o)] = 0;
       const ObsNode& node = obs_[static_cast<std::size_t>(o)];
-      for (int i = 0; i < node.n_tried; ++i) {
-        const int ha = tried_[static_cast<std::size_t>(node.tried_begin + i)];
-        new_act[static_cast<std::size_t>(ha)] = 0;
-        for (int c = act_[static_cast<std::size_t>(ha)].first_child; c >= 0; c = obs_[static_cast<std::size_t>(c)].next_sibling) stack.push_back(c);
-      }
+      for (int i = 0; i < node.n_tried; ++i)
+        for (int c = act_[static_cast<std::size_t>(node.act_begin + i)].first_child; c >= 0; c = obs_[static_cast<std::size_t>(c)].next_sibling)
+          stack.push_back(c);
     }
     // New ids in creation order: every kept node moves to a lower or equal id, so one forward pass moves them.
-    int n_obs = 0, n_act = 0;
+    int n_obs = 0;
     for (int& id : new_obs)
       if (id == 0) id = n_obs++;
-    for (int& id : new_act)
-      if (id == 0) id = n_act++;
-    const auto actions = static_cast<std::size_t>(model_.num_actions());
     const auto remap = [](const std::vector<int>& ids, int id) { return id < 0 ? -1 : ids[static_cast<std::size_t>(id)]; };
+    // Action blocks likewise, in their order in act_ (a node gets its block when first expanded).
+    const auto actions = static_cast<std::size_t>(model_.num_actions());
+    std::vector<int>& owner = scratch_act_ids_;  // the observation node of each block
+    owner.assign(act_.size() / actions, -1);
+    for (std::size_t o = 0; o < obs_.size(); ++o)
+      if (obs_[o].act_begin >= 0) owner[static_cast<std::size_t>(obs_[o].act_begin) / actions] = static_cast<int>(o);
+    std::size_t n_blocks = 0;
+    action_nodes_ = 0;
+    for (std::size_t b = 0; b < owner.size(); ++b) {
+      const int o = owner[b];
+      if (o < 0 || new_obs[static_cast<std::size_t>(o)] < 0) continue;
+      ObsNode& node = obs_[static_cast<std::size_t>(o)];
+      const std::size_t to = n_blocks++ * actions;
+      for (int i = 0; i < node.n_tried; ++i) {
+        ActNode a = act_[b * actions + static_cast<std::size_t>(i)];
+        a.first_child = remap(new_obs, a.first_child);
+        act_[to + static_cast<std::size_t>(i)] = a;
+      }
+      node.act_begin = static_cast<int>(to);
+      action_nodes_ += static_cast<std::size_t>(node.n_tried);
+    }
     for (std::size_t o = 0; o < obs_.size(); ++o) {
       const int to = new_obs[o];
       if (to < 0) continue;
       const auto t = static_cast<std::size_t>(to);
       ObsNode node = obs_[o];
       node.next_sibling = remap(new_obs, node.next_sibling);
-      const std::size_t from_tried = static_cast<std::size_t>(node.tried_begin);
-      node.tried_begin = static_cast<int>(t * actions);
-      for (std::size_t i = 0; i < actions; ++i) tried_[t * actions + i] = remap(new_act, tried_[from_tried + i]);
       obs_[t] = node;
       if (opt_.backup == Backup::Expected) values_[t] = values_[o];
-      if (t != o && keep_particles_) std::swap(beliefs_[t], beliefs_[o]);  // the particles move; the dropped slot keeps a buffer to reuse
+      if (t != o && keep_particles_) std::swap(beliefs_[t], beliefs_[o]);  // the particles move
     }
-    for (std::size_t a = 0; a < act_.size(); ++a) {
-      const int to = new_act[a];
-      if (to < 0) continue;
-      ActNode node = act_[a];
-      node.first_child = remap(new_obs, node.first_child);
-      act_[static_cast<std::size_t>(to)] = node;
-    }
+    if (keep_particles_) compact_particles(static_cast<std::size_t>(n_obs));
     dropped_ += obs_.size() - static_cast<std::size_t>(n_obs);
     obs_.resize(static_cast<std::size_t>(n_obs));
     if (opt_.backup == Backup::Expected) values_.resize(static_cast<std::size_t>(n_obs));
-    act_.resize(static_cast<std::size_t>(n_act));
-    tried_.resize(static_cast<std::size_t>(n_obs) * actions);
+    act_.resize(n_blocks * actions);
     root_ = 0;
     if (estimator_) estimator_->compact(new_obs);
+  }
+
+  // Copies the particles of the first `kept` node slots into the spare arena,
+  // which becomes the arena: the dropped nodes' particles would otherwise stay
+  // in it until the tree is next cleared, and a reused tree is cleared rarely.
+  void compact_particles(std::size_t kept) {
+    spare_arena_->reset();
+    for (std::size_t t = 0; t < beliefs_.size(); ++t) {
+      NodeBelief moved(spare_arena_.get());
+      if (t < kept) {
+        moved.particles.assign(beliefs_[t].particles.begin(), beliefs_[t].particles.end());
+        moved.cdf.assign(beliefs_[t].cdf.begin(), beliefs_[t].cdf.end());
+      }
+      beliefs_[t] = std::move(moved);
+    }
+    std::swap(arena_, spare_arena_);
   }
 
   int find_action(int h, int action) const {
     const ObsNode& node = obs_[static_cast<std::size_t>(h)];
     for (int i = 0; i < node.n_tried; ++i) {
-      const int ha = tried_[static_cast<std::size_t>(node.tried_begin + i)];
+      const int ha = node.act_begin + i;
       if (act_[static_cast<std::size_t>(ha)].action == action) return ha;
     }
     return -1;
@@ -522,17 +540,18 @@ class Pomcpow {
   }
   void append_action(int h, int action) {
     ObsNode& node = obs_[static_cast<std::size_t>(h)];
-    ActNode a;
+    if (node.act_begin < 0) {  // the node's first action: its block, contiguous so that UCB walks adjacent nodes
+      node.act_begin = static_cast<int>(act_.size());
+      act_.resize(act_.size() + static_cast<std::size_t>(model_.num_actions()));
+    }
+    ActNode& a = act_[static_cast<std::size_t>(node.act_begin + node.n_tried)];
+    a = ActNode{};
     a.action = action;
     a.n = opt_.init_n;
     a.v = opt_.init_v;
-    tried_[static_cast<std::size_t>(node.tried_begin + node.n_tried)] = static_cast<int>(act_.size());
     ++node.n_tried;
-    act_.push_back(a);
+    ++action_nodes_;
   }
-
-  // The particle buffers kept between searches, in particles (each a state, a reward and a weight).
-  static constexpr std::size_t kKeptParticles = std::size_t{1} << 16;
 
   // sqrt(log n) and 1 / sqrt(n), the two factors of UCB's bonus, for n < UcbTables::kSize.
   static double sqrt_log_of(const UcbTables& t, int n) {
@@ -568,7 +587,7 @@ class Pomcpow {
     int best = -1;
     double best_value = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < node.n_tried; ++i) {
-      const int ha = tried_[static_cast<std::size_t>(node.tried_begin + i)];
+      const int ha = node.act_begin + i;
       const ActNode& a = act_[static_cast<std::size_t>(ha)];
       double value;
       if (a.n == 0) value = explored ? std::numeric_limits<double>::infinity() : a.v;
@@ -651,8 +670,8 @@ class Pomcpow {
       push_particle(hao, s, a, step, obs_[static_cast<std::size_t>(hao)].label);
       const NodeBelief& b = beliefs_[static_cast<std::size_t>(hao)];
       const std::size_t k = b.sample(rng_);
-      const State next = b.states[k];
-      const double r = has_node_rewards_ ? step.reward : b.rewards[k];
+      const State next = b.particles[k].state;
+      const double r = has_node_rewards_ ? step.reward : b.particles[k].reward;
       total = r + gamma * simulate(hao, next, depth_left - 1);
     }
     return finish(h, ha, step.reward, total);
@@ -715,7 +734,7 @@ class Pomcpow {
     NodeValue& value = values_[static_cast<std::size_t>(h)];
     double best = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < node.n_tried; ++i) {
-      const ActNode& a = act_[static_cast<std::size_t>(tried_[static_cast<std::size_t>(node.tried_begin + i)])];
+      const ActNode& a = act_[static_cast<std::size_t>(node.act_begin + i)];
       if (a.n > 0) best = std::max(best, a.v);
     }
     if (best == -std::numeric_limits<double>::infinity() || (opt_.leaf_is_lower_bound && value.leaf_value > best)) best = value.leaf_value;
@@ -726,7 +745,7 @@ class Pomcpow {
     const ObsNode& r = obs_[static_cast<std::size_t>(root_)];
     int best = -1;
     for (int i = 0; i < r.n_tried; ++i) {
-      const int ha = tried_[static_cast<std::size_t>(r.tried_begin + i)];
+      const int ha = r.act_begin + i;
       const ActNode& a = act_[static_cast<std::size_t>(ha)];
       if (a.n == 0) continue;
       if (best < 0) {
@@ -746,8 +765,11 @@ class Pomcpow {
   const UcbTables& tables_ = ucb_tables();  // held, so that UCB does not test a static's guard per visit
   std::vector<ObsNode> obs_;
   std::vector<NodeValue> values_;  // per observation node, Backup::Expected only
-  std::vector<ActNode> act_;
-  std::vector<int> tried_;
+  std::vector<ActNode> act_;       // in blocks of num_actions(), one per expanded observation node
+  std::size_t action_nodes_ = 0;   // action nodes in use in those blocks
+  // The particle vectors' memory, behind a pointer so that it stays put when the planner moves.
+  std::unique_ptr<SearchArena> arena_ = std::make_unique<SearchArena>();
+  std::unique_ptr<SearchArena> spare_arena_ = std::make_unique<SearchArena>();  // reuse_tree: where the kept particles go
   std::vector<NodeBelief> beliefs_;
   int root_ = 0;
   int queries_ = 0;

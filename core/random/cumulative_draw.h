@@ -2,6 +2,7 @@
 // the planner's particle beliefs and the HUB planning model's tables do.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -20,6 +21,7 @@ namespace hublab {
 // many quarters to skip), halving the chain's length, and the last few
 // entries are counted.
 inline std::size_t first_above(const double* cdf, std::size_t n, double target) {
+  if (n == 0) return 0;
   const double* base = cdf;  // every entry before base is <= target; every entry from base + n on is > target
   while (n >= 4) {
     const std::size_t q = n / 4;
@@ -28,8 +30,11 @@ inline std::size_t first_above(const double* cdf, std::size_t n, double target) 
     base += skip * q;
     n -= 3 * q;  // >= q: covers the quarter the answer lies in, or the rest after the last probe
   }
-  std::size_t below = 0;
-  for (std::size_t i = 0; i < n; ++i) below += base[i] <= target ? 1 : 0;
+  // 1 <= n <= 3 entries left: count them without a loop (its trip count would be a
+  // mispredicted branch), reading the last one in place of those past it.
+  const std::size_t last = n - 1;
+  const std::size_t below = static_cast<std::size_t>(base[0] <= target) + static_cast<std::size_t>((n > 1) & (base[std::min<std::size_t>(1, last)] <= target)) +
+                            static_cast<std::size_t>((n > 2) & (base[std::min<std::size_t>(2, last)] <= target));
   return static_cast<std::size_t>(base - cdf) + below;
 }
 
