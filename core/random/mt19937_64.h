@@ -3,7 +3,10 @@
 // same seed (tests/random compares them output for output), written so that
 // the state refill ("twist") vectorises. libstdc++'s refill picks the matrix
 // term with a branch per word and runs word by word; it was about 15% of an
-// ATS search. The standard fixes the algorithm, so traces do not change.
+// ATS search. The refill also tempers all 312 outputs at once (vectorised),
+// so that a draw is one load rather than a chain of twelve dependent shifts,
+// masks and xors in front of whatever waits for it. The standard fixes the
+// algorithm, so traces do not change.
 #pragma once
 
 #include <array>
@@ -24,11 +27,7 @@ class Mt19937_64 {
 
   std::uint64_t operator()() {
     if (next_ >= kWords) refill();
-    std::uint64_t z = x_[next_++];
-    z ^= (z >> 29) & 0x5555555555555555ULL;
-    z ^= (z << 17) & 0x71D67FFFEDA60000ULL;
-    z ^= (z << 37) & 0xFFF7EEE000000000ULL;
-    return z ^ (z >> 43);
+    return out_[next_++];
   }
 
  private:
@@ -45,10 +44,18 @@ class Mt19937_64 {
     for (std::size_t i = 0; i < kWords - kShift; ++i) x_[i] = twist(x_[i], x_[i + 1], x_[i + kShift]);
     for (std::size_t i = kWords - kShift; i < kWords - 1; ++i) x_[i] = twist(x_[i], x_[i + 1], x_[i - (kWords - kShift)]);
     x_[kWords - 1] = twist(x_[kWords - 1], x_[0], x_[kShift - 1]);
+    for (std::size_t i = 0; i < kWords; ++i) out_[i] = temper(x_[i]);
     next_ = 0;
+  }
+  static std::uint64_t temper(std::uint64_t z) {
+    z ^= (z >> 29) & 0x5555555555555555ULL;
+    z ^= (z << 17) & 0x71D67FFFEDA60000ULL;
+    z ^= (z << 37) & 0xFFF7EEE000000000ULL;
+    return z ^ (z >> 43);
   }
 
   std::array<std::uint64_t, kWords> x_{};
+  std::array<std::uint64_t, kWords> out_{};  // x_ tempered: the outputs
   std::size_t next_ = kWords;
 };
 
