@@ -584,20 +584,22 @@ class Pomcpow {
     const ObsNode& node = obs_[static_cast<std::size_t>(h)];
     const bool explored = total_n > 1;  // log N(h) > 0
     const double c_sqrt_ltn = explored ? opt_.ucb_c * sqrt_log_of(tables_, total_n) : 0.0;
-    int best = -1;
-    double best_value = -std::numeric_limits<double>::infinity();
-    for (int i = 0; i < node.n_tried; ++i) {
-      const int ha = node.act_begin + i;
-      const ActNode& a = act_[static_cast<std::size_t>(ha)];
-      double value;
-      if (a.n == 0) value = explored ? std::numeric_limits<double>::infinity() : a.v;
-      else value = a.v + c_sqrt_ltn * inverse_sqrt_of(tables_, a.n);  // c sqrt(log N / n)
-      if (best < 0 || value > best_value) {
-        best = ha;
-        best_value = value;
-      }
+    if (node.n_tried == 0) return -1;
+    const ActNode* acts = act_.data() + node.act_begin;
+    const auto ucb = [&](const ActNode& a) {
+      if (a.n == 0) return explored ? std::numeric_limits<double>::infinity() : a.v;
+      return a.v + c_sqrt_ltn * inverse_sqrt_of(tables_, a.n);  // c sqrt(log N / n)
+    };
+    // The first best in order, picked by selects rather than branches: which action wins is unpredictable.
+    int best = 0;
+    double best_value = ucb(acts[0]);
+    for (int i = 1; i < node.n_tried; ++i) {
+      const double value = ucb(acts[i]);
+      const bool better = value > best_value;
+      best = better ? i : best;
+      best_value = better ? value : best_value;
     }
-    return best;
+    return node.act_begin + best;
   }
 
   // A child of ha drawn with probability proportional to its generation count.
