@@ -57,7 +57,7 @@ export interface StepEvent {
 
 export type IntegerSeries = 'action' | 'item' | 'pair' | 'label' | 'teacher' | 'code' | 'belief_best_arm' | 'tree_queries';
 export type DoubleSeries = 'reward' | 'expected_reward' | 'discounted_return' | 'entropy' | 'mean_utility' | 'utility_sd' |
-  'item_marginals' | 'arm_value_mean' | 'arm_value_sd' | 'arm_best_probability';
+  'item_marginals' | 'arm_value_mean' | 'arm_value_sd' | 'arm_best_probability' | 'true_beta_probability';
 
 export class Episode {
   advance(n?: number): number;

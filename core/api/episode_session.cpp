@@ -16,7 +16,7 @@ namespace {
 const std::vector<std::string> kIntegerSeries = {"action", "item", "pair", "label", "teacher", "code", "belief_best_arm", "tree_queries"};
 const std::vector<std::string> kDoubleSeries = {"reward",        "expected_reward", "discounted_return", "entropy",
                                                 "mean_utility",  "utility_sd",      "item_marginals",    "arm_value_mean",
-                                                "arm_value_sd",  "arm_best_probability"};
+                                                "arm_value_sd",  "arm_best_probability", "true_beta_probability"};
 
 void append(std::vector<double>& out, const Eigen::VectorXd& v) { out.insert(out.end(), v.data(), v.data() + v.size()); }
 
@@ -24,7 +24,7 @@ void append(std::vector<double>& out, const Eigen::VectorXd& v) { out.insert(out
 
 // Column indices, in the order of kIntegerSeries and kDoubleSeries.
 enum IntegerColumn { kAction, kItem, kPair, kLabel, kTeacher, kCode, kBestArm, kTreeQueries };
-enum DoubleColumn { kReward, kExpected, kDiscounted, kEntropy, kMeanUtility, kUtilitySd, kMarginals, kArmMean, kArmSd, kArmBest };
+enum DoubleColumn { kReward, kExpected, kDiscounted, kEntropy, kMeanUtility, kUtilitySd, kMarginals, kArmMean, kArmSd, kArmBest, kTrueBeta };
 
 EpisodeSession::EpisodeSession(const SessionConfig& c) {
   const PolicyFactory factory(parse_policy_spec(c.policy), c.scenario);
@@ -35,7 +35,9 @@ EpisodeSession::EpisodeSession(const SessionConfig& c) {
   const auto& grid = model_->grid();
   int levels = 0;
   for (int i = 0; i < grid.num_items(); ++i) levels += static_cast<int>(grid.levels(i).size());
-  const std::vector<int> widths = {1, 1, 1, 1, grid.num_items(), grid.num_items(), levels, grid.num_arms(), grid.num_arms(), grid.num_arms()};
+  const std::vector<int> widths = {1,      1,      1, 1, grid.num_items(), grid.num_items(), levels, grid.num_arms(), grid.num_arms(), grid.num_arms(),
+                                   model_->num_teachers()};
+  for (int m = 0; m < model_->num_teachers(); ++m) true_beta_levels_.push_back(grid.beta_level_of(episode_->truth().utility, m));
   const auto reserve = static_cast<std::size_t>(std::min(c.steps, 100'000)) + 1;
   for (const auto& name : kIntegerSeries) integers_.push_back({name, 1, {}});
   for (std::size_t i = 0; i < kDoubleSeries.size(); ++i) doubles_.push_back({kDoubleSeries[i], widths[i], {}});
@@ -68,6 +70,10 @@ void EpisodeSession::remember(const StepTrace* s) {
   append(doubles_[kArmMean].data, b.arm_value_mean);
   append(doubles_[kArmSd].data, b.arm_value_sd);
   append(doubles_[kArmBest].data, b.arm_best_probability);
+  for (int m = 0; m < model_->num_teachers(); ++m)  // a known beta is certain (its marginal would sum weights to about 1)
+    doubles_[kTrueBeta].data.push_back(model_->scenario().teachers[static_cast<std::size_t>(m)].beta_unknown()
+                                           ? episode_->belief().beta_marginal(m)[true_beta_levels_[static_cast<std::size_t>(m)]]
+                                           : 1.0);
   if (s) insights_[static_cast<std::size_t>(s->t) % insights_.size()] = insight;
 }
 
@@ -201,11 +207,21 @@ nlohmann::ordered_json EpisodeSession::info() const {
              for (const auto& teacher : sc.teachers) names.push_back(teacher.name);
              return names;
            }()},
+          {"beta_candidates", [&] {  // per teacher: the betas the agent weighs, empty when its beta is known
+             nlohmann::ordered_json all = nlohmann::ordered_json::array();
+             for (const auto& teacher : sc.teachers) all.push_back(teacher.beta_candidates);
+             return all;
+           }()},
           {"actions", actions},
           {"utility_levels", levels},
           {"truth", {{"utility", std::vector<double>(u.data(), u.data() + u.size())},
                      {"arm_values", arm_values},
-                     {"best_arm", grid.best_arm(truth)}}}};
+                     {"best_arm", grid.best_arm(truth)},
+                     {"betas", [&] {
+                        std::vector<double> betas;
+                        for (int m = 0; m < model_->num_teachers(); ++m) betas.push_back(grid.teacher_beta(truth.utility, m));
+                        return betas;
+                      }()}}}};
 }
 
 nlohmann::ordered_json EpisodeSession::insight(int t) const {

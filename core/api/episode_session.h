@@ -6,7 +6,7 @@
 // It owns everything (scenario, model, world, belief, policy, history): no
 // reference it hands out depends on an object the caller could free first.
 // The history is kept as flat columns, a few dozen numbers per step for a
-// small HUB (1 + 2N + sum of level counts + 3K doubles and 8 integers), and
+// small HUB (4 + 2N + sum of level counts + 3K + M doubles and 8 integers), and
 // the policy's insight for the last kKeptInsights steps only, so a long
 // episode's memory grows by little more than its series.
 //
@@ -17,7 +17,9 @@
 //              times the expected reward up to t), entropy (width 1);
 //              mean_utility, utility_sd (width items); item_marginals (width
 //              = the sum of the items' level counts, item-major);
-//              arm_value_mean, arm_value_sd, arm_best_probability (width arms)
+//              arm_value_mean, arm_value_sd, arm_best_probability (width arms);
+//              true_beta_probability (width teachers: the posterior probability
+//              of each teacher's true beta, 1 when its beta is known)
 #pragma once
 
 #include <memory>
@@ -93,6 +95,7 @@ class EpisodeSession {
   std::unique_ptr<Episode> episode_;
   std::vector<Column<int>> integers_;    // in kIntegerSeries order
   std::vector<Column<double>> doubles_;  // in kDoubleSeries order
+  std::vector<int> true_beta_levels_;    // per teacher: its true beta's index among the betas weighed
   std::vector<PolicyInsight> insights_;  // ring of the last kKeptInsights decisions, by t % kKeptInsights
   double gamma_t_ = 1.0;
 };

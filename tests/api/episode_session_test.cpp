@@ -8,6 +8,8 @@
 #include "experiment/trace.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
+#include "scenario/scenario_json.h"
+#include "support/small_scenarios.h"
 
 using namespace hublab;
 
@@ -44,6 +46,27 @@ TEST_CASE("a session configuration names the field of every problem") {
   CHECK_THAT(config_error(R"({"scenario": {"items": ["a"]}})"), Catch::StartsWith("arms: is required"));
   CHECK_THAT(config_error(R"({"scenario": "fruit", "memory_limit_mib": 0})"), Catch::StartsWith("config.memory_limit_mib"));
   CHECK_THAT(config_error(R"({"scenario": "paper-recommendation", "memory_limit_mib": 0.001})"), Catch::StartsWith("grid: the exact belief needs"));
+}
+
+TEST_CASE("a session keeps each teacher's posterior probability of its true beta, and says which betas are weighed") {
+  nlohmann::json config = {{"policy", "random"}, {"seed", 5}, {"steps", 40}};
+  config["scenario"] = scenario_to_json(testing::hidden_beta_scenario());
+  EpisodeSession s(parse_session_config(config.dump()));
+  REQUIRE(s.series_width("true_beta_probability") == 3);
+  const auto prior = s.double_series("true_beta_probability", 0, 1);
+  CHECK(prior[0] == Approx(0.5));  // 0.7 among {0, 0.7, 3} with prior weights 1 : 2 : 1
+  CHECK(prior[1] == 1.0);          // a known beta
+  CHECK(prior[2] == Approx(0.5));  // 0 among {0, 5}, uniform
+  s.advance(40);
+  const auto last = s.double_series("true_beta_probability", 40, 41);
+  const ProductBelief& b = s.episode().belief();
+  CHECK(last[0] == b.beta_marginal(0)[1]);
+  CHECK(last[1] == 1.0);
+  CHECK(last[2] == b.beta_marginal(2)[0]);
+  CHECK(last[0] != prior[0]);  // 40 steps of random play, about half of them queries, moved it
+  const auto info = s.info();
+  CHECK(info["beta_candidates"] == nlohmann::json::parse("[[0.0, 0.7, 3.0], [], [0.0, 5.0]]"));
+  CHECK(info["truth"]["betas"] == nlohmann::json::parse("[0.7, 2.0, 0.0]"));
 }
 
 TEST_CASE("a session's series hold one row per time, from the prior on, and agree with its episode") {
