@@ -65,8 +65,8 @@ TEST_CASE("a session keeps each teacher's posterior probability of its true beta
   CHECK(last[2] == b.beta_marginal(2)[0]);
   CHECK(last[0] != prior[0]);  // 40 steps of random play, about half of them queries, moved it
   const auto info = s.info();
-  CHECK(info["beta_candidates"] == nlohmann::json::parse("[[0.0, 0.7, 3.0], [], [0.0, 5.0]]"));
-  CHECK(info["truth"]["betas"] == nlohmann::json::parse("[0.7, 2.0, 0.0]"));
+  CHECK(info["beta_candidates"].get<std::vector<std::vector<double>>>() == std::vector<std::vector<double>>{{0.0, 0.7, 3.0}, {}, {0.0, 5.0}});
+  CHECK(info["truth"]["betas"].get<std::vector<double>>() == std::vector<double>{0.7, 2.0, 0.0});
 }
 
 TEST_CASE("a session's series hold one row per time, from the prior on, and agree with its episode") {

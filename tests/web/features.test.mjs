@@ -2,7 +2,7 @@
 // broken scenario shows its field and keeps the last good state; the form's
 // edits run and travel in the URL), the policy options form, exports, the
 // N-seed mode against the native CLI, cancel, the guard against replaying a
-// configuration that hung, and the module's heap over 1,000 resets.
+// configuration that hung, the module's heap over 1,000 resets, and the plot of hidden rationality.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -228,4 +228,47 @@ test('without JavaScript the page shows its poster and a table of results', asyn
   await page.locator('[data-testid=fallback] img').scrollIntoViewIfNeeded();
   await page.waitForFunction(() => document.querySelector('[data-testid=fallback] img').naturalWidth > 0);
   await context.close();
+});
+
+test('with teachers of hidden rationality, a plot follows each one\'s posterior probability of its true beta', async () => {
+  const fixture = fs.readFileSync(new URL('../wasm/fixtures/clinic-hidden-betas.json', import.meta.url), 'utf8');
+  const query = `?scenario-json=${encodeURIComponent(JSON.stringify(JSON.parse(fixture)))}&policies=random&seed=3&steps=40`;
+  const { page, errors, close } = await openExplorer(query);
+  const figure = page.locator('[data-plot=rationality]');
+  await figure.waitFor({ state: 'visible' });
+  // One line per hidden teacher (the antigen test's beta is known), named with its true beta.
+  const caption = await figure.locator('[data-role=caption]').textContent();
+  assert.match(caption, /survey, true β 0\.3 among 0\.3, 2, 8; pcr, true β 8 among 0\.3, 2, 8/);
+  assert.doesNotMatch(caption, /antigen/);
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  const summary = () => figure.locator('[data-role=summary]').textContent();
+  const values = (text) => Object.fromEntries([...text.matchAll(/(survey|pcr) ([0-9]+(?:\.[0-9]+)?)/g)].map((m) => [m[1], Number(m[2])]));
+  const last = values(await summary());
+  assert.deepEqual(Object.keys(last).sort(), ['pcr', 'survey']);
+  for (const p of Object.values(last)) assert.ok(p >= 0 && p <= 1, `a probability: ${p}`);
+  await page.screenshot({ path: shot('explorer-hidden-betas.png'), fullPage: true });
+  // The prior, at t = 0: 1/3 for the survey (uniform over three), 2/4 for the PCR test (weights 1 : 1 : 2).
+  const scrub = page.locator('[data-role=scrub]');
+  await scrub.evaluate((el) => { el.value = '0'; el.dispatchEvent(new Event('input', { bubbles: true })); });
+  await page.waitForFunction(() => document.querySelector('[data-plot=rationality] [data-role=summary]').textContent.startsWith('At t = 0,'));
+  assert.deepEqual(values(await summary()), { survey: 0.333, pcr: 0.5 });
+  assert.ok(last.survey !== 0.333 || last.pcr !== 0.5, 'forty random steps, half of them queries, move the posteriors');
+  // At phone width the figure fits the screen.
+  const phone = await openExplorer(query, { viewport: { width: 390, height: 844 } });
+  const small = phone.page.locator('[data-plot=rationality]');
+  await small.waitFor({ state: 'visible' });
+  await phone.page.locator('[data-role=play]').click();
+  await waitForStatus(phone.page, /^Done/);
+  const box = await small.boundingBox();
+  assert.ok(box.x >= 0 && box.x + box.width <= 390, `the figure fits 390 px: ${JSON.stringify(box)}`);
+  await small.screenshot({ path: shot('explorer-hidden-betas-phone.png') });
+  // A scenario whose betas are all known has no such plot.
+  const known = await openExplorer('?scenario=fruit&policies=random&seed=3&steps=10');
+  await waitForStatus(known.page, /Press Play/);
+  assert.equal(await known.page.locator('[data-plot=rationality]').isHidden(), true);
+  assert.deepEqual(errors.concat(known.errors, phone.errors), []);
+  await known.close();
+  await phone.close();
+  await close();
 });

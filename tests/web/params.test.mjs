@@ -31,7 +31,7 @@ test('defaults, clamping and fallbacks, each with its reason', () => {
     'speed: must be one of 10, 50, 200, max; using max',
     'seeds: must be <= 500; using 500',
     'turbo: "maybe" is not on or off; using 0',
-    'plots: ignoring nope (known: reward, regret, best, entropy, items, teachers)',
+    'plots: ignoring nope (known: reward, regret, best, entropy, items, teachers, rationality)',
   ]);
   assert.deepEqual(readQuery('?policy=a&policy=b:x=1,y=2').config.policies, ['a', 'b:x=1,y=2']);
   assert.equal(readQuery('?policies=a;b;c;d;e').config.policies.length, 4);

@@ -134,12 +134,18 @@ export class Explorer {
 
   scenarioValue() { return this.custom ?? this.config.scenario; }
 
+  // The teachers whose beta the agent does not know (it weighs candidates), in order.
+  hiddenTeachers() { return (this.info?.beta_candidates ?? []).flatMap((c, m) => (c.length > 0 ? [m] : [])); }
+
   applyVisibility() {
     const hidden = new Set(this.config.hide);
     if (!this.config.controls) for (const p of ['scenario', 'task', 'editor', 'policies', 'seed', 'steps', 'speed', 'mode', 'export', 'share']) hidden.add(p);
     for (const el of this.all('[data-part]')) el.hidden = hidden.has(el.dataset.part);
     const plots = new Set(this.config.plots.length ? this.config.plots : PLOTS);
-    for (const el of this.all('[data-plot]')) if (el.dataset.plot !== 'seeds') el.hidden = !plots.has(el.dataset.plot) || this.config.mode === 'seeds';
+    // The rationality plot only where the agent weighs candidate betas for some teacher (known once a run opens).
+    const hiddenBetas = (this.info?.beta_candidates ?? []).some((c) => c.length > 0);
+    for (const el of this.all('[data-plot]'))
+      if (el.dataset.plot !== 'seeds') el.hidden = !plots.has(el.dataset.plot) || this.config.mode === 'seeds' || (el.dataset.plot === 'rationality' && !hiddenBetas);
     const seeds = this.config.mode === 'seeds';
     this.part('seeds').closest('label').hidden = !seeds;
     // Many seeds have one plot; the step-by-step parts belong to a single episode.
@@ -402,12 +408,13 @@ export class Explorer {
     this.seedRuns = null;
     const items = this.info.items, arms = this.info.arms, teachers = this.info.teachers;
     this.data = this.labels.map(() => ({ t: [], reward: [], entropy: [], queries: [], best: arms.map(() => []),
-      items: items.map(() => ({ mean: [], hi: [], lo: [] })), teachers: teachers.map(() => []), asked: teachers.map(() => 0),
+      items: items.map(() => ({ mean: [], hi: [], lo: [] })), teachers: teachers.map(() => []), asked: teachers.map(() => 0), trueBeta: teachers.map(() => []),
       nQueries: 0, events: [], insight: null }));
     this.fillTasks();
     // A reset of the same shape keeps its figures (and their canvases): only the data goes.
-    const shape = JSON.stringify([this.labels, items, arms, teachers, this.info.truth.utility]);
+    const shape = JSON.stringify([this.labels, items, arms, teachers, this.info.truth.utility, this.info.beta_candidates, this.info.truth.betas]);
     if (shape !== this.figureShape) { this.figureShape = shape; this.setUpFigures(); }
+    this.applyVisibility();
     this.part('log').replaceChildren();
     this.showStep(null);
     const source = JSON.stringify(this.scenarioValue());
@@ -428,7 +435,7 @@ export class Explorer {
   }
 
   onProgress(m) {
-    const k = this.info.arms.length, nItems = this.info.items.length;
+    const k = this.info.arms.length, nItems = this.info.items.length, nTeachers = this.info.teachers.length;
     m.policies.forEach((p, i) => {
       const d = this.data[i];
       const rows = p.rows;
@@ -437,6 +444,7 @@ export class Explorer {
         d.reward.push(rows.discounted_return[r]);
         d.entropy.push(rows.entropy[r]);
         for (let a = 0; a < k; a++) d.best[a].push(rows.arm_best_probability[r * k + a]);
+        for (let m = 0; m < nTeachers; m++) d.trueBeta[m].push(rows.true_beta_probability[r * nTeachers + m]);
         for (let j = 0; j < nItems; j++) {
           const mean = rows.mean_utility[r * nItems + j], sd = rows.utility_sd[r * nItems + j];
           d.items[j].mean.push(mean); d.items[j].hi.push(mean + sd); d.items[j].lo.push(mean - sd);
@@ -505,6 +513,8 @@ export class Explorer {
         legend: false, yLabel: 'utility',
       }),
       teachers: fig('teachers', { series: info.teachers.map((name, m) => ({ label: name, stroke: SERIES_COLORS[(m + 5) % SERIES_COLORS.length], width: 2 })), yLabel: 'queries' }),
+      rationality: fig('rationality', { series: this.hiddenTeachers().map((m) => ({ label: `${info.teachers[m]} (true \u03b2 ${info.truth.betas[m]})`, stroke: SERIES_COLORS[(m + 5) % SERIES_COLORS.length], width: 2 })),
+        yLabel: 'P(true \u03b2)' }),
       seeds: fig('seeds', {
         series: labels.flatMap((l, i) => [{ ...policyLine(l, i), points: { show: false } }, { label: `${l} lo`, stroke: policyLine(l, i).stroke, width: 0, points: { show: false } },
           { label: `${l} hi`, stroke: policyLine(l, i).stroke, width: 0, points: { show: false } }]),
@@ -517,6 +527,8 @@ export class Explorer {
     caption('items', `Posterior mean utility of each item under ${first}'s belief, +-1 sd (dashed: the truth): ${info.items.map((it, j) => `<span style="color:${itemColor(j)}">&#9632; ${escapeHtml(it)}</span>`).join(' ')}`);
     caption('teachers', `Queries ${first} sent to each teacher so far`);
     caption('best', `Probability that each arm is best, under ${first}'s belief`);
+    caption('rationality', `Posterior probability of each teacher's true rationality under ${first}'s belief: ${this.hiddenTeachers().map((m) =>
+      `${escapeHtml(info.teachers[m])}, true &beta; ${info.truth.betas[m]} among ${info.beta_candidates[m].join(', ')}`).join('; ') || 'every teacher\'s &beta; is known'}`);
     this.part('planner-title').textContent = `Inside ${labels[0]}`;
   }
 
@@ -597,6 +609,12 @@ export class Explorer {
       () => {
         const { d0, x, at, tShown } = now();
         this.figures.teachers.setData([x, ...d0.teachers], { summary: `Queries by t = ${tShown}: ${list(this.info.teachers, d0.teachers.map(at))}.` });
+      },
+      () => {
+        const { d0, x, at, tShown } = now();
+        const shown = this.hiddenTeachers();
+        this.figures.rationality.setData([x, ...shown.map((m) => d0.trueBeta[m])], {
+          summary: `At t = ${tShown}, P(true \u03b2): ${list(shown.map((m) => this.info.teachers[m]), shown.map((m) => at(d0.trueBeta[m])))}.` });
       },
       () => {
         const { d0, x, last } = now();

@@ -5,7 +5,7 @@
 // each such change is reported in words (the view shows them) rather than
 // failing the whole page. docs/EMBEDDING.md documents every parameter.
 
-export const PLOTS = ['reward', 'regret', 'best', 'entropy', 'items', 'teachers'];
+export const PLOTS = ['reward', 'regret', 'best', 'entropy', 'items', 'teachers', 'rationality'];
 export const PARTS = ['about', 'scenario', 'task', 'editor', 'policies', 'seed', 'steps', 'speed', 'mode', 'export', 'share',
   'scoreboard', 'scrub', 'planner', 'log'];
 export const SPEEDS = ['10', '50', '200', 'max'];

@@ -10,6 +10,7 @@ const FIGURES = {
   entropy: 'Belief entropy (nats)',
   items: 'Posterior mean utility of each item, +-1 sd (dashed: the truth)',
   teachers: 'Queries to each teacher so far',
+  rationality: 'Posterior probability of each teacher\'s true rationality (shown when some teacher\'s &beta; is hidden)',
 };
 
 const figure = (key) => `

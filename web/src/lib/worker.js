@@ -25,7 +25,7 @@ import { loadHublab } from '../wasm/hublab.mjs';
 
 const SLICE_MS = 30;
 const ORACLE = 'oracle';
-const SERIES = ['discounted_return', 'expected_reward', 'entropy', 'arm_best_probability', 'mean_utility', 'utility_sd', 'code'];
+const SERIES = ['discounted_return', 'expected_reward', 'entropy', 'arm_best_probability', 'mean_utility', 'utility_sd', 'true_beta_probability', 'code'];
 let hub = null;
 const sessions = new Map();   // id -> {episodes: [{label, episode, sent}], running, stepsPerSecond, nextDue, seeds}
 let timer = null;
