@@ -322,7 +322,7 @@ class Pomcpow {
     TreeSummary t;
     t.queries = queries_;
     t.observation_nodes = obs_.size();
-    t.action_nodes = action_nodes_;
+    for (const ObsNode& node : obs_) t.action_nodes += static_cast<std::size_t>(node.n_tried);
     const ObsNode& r = obs_[static_cast<std::size_t>(root_)];
     for (int i = 0; i < r.n_tried; ++i) {
       const ActNode& a = act_[static_cast<std::size_t>(r.act_begin + i)];
@@ -381,10 +381,6 @@ class Pomcpow {
     explicit NodeBelief(SearchArena* arena) : particles(ArenaAllocator<Particle>(arena)), cdf(ArenaAllocator<double>(arena)) {}
     std::vector<Particle, ArenaAllocator<Particle>> particles;  // a drawn particle's state and reward share a cache line
     std::vector<double, ArenaAllocator<double>> cdf;            // running sum of weights, apart: the draw searches it
-    void clear() {
-      particles.clear();
-      cdf.clear();
-    }
     void push(const State& s, double r, double w) {
       particles.push_back({s, r});
       cdf.push_back((cdf.empty() ? 0.0 : cdf.back()) + w);
@@ -420,7 +416,6 @@ class Pomcpow {
     obs_.clear();
     values_.clear();
     act_.clear();
-    action_nodes_ = 0;
     dropped_ = 0;
     // The particles of the last search are dead: the node slots start empty
     // and the arena is reused from its start.
@@ -435,10 +430,8 @@ class Pomcpow {
     node.label = label;
     obs_.push_back(node);
     if (opt_.backup == Backup::Expected) values_.emplace_back();
-    if (keep_particles_) {
-      if (beliefs_.size() < obs_.size()) beliefs_.emplace_back(arena_.get());
-      beliefs_[static_cast<std::size_t>(id)].clear();  // reuse the capacity of an earlier search
-    }
+    // Slots past the tree are empty: clear() and compact_particles() empty them.
+    if (keep_particles_ && beliefs_.size() < obs_.size()) beliefs_.emplace_back(arena_.get());
     return id;
   }
 
@@ -469,7 +462,6 @@ class Pomcpow {
     for (std::size_t o = 0; o < obs_.size(); ++o)
       if (obs_[o].act_begin >= 0) owner[static_cast<std::size_t>(obs_[o].act_begin) / actions] = static_cast<int>(o);
     std::size_t n_blocks = 0;
-    action_nodes_ = 0;
     for (std::size_t b = 0; b < owner.size(); ++b) {
       const int o = owner[b];
       if (o < 0 || new_obs[static_cast<std::size_t>(o)] < 0) continue;
@@ -481,7 +473,6 @@ class Pomcpow {
         act_[to + static_cast<std::size_t>(i)] = a;
       }
       node.act_begin = static_cast<int>(to);
-      action_nodes_ += static_cast<std::size_t>(node.n_tried);
     }
     for (std::size_t o = 0; o < obs_.size(); ++o) {
       const int to = new_obs[o];
@@ -491,9 +482,8 @@ class Pomcpow {
       node.next_sibling = remap(new_obs, node.next_sibling);
       obs_[t] = node;
       if (opt_.backup == Backup::Expected) values_[t] = values_[o];
-      if (t != o && keep_particles_) std::swap(beliefs_[t], beliefs_[o]);  // the particles move
     }
-    if (keep_particles_) compact_particles(static_cast<std::size_t>(n_obs));
+    if (keep_particles_) compact_particles(new_obs, static_cast<std::size_t>(n_obs));
     dropped_ += obs_.size() - static_cast<std::size_t>(n_obs);
     obs_.resize(static_cast<std::size_t>(n_obs));
     if (opt_.backup == Backup::Expected) values_.resize(static_cast<std::size_t>(n_obs));
@@ -502,19 +492,21 @@ class Pomcpow {
     if (estimator_) estimator_->compact(new_obs);
   }
 
-  // Copies the particles of the first `kept` node slots into the spare arena,
-  // which becomes the arena: the dropped nodes' particles would otherwise stay
-  // in it until the tree is next cleared, and a reused tree is cleared rarely.
-  void compact_particles(std::size_t kept) {
+  // Moves the kept nodes' particles (node o to slot new_obs[o], `kept` of
+  // them) into the spare arena, which becomes the arena, and empties the other
+  // slots: the dropped nodes' particles would otherwise stay in the arena
+  // until the tree is next cleared, and a reused tree is cleared rarely.
+  // Kept nodes only move down, so a slot is written after its old node is read.
+  void compact_particles(const std::vector<int>& new_obs, std::size_t kept) {
     spare_arena_->reset();
-    for (std::size_t t = 0; t < beliefs_.size(); ++t) {
+    for (std::size_t o = 0; o < new_obs.size(); ++o) {
+      if (new_obs[o] < 0) continue;
       NodeBelief moved(spare_arena_.get());
-      if (t < kept) {
-        moved.particles.assign(beliefs_[t].particles.begin(), beliefs_[t].particles.end());
-        moved.cdf.assign(beliefs_[t].cdf.begin(), beliefs_[t].cdf.end());
-      }
-      beliefs_[t] = std::move(moved);
+      moved.particles.assign(beliefs_[o].particles.begin(), beliefs_[o].particles.end());
+      moved.cdf.assign(beliefs_[o].cdf.begin(), beliefs_[o].cdf.end());
+      beliefs_[static_cast<std::size_t>(new_obs[o])] = std::move(moved);
     }
+    for (std::size_t t = kept; t < beliefs_.size(); ++t) beliefs_[t] = NodeBelief(spare_arena_.get());
     std::swap(arena_, spare_arena_);
   }
 
@@ -550,7 +542,6 @@ class Pomcpow {
     a.n = opt_.init_n;
     a.v = opt_.init_v;
     ++node.n_tried;
-    ++action_nodes_;
   }
 
   // sqrt(log n) and 1 / sqrt(n), the two factors of UCB's bonus, for n < UcbTables::kSize.
@@ -767,8 +758,7 @@ class Pomcpow {
   const UcbTables& tables_ = ucb_tables();  // held, so that UCB does not test a static's guard per visit
   std::vector<ObsNode> obs_;
   std::vector<NodeValue> values_;  // per observation node, Backup::Expected only
-  std::vector<ActNode> act_;       // in blocks of num_actions(), one per expanded observation node
-  std::size_t action_nodes_ = 0;   // action nodes in use in those blocks
+  std::vector<ActNode> act_;  // in blocks of num_actions(), one per expanded observation node
   // The particle vectors' memory, behind a pointer so that it stays put when the planner moves.
   std::unique_ptr<SearchArena> arena_ = std::make_unique<SearchArena>();
   std::unique_ptr<SearchArena> spare_arena_ = std::make_unique<SearchArena>();  // reuse_tree: where the kept particles go

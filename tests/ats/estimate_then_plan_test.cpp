@@ -65,10 +65,7 @@ TEST_CASE("estimate-then-plan explores T steps, then plans with the paper's esti
   CHECK(in.summary.rfind("planning with myopic as if the betas were a 0.549, b 2: ", 0) == 0);
   // Its estimates are the posterior means of the estimated HUB's belief, rebuilt
   // from every observation: with "a" at exactly ln 3 / 2.
-  Scenario known = sc;
-  known.teachers[0].beta = std::log(3.0) / 2.0;
-  known.teachers[0].beta_candidates.clear();
-  const HubModel km(known, Selection::Specific);
+  const HubModel km(with_known_betas(sc, {std::log(3.0) / 2.0, sc.teachers[1].beta}), Selection::Specific);
   ProductBelief kb(km);
   for (const auto& [action, obs] : steps) kb.update(action, obs);
   const Estimates e = policy->estimates(b);
