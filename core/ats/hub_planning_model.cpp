@@ -5,43 +5,63 @@
 #include <stdexcept>
 
 namespace hublab {
-namespace {
 
-// Arm values are tabulated for every (utility vector, distribution) pair up to this many pairs.
-constexpr double kValueTableLimit = 1 << 20;
-
-}  // namespace
-
-HubPlanningModel::HubPlanningModel(const HubModel& model, double planning_discount)
+HubPlanningModel::HubPlanningModel(const HubModel& model, double planning_discount, double table_limit)
     : model_(model), discount_(planning_discount), arms_(model.num_arms()), items_(model.grid().num_items()),
-      pairs_(static_cast<int>(model.scenario().query_profile.size())) {
+      pairs_(static_cast<int>(model.scenario().query_profile.size())), teachers_(model.num_teachers()),
+      num_actions_(model.num_actions()), distributions_(model.grid().num_distributions()), general_(model.selection() == Selection::General) {
+  for (const auto& t : model.scenario().teachers) query_reward_.push_back(0.0 - t.cost);
   double c = 0.0;
   for (int q = 0; q < pairs_; ++q) pair_cdf_.push_back(c += model.query_pair_probability(q));
   const auto& d = model.grid().distributions();
   dist_cdf_.reserve(static_cast<std::size_t>(d.rows()) * static_cast<std::size_t>(items_));
+  item_probability_.reserve(dist_cdf_.capacity());
   for (Eigen::Index r = 0; r < d.rows(); ++r) {
     double acc = 0.0;
-    for (int i = 0; i < items_; ++i) dist_cdf_.push_back(acc += d(r, i));
+    for (int i = 0; i < items_; ++i) {
+      item_probability_.push_back(d(r, i));
+      dist_cdf_.push_back(acc += d(r, i));
+    }
   }
   // Arm values of every (utility vector, distribution) pair, unless the table
   // would be large (then they are computed per particle).
   const auto& u = model.grid().utilities();
-  if (static_cast<double>(u.rows()) * static_cast<double>(d.rows()) <= kValueTableLimit) {
+  if (static_cast<double>(u.rows()) * static_cast<double>(d.rows()) <= table_limit) {
     const Eigen::MatrixXd table = u * d.transpose();
     value_table_.resize(static_cast<std::size_t>(table.size()));
     for (Eigen::Index v = 0; v < table.rows(); ++v)
       for (Eigen::Index r = 0; r < table.cols(); ++r) value_table_[static_cast<std::size_t>(v * table.cols() + r)] = table(v, r);
   }
+  // Each answer's probability under every utility vector, unless that table would be large.
+  codes_ = static_cast<std::size_t>(model.num_teachers()) * static_cast<std::size_t>(pairs_) * 2;
+  if (static_cast<double>(u.rows()) * static_cast<double>(codes_) <= table_limit) {
+    answer_table_.resize(static_cast<std::size_t>(u.rows()) * codes_);
+    for (std::size_t v = 0; v < static_cast<std::size_t>(u.rows()); ++v)
+      for (std::size_t o = 0; o < codes_; ++o) answer_table_[v * codes_ + o] = compute_answer_likelihood(v, static_cast<Observation>(o));
+  }
+}
+
+double HubPlanningModel::compute_answer_likelihood(std::size_t v, Observation code) const {
+  const int label = code % 2;
+  const int pair = (code / 2) % pairs_;
+  const int teacher = (code / 2) / pairs_;
+  const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(pair)];
+  const auto& u = model_.grid().utilities();
+  const double beta = model_.grid().teacher_beta(v, teacher);
+  const double ui = u(static_cast<Eigen::Index>(v), q.first), uj = u(static_cast<Eigen::Index>(v), q.second);
+  // Label 0 as the sigmoid of the negated gap, not 1 - p: exact for large beta.
+  return label == 1 ? HubModel::prefer_second_probability(beta, ui, uj) : HubModel::prefer_second_probability(beta, uj, ui);
 }
 
 double HubPlanningModel::memory_bytes(const GridCounts& g, double particles) {
   const double table = g.utility_vectors * g.distributions;
-  // The cumulative tables (pairs; items per distribution; the root's factors),
-  // the value table and, while it is built, Eigen's copy of it; then each
+  const double answers = g.utility_vectors * g.teachers * g.pairs * 2.0;
+  // The cumulative tables (pairs; items per distribution, and the items' probabilities; the root's factors),
+  // the value table and, while it is built, Eigen's copy of it; the answer table; then each
   // particle's utility index, distributions, values and best arm, in vectors
   // that grow by doubling.
-  return 8.0 * (2.0 * g.pairs + g.distributions * g.items + g.utility_vectors + g.arms * g.distributions) +
-         (table <= kValueTableLimit ? 16.0 * table : 0.0) + 2.0 * particles * (4.0 + 12.0 * g.arms + 4.0);
+  return 8.0 * (2.0 * g.pairs + 2.0 * g.distributions * g.items + g.utility_vectors + g.arms * g.distributions) +
+         (table <= kTableLimit ? 16.0 * table : 0.0) + (answers <= kTableLimit ? 8.0 * answers : 0.0) + 2.0 * particles * (4.0 + 12.0 * g.arms + 4.0);
 }
 
 void HubPlanningModel::set_root_belief(const ProductBelief& belief) {
@@ -57,7 +77,7 @@ void HubPlanningModel::set_root_belief(const ProductBelief& belief) {
 HubPlanningModel::State HubPlanningModel::sample_particle(Rng& rng) {
   if (root_utility_cdf_.empty()) throw std::logic_error("HubPlanningModel: set_root_belief first");
   const auto utility = static_cast<std::uint32_t>(sample_cdf(root_utility_cdf_, 0, root_utility_cdf_.size(), rng));
-  const std::size_t nd = model_.grid().num_distributions();
+  const std::size_t nd = distributions_;
   scratch_arms_.resize(static_cast<std::size_t>(arms_));
   for (int k = 0; k < arms_; ++k)
     scratch_arms_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(sample_cdf(root_arm_cdf_, static_cast<std::size_t>(k) * nd, nd, rng));
@@ -67,15 +87,20 @@ HubPlanningModel::State HubPlanningModel::sample_particle(Rng& rng) {
 HubPlanningModel::State HubPlanningModel::add_particle(std::uint32_t utility, const std::uint32_t* arms) {
   const auto id = static_cast<State>(utility_.size());
   utility_.push_back(utility);
-  const std::size_t nd = model_.grid().num_distributions();
+  const std::size_t nd = distributions_;
   const auto& u = model_.grid().utilities();
   const auto& d = model_.grid().distributions();
   int best = 0;
+  double best_value = 0.0;  // kept here, not read back from values_ (a store's round trip per arm)
   for (int k = 0; k < arms_; ++k) {
     const std::uint32_t dist = arms[k];
     arm_dist_.push_back(dist);
-    values_.push_back(value_table_.empty() ? u.row(utility).dot(d.row(dist)) : value_table_[utility * nd + dist]);
-    if (values_.back() > values_[id * static_cast<std::size_t>(arms_) + static_cast<std::size_t>(best)]) best = k;
+    const double value = value_table_.empty() ? u.row(utility).dot(d.row(dist)) : value_table_[utility * nd + dist];
+    values_.push_back(value);
+    if (k == 0 || value > best_value) {
+      best = k;
+      best_value = value;
+    }
   }
   best_.push_back(best);
   return id;
@@ -102,7 +127,7 @@ HubPlanningModel::Observation HubPlanningModel::encode(const hublab::Observation
 
 hublab::Observation HubPlanningModel::decode(int action, Observation code) const {
   hublab::Observation o;
-  if (model_.is_arm(action)) {
+  if (is_arm(action)) {
     o.item = code;
     return o;
   }

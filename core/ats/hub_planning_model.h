@@ -23,11 +23,16 @@ class HubPlanningModel {
   using State = std::uint32_t;
   using Observation = std::int32_t;
 
-  // `planning_discount` is the gamma used inside the tree (1 for the paper's
-  // "finite" variant). Keeps a reference to `model`.
-  HubPlanningModel(const HubModel& model, double planning_discount);
+  // Arm values and answer probabilities are tabulated per utility vector up to this many entries per table.
+  static constexpr double kTableLimit = 1 << 20;
 
-  int num_actions() const { return model_.num_actions(); }
+  // `planning_discount` is the gamma used inside the tree (1 for the paper's
+  // "finite" variant); tables of more than `table_limit` entries are not
+  // built, their entries computed when needed (the same bits: tests compare
+  // the two). Keeps a reference to `model`.
+  HubPlanningModel(const HubModel& model, double planning_discount, double table_limit = kTableLimit);
+
+  int num_actions() const { return num_actions_; }
   double discount() const { return discount_; }
   bool is_terminal(State) const { return false; }
   planner::Transition<State, Observation> generate(State s, int action, Rng& rng) const;
@@ -58,12 +63,22 @@ class HubPlanningModel {
   const HubModel& hub() const { return model_; }
 
  private:
+  // P(query observation `code` | utility vector v): tabulated, or computed when the table would be large.
+  double answer_likelihood(std::size_t v, Observation code) const;
+  double compute_answer_likelihood(std::size_t v, Observation code) const;
   std::size_t sample_cdf(const std::vector<double>& cdf, std::size_t begin, std::size_t size, Rng& rng) const;
+  bool is_arm(int action) const { return action < arms_; }
   std::vector<std::uint32_t> scratch_arms_;  // sample_particle's draws
 
   const HubModel& model_;
   double discount_;
-  int arms_, items_, pairs_;
+  // The HUB's sizes and step tables, held here so that the hot paths below
+  // read them in one load, not through the model, its scenario and its grid.
+  int arms_, items_, pairs_, teachers_, num_actions_;
+  std::size_t distributions_;  // candidate distributions per arm
+  bool general_;  // Selection::General: the query action's teacher is drawn
+  std::vector<double> query_reward_;      // per teacher: minus its cost
+  std::vector<double> item_probability_;  // [distribution][item]
   std::vector<double> pair_cdf_;
   // Particle pool: utility index, arm distribution indices, arm values, best arm.
   std::vector<std::uint32_t> utility_;
@@ -75,6 +90,10 @@ class HubPlanningModel {
   std::vector<double> root_arm_cdf_;
   std::vector<double> dist_cdf_;  // per candidate distribution, cumulative over items
   std::vector<double> value_table_;  // [utility vector][distribution]: dot(u, d)
+  // [utility vector][query observation code]: the answer's probability, the
+  // same bits as computing it (a sigmoid, and a division when betas are hidden).
+  std::vector<double> answer_table_;
+  std::size_t codes_ = 0;  // query observation codes: teachers x pairs x 2
 };
 
 // The hot paths of planning, inline so that the planner's loop can fold them in.
@@ -84,33 +103,28 @@ inline std::size_t HubPlanningModel::sample_cdf(const std::vector<double>& cdf, 
 }
 
 inline planner::Transition<HubPlanningModel::State, HubPlanningModel::Observation> HubPlanningModel::generate(State s, int action, Rng& rng) const {
-  if (model_.is_arm(action)) {
+  if (is_arm(action)) {
     const std::size_t dist = arm_dist_[s * static_cast<std::size_t>(arms_) + static_cast<std::size_t>(action)];
     const auto item = sample_cdf(dist_cdf_, dist * static_cast<std::size_t>(items_), static_cast<std::size_t>(items_), rng);
     return {s, static_cast<Observation>(item), arm_value(s, action)};
   }
-  const auto& sc = model_.scenario();
-  int teacher = model_.teacher_of(action);
-  if (teacher < 0) teacher = static_cast<int>(rng.below(static_cast<std::uint64_t>(model_.num_teachers())));
+  const int teacher = general_ ? static_cast<int>(rng.below(static_cast<std::uint64_t>(teachers_))) : action - arms_;
   const auto pair = static_cast<int>(sample_cdf(pair_cdf_, 0, pair_cdf_.size(), rng));
-  const auto& q = sc.query_profile[static_cast<std::size_t>(pair)];
-  const auto& u = model_.grid().utilities();
-  const double p = HubModel::prefer_second_probability(model_.grid().teacher_beta(utility_[s], teacher), u(utility_[s], q.first), u(utility_[s], q.second));
-  const int label = rng.bernoulli(p) ? 1 : 0;
-  return {s, (teacher * pairs_ + pair) * 2 + label, 0.0 - sc.teachers[static_cast<std::size_t>(teacher)].cost};
+  const Observation prefer_second = (teacher * pairs_ + pair) * 2 + 1;
+  const int label = rng.bernoulli(answer_likelihood(utility_[s], prefer_second)) ? 1 : 0;
+  return {s, prefer_second - 1 + label, query_reward_[static_cast<std::size_t>(teacher)]};
 }
 
 inline double HubPlanningModel::observation_weight(State, int action, State next, Observation o) const {
-  if (model_.is_arm(action))
-    return model_.grid().distributions()(arm_dist_[next * static_cast<std::size_t>(arms_) + static_cast<std::size_t>(action)], o);
-  const int label = o % 2;
-  const int pair = (o / 2) % pairs_;
-  const int teacher = (o / 2) / pairs_;
-  const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(pair)];
-  const auto& u = model_.grid().utilities();
-  const double beta = model_.grid().teacher_beta(utility_[next], teacher);
-  const double ui = u(utility_[next], q.first), uj = u(utility_[next], q.second);
-  return label == 1 ? HubModel::prefer_second_probability(beta, ui, uj) : HubModel::prefer_second_probability(beta, uj, ui);
+  if (is_arm(action))
+    return item_probability_[arm_dist_[next * static_cast<std::size_t>(arms_) + static_cast<std::size_t>(action)] * static_cast<std::size_t>(items_) +
+                             static_cast<std::size_t>(o)];
+  return answer_likelihood(utility_[next], o);
+}
+
+inline double HubPlanningModel::answer_likelihood(std::size_t v, Observation code) const {
+  if (answer_table_.empty()) return compute_answer_likelihood(v, code);
+  return answer_table_[v * codes_ + static_cast<std::size_t>(code)];
 }
 
 }  // namespace hublab

@@ -11,6 +11,9 @@
 
 namespace hublab {
 
+// Tables up to this many entries are counted whole (see first_above).
+inline constexpr std::size_t kCountedEntries = 8;
+
 // The first index i in [0, n) with cdf[i] > target, or n if there is none:
 // std::upper_bound's answer on a non-decreasing cdf. The planner's draws land
 // at unpredictable places, so a branch per step would be mispredicted half
@@ -21,7 +24,17 @@ namespace hublab {
 // many quarters to skip), halving the chain's length, and the last few
 // entries are counted.
 inline std::size_t first_above(const double* cdf, std::size_t n, double target) {
-  if (n == 0) return 0;
+  // A short table (an arm's few items, a node with few particles) is counted
+  // whole: independent comparisons, no chain at all. Measured with each
+  // search waiting on the last, as a tree's descent does: counting 6 or 8
+  // entries took 0.61-0.65 of the time of the probes below, 2 or 3 entries
+  // 0.93; probing eighths instead of quarters was faster alone (0.7-0.77 from
+  // 27 entries up) but slower in a search (1.04: more cache lines per draw).
+  if (n <= kCountedEntries) {
+    std::size_t below = 0;
+    for (std::size_t i = 0; i < n; ++i) below += static_cast<std::size_t>(cdf[i] <= target);
+    return below;
+  }
   const double* base = cdf;  // every entry before base is <= target; every entry from base + n on is > target
   while (n >= 4) {
     const std::size_t q = n / 4;

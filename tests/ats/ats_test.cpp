@@ -128,6 +128,38 @@ TEST_CASE("the planning model's observations follow the HUB model's (5 standard 
   }
 }
 
+TEST_CASE("the planning model's tables hold the HUB model's exact values for every utility hypothesis") {
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()})
+    for (Selection sel : {Selection::Specific, Selection::General}) {
+      INFO(sc.name);
+      const HubModel m(sc, sel);
+      HubPlanningModel tabulated(m, m.discount());
+      HubPlanningModel computed(m, m.discount(), 0.0);  // no tables: every value computed when asked
+      const auto& g = m.grid();
+      std::vector<std::uint32_t> arms(static_cast<std::size_t>(m.num_arms()));
+      for (std::uint32_t v = 0; v < g.num_utility_vectors(); ++v) {
+        for (std::size_t k = 0; k < arms.size(); ++k) arms[k] = static_cast<std::uint32_t>((v + 3 * k) % g.num_distributions());
+        const auto s = tabulated.add_particle(v, arms.data());
+        REQUIRE(computed.add_particle(v, arms.data()) == s);
+        const HubState h = tabulated.state(s);
+        for (int a = 0; a < m.num_actions(); ++a) {
+          if (m.is_arm(a)) {
+            CHECK(tabulated.arm_value(s, a) == Approx(m.expected_reward(h, a)).margin(1e-12));
+            CHECK(tabulated.arm_value(s, a) == computed.arm_value(s, a));
+            continue;
+          }
+          for (const auto& o : observations(m, a)) {
+            const int code = tabulated.encode(o);
+            // Bit for bit: the weight times the state-independent factor is the model's likelihood.
+            const double factor = m.query_pair_probability(o.pair) * (sel == Selection::General ? 1.0 / m.num_teachers() : 1.0);
+            CHECK(tabulated.observation_weight(s, a, s, code) * factor == m.observation_probability(h, a, o));
+            CHECK(tabulated.observation_weight(s, a, s, code) == computed.observation_weight(s, a, s, code));
+          }
+        }
+      }
+    }
+}
+
 TEST_CASE("history posteriors equal the product belief and give exact predictive probabilities") {
   for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()}) {
   INFO(sc.name);
