@@ -1,6 +1,7 @@
 # The hublab core: scenario, model, belief, policies, experiment. No threads,
 # files, clocks or processes in here: it builds for WebAssembly unchanged.
 add_library(hublab_core STATIC
+  random/mt19937_64.cpp
   random/rng.cpp
   scenario/scenario.cpp
   scenario/grid.cpp

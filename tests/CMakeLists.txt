@@ -8,6 +8,7 @@ target_link_libraries(hublab_test_main PUBLIC hublab_vendor)
 add_executable(hublab_core_tests
   support/small_scenarios.cpp
   random/cumulative_draw_test.cpp
+  random/guided_cumulative_test.cpp
   random/rng_test.cpp
   scenario/grid_test.cpp
   scenario/scenario_test.cpp

@@ -56,31 +56,28 @@ double HubPlanningModel::compute_answer_likelihood(std::size_t v, Observation co
 double HubPlanningModel::memory_bytes(const GridCounts& g, double particles) {
   const double table = g.utility_vectors * g.distributions;
   const double answers = g.utility_vectors * g.teachers * g.pairs * 2.0;
-  // The cumulative tables (pairs; items per distribution, and the items' probabilities; the root's factors),
-  // the value table and, while it is built, Eigen's copy of it; the answer table; then each
-  // particle's utility index, distributions, values and best arm, in vectors
-  // that grow by doubling.
-  return 8.0 * (2.0 * g.pairs + 2.0 * g.distributions * g.items + g.utility_vectors + g.arms * g.distributions) +
+  // The root's factors as guided tables (8 bytes of running sum and 4 of
+  // guide per entry); the cumulative tables of pairs and of items per
+  // distribution, and the items' probabilities; the value table and, while it
+  // is built, Eigen's copy of it; the answer table; then each particle's
+  // utility index, distributions, values and best arm, in vectors that grow
+  // by doubling.
+  return 12.0 * (g.utility_vectors + g.arms * g.distributions) + 8.0 * (2.0 * g.pairs + 2.0 * g.distributions * g.items) +
          (table <= kTableLimit ? 16.0 * table : 0.0) + (answers <= kTableLimit ? 8.0 * answers : 0.0) + 2.0 * particles * (4.0 + 12.0 * g.arms + 4.0);
 }
 
 void HubPlanningModel::set_root_belief(const ProductBelief& belief) {
   const auto span_of = [](const Eigen::VectorXd& w) { return std::span<const double>(w.data(), static_cast<std::size_t>(w.size())); };
-  root_utility_cdf_.clear();
-  root_utility_cdf_.reserve(static_cast<std::size_t>(belief.utility_weights().size()));
-  append_running_sum(span_of(belief.utility_weights()), root_utility_cdf_);
-  root_arm_cdf_.clear();
-  root_arm_cdf_.reserve(static_cast<std::size_t>(arms_) * static_cast<std::size_t>(belief.arm_weights(0).size()));
-  for (int k = 0; k < arms_; ++k) append_running_sum(span_of(belief.arm_weights(k)), root_arm_cdf_);
+  root_utility_.assign(span_of(belief.utility_weights()));
+  root_arms_.resize(static_cast<std::size_t>(arms_));
+  for (int k = 0; k < arms_; ++k) root_arms_[static_cast<std::size_t>(k)].assign(span_of(belief.arm_weights(k)));
 }
 
 HubPlanningModel::State HubPlanningModel::sample_particle(Rng& rng) {
-  if (root_utility_cdf_.empty()) throw std::logic_error("HubPlanningModel: set_root_belief first");
-  const auto utility = static_cast<std::uint32_t>(sample_cdf(root_utility_cdf_, 0, root_utility_cdf_.size(), rng));
-  const std::size_t nd = distributions_;
+  if (root_utility_.size() == 0) throw std::logic_error("HubPlanningModel: set_root_belief first");
+  const auto utility = static_cast<std::uint32_t>(root_utility_.draw(rng));
   scratch_arms_.resize(static_cast<std::size_t>(arms_));
-  for (int k = 0; k < arms_; ++k)
-    scratch_arms_[static_cast<std::size_t>(k)] = static_cast<std::uint32_t>(sample_cdf(root_arm_cdf_, static_cast<std::size_t>(k) * nd, nd, rng));
+  for (std::size_t k = 0; k < scratch_arms_.size(); ++k) scratch_arms_[k] = static_cast<std::uint32_t>(root_arms_[k].draw(rng));
   return add_particle(utility, scratch_arms_.data());
 }
 

@@ -15,6 +15,7 @@
 #include "model/hub_model.h"
 #include "planner/pomcpow.h"
 #include "random/cumulative_draw.h"
+#include "random/guided_cumulative.h"
 
 namespace hublab {
 
@@ -86,8 +87,8 @@ class HubPlanningModel {
   std::vector<double> values_;
   std::vector<int> best_;
   // Cumulative weights of the root belief's factors: utility, then each arm's.
-  std::vector<double> root_utility_cdf_;
-  std::vector<double> root_arm_cdf_;
+  GuidedCumulative root_utility_;
+  std::vector<GuidedCumulative> root_arms_;
   std::vector<double> dist_cdf_;  // per candidate distribution, cumulative over items
   std::vector<double> value_table_;  // [utility vector][distribution]: dot(u, d)
   // [utility vector][query observation code]: the answer's probability, the

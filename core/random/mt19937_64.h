@@ -38,15 +38,9 @@ class Mt19937_64 {
     const std::uint64_t y = (upper_word & kUpper) | (lower_word & kLower);
     return far ^ (y >> 1) ^ ((0 - (y & 1)) & kMatrix);
   }
-  void refill() {
-    // Three loops, so that none reads a word it writes in the same pass:
-    // words 0..155 read the old 156..311; 156..310 read the new 0..154.
-    for (std::size_t i = 0; i < kWords - kShift; ++i) x_[i] = twist(x_[i], x_[i + 1], x_[i + kShift]);
-    for (std::size_t i = kWords - kShift; i < kWords - 1; ++i) x_[i] = twist(x_[i], x_[i + 1], x_[i - (kWords - kShift)]);
-    x_[kWords - 1] = twist(x_[kWords - 1], x_[0], x_[kShift - 1]);
-    for (std::size_t i = 0; i < kWords; ++i) out_[i] = temper(x_[i]);
-    next_ = 0;
-  }
+  // Twists the state and tempers all 312 outputs (mt19937_64.cpp: built for
+  // AVX2 too where the compiler can pick at run time; the same words).
+  void refill();
   static std::uint64_t temper(std::uint64_t z) {
     z ^= (z >> 29) & 0x5555555555555555ULL;
     z ^= (z << 17) & 0x71D67FFFEDA60000ULL;

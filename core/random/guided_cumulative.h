@@ -1,0 +1,78 @@
+// A cumulative table with a guide (Chen and Asau's "index table" or cutpoint
+// method, 1974): draws of a fixed distribution that are drawn from many times
+// (ATS's root belief, one state per tree query) in about one probe instead
+// of a search, with exactly draw_cumulative's index for the same uniform
+// draw, so traces do not change.
+//
+// The total is cut into as many equal buckets as there are entries; bucket j
+// remembers the first index that a target in it can have. A draw looks its
+// target's bucket up and steps forward past the entries <= target. Whatever
+// the weights, a target lands in a bucket with probability 1/m, so the steps
+// average at most (entries + buckets) / buckets = 2, with no chain of probes.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "random/cumulative_draw.h"
+#include "random/rng.h"
+
+namespace hublab {
+
+class GuidedCumulative {
+ public:
+  // The running sum of `weights` (non-negative, as draw_cumulative's) and its guide.
+  void assign(std::span<const double> weights) {
+    cdf_.clear();
+    append_running_sum(weights, cdf_);
+    const std::size_t n = cdf_.size();
+    guide_.assign(n, 0);
+    const double total = n == 0 ? 0.0 : cdf_.back();
+    scale_ = total > 0.0 ? static_cast<double>(n) / total : 0.0;
+    // guide_[j]: the first index whose entry exceeds bucket j's lower edge, j / scale_,
+    // found in one merge pass (edges and entries both increase).
+    std::size_t i = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const double edge = scale_ > 0.0 ? static_cast<double>(j) / scale_ : 0.0;
+      while (i < n && cdf_[i] <= edge) ++i;
+      guide_[j] = static_cast<std::uint32_t>(i);
+    }
+  }
+
+  // draw_cumulative(cdf().data(), size(), rng): one uniform draw. Needs size() >= 1.
+  std::size_t draw(Rng& rng) const {
+    const std::size_t n = cdf_.size();
+    const double target = rng.uniform() * cdf_[n - 1];
+    // target * scale_ is in [0, n]: a signed conversion (one instruction; an unsigned one is a branchy sequence).
+    const std::size_t bucket = std::min(static_cast<std::size_t>(static_cast<std::int64_t>(target * scale_)), n - 1);
+    std::size_t i = guide_[bucket];
+    // Every entry before the guide's must be <= target: rounding at a bucket's
+    // edge could break that (in principle), and then the whole table is searched.
+    if (i > 0 && cdf_[i - 1] > target) {
+      i = first_above(cdf_.data(), n, target);
+    } else {
+      // Two steps without a branch: whether a target needs 0, 1 or 2 steps
+      // depends on where in its bucket it falls, which is unpredictable. With
+      // even weights (ATS's prior) the entries sit right at the bucket edges,
+      // and a loop's exit was the hottest branch of the root draws. More steps are rare.
+      const std::size_t last = n - 1;
+      i += static_cast<std::size_t>((i < n) & (cdf_[std::min(i, last)] <= target));
+      i += static_cast<std::size_t>((i < n) & (cdf_[std::min(i, last)] <= target));
+      while (i < n && cdf_[i] <= target) ++i;
+    }
+    return i < n ? i : n - 1;
+  }
+
+  std::size_t size() const { return cdf_.size(); }
+  const std::vector<double>& cdf() const { return cdf_; }
+
+ private:
+  std::vector<double> cdf_;
+  std::vector<std::uint32_t> guide_;  // per bucket, the first index a target in it can have
+  double scale_ = 0.0;                // buckets per unit of weight
+};
+
+}  // namespace hublab
