@@ -54,13 +54,9 @@ class GuidedCumulative {
     if (i > 0 && cdf_[i - 1] > target) {
       i = first_above(cdf_.data(), n, target);
     } else {
-      // Two steps without a branch: whether a target needs 0, 1 or 2 steps
-      // depends on where in its bucket it falls, which is unpredictable. With
-      // even weights (ATS's prior) the entries sit right at the bucket edges,
-      // and a loop's exit was the hottest branch of the root draws. More steps are rare.
-      const std::size_t last = n - 1;
-      i += static_cast<std::size_t>((i < n) & (cdf_[std::min(i, last)] <= target));
-      i += static_cast<std::size_t>((i < n) & (cdf_[std::min(i, last)] <= target));
+      // A loop, not steps without a branch: with a concentrated belief (most
+      // of an episode) its exit is predicted, and the draw does not wait on
+      // the loads; branchless steps made whole episodes 5% slower.
       while (i < n && cdf_[i] <= target) ++i;
     }
     return i < n ? i : n - 1;
