@@ -366,7 +366,7 @@ class Pomcpow {
   };
   struct ActNode {  // doubles first: 32 bytes, two to a cache line
     double v = 0.0;            // Q(ha)
-    double reward_mean = 0.0;  // Backup::Expected only
+    double inverse_sqrt_n = std::numeric_limits<double>::infinity();  // 1 / sqrt(N(ha)), kept with N(ha): UCB's factor
     int n = 0;                 // N(ha)
     int action = 0;
     int first_child = -1;      // observation children, linked through next_sibling
@@ -393,7 +393,7 @@ class Pomcpow {
   int planning_depth() const { return planner::planning_depth(opt_, model_.discount()); }
 
   // The bytes a tree of size `t` takes: the node vectors (the expected
-  // backup's values counted whatever the backup; a block of num_actions
+  // backup's values and mean rewards counted whatever the backup; a block of num_actions
   // action nodes per expanded observation node) at the capacity
   // doubling gives them (the next power of two), and the particles (a state,
   // a reward and a weight each) in the arena: vectors grown by doubling
@@ -403,7 +403,7 @@ class Pomcpow {
     const auto capacity = [](double n) { return std::exp2(std::ceil(std::log2(std::max(n, 1.0)))); };
     const double nodes = t.observation_nodes;
     const double blocks = std::min(nodes, t.action_nodes);  // a node's block comes with its first action node
-    return capacity(nodes) * (sizeof(ObsNode) + sizeof(NodeValue) + sizeof(NodeBelief)) + capacity(blocks * num_actions) * sizeof(ActNode) +
+    return capacity(nodes) * (sizeof(ObsNode) + sizeof(NodeValue) + sizeof(NodeBelief)) + capacity(blocks * num_actions) * (sizeof(ActNode) + sizeof(double)) +
            (reuse_tree ? 2.0 : 1.0) * (4.0 * t.particles * (sizeof(typename NodeBelief::Particle) + sizeof(double)) +
                                        static_cast<double>(SearchArena::kFirstBlock));
   }
@@ -416,6 +416,7 @@ class Pomcpow {
     obs_.clear();
     values_.clear();
     act_.clear();
+    act_reward_mean_.clear();
     dropped_ = 0;
     // The particles of the last search are dead: the node slots start empty
     // and the arena is reused from its start.
@@ -471,6 +472,7 @@ class Pomcpow {
         ActNode a = act_[b * actions + static_cast<std::size_t>(i)];
         a.first_child = remap(new_obs, a.first_child);
         act_[to + static_cast<std::size_t>(i)] = a;
+        if (opt_.backup == Backup::Expected) act_reward_mean_[to + static_cast<std::size_t>(i)] = act_reward_mean_[b * actions + static_cast<std::size_t>(i)];
       }
       node.act_begin = static_cast<int>(to);
     }
@@ -488,6 +490,7 @@ class Pomcpow {
     obs_.resize(static_cast<std::size_t>(n_obs));
     if (opt_.backup == Backup::Expected) values_.resize(static_cast<std::size_t>(n_obs));
     act_.resize(n_blocks * actions);
+    if (opt_.backup == Backup::Expected) act_reward_mean_.resize(act_.size());
     root_ = 0;
     if (estimator_) estimator_->compact(new_obs);
   }
@@ -535,12 +538,14 @@ class Pomcpow {
     if (node.act_begin < 0) {  // the node's first action: its block, contiguous so that UCB walks adjacent nodes
       node.act_begin = static_cast<int>(act_.size());
       act_.resize(act_.size() + static_cast<std::size_t>(model_.num_actions()));
+      if (opt_.backup == Backup::Expected) act_reward_mean_.resize(act_.size());
     }
     ActNode& a = act_[static_cast<std::size_t>(node.act_begin + node.n_tried)];
     a = ActNode{};
     a.action = action;
-    a.n = opt_.init_n;
+    set_visits(a, opt_.init_n);
     a.v = opt_.init_v;
+    if (opt_.backup == Backup::Expected) act_reward_mean_[static_cast<std::size_t>(node.act_begin + node.n_tried)] = 0.0;
     ++node.n_tried;
   }
 
@@ -550,6 +555,12 @@ class Pomcpow {
   }
   static double inverse_sqrt_of(const UcbTables& t, int n) {
     return n < UcbTables::kSize ? t.inverse_sqrt[static_cast<std::size_t>(n)] : 1.0 / std::sqrt(static_cast<double>(n));
+  }
+
+  // N(ha) and the UCB factor that goes with it (+infinity while untried).
+  void set_visits(ActNode& a, int n) const {
+    a.n = n;
+    a.inverse_sqrt_n = n > 0 ? inverse_sqrt_of(tables_, n) : std::numeric_limits<double>::infinity();
   }
 
   // k * n^alpha; the common alpha = 1/2 and alpha = 0 (no widening: POMCP) without a call to pow.
@@ -577,20 +588,25 @@ class Pomcpow {
     const double c_sqrt_ltn = explored ? opt_.ucb_c * sqrt_log_of(tables_, total_n) : 0.0;
     if (node.n_tried == 0) return -1;
     const ActNode* acts = act_.data() + node.act_begin;
-    const auto ucb = [&](const ActNode& a) {
-      if (a.n == 0) return explored ? std::numeric_limits<double>::infinity() : a.v;
-      return a.v + c_sqrt_ltn * inverse_sqrt_of(tables_, a.n);  // c sqrt(log N / n)
-    };
     // The first best in order, picked by selects rather than branches: which action wins is unpredictable.
-    int best = 0;
-    double best_value = ucb(acts[0]);
-    for (int i = 1; i < node.n_tried; ++i) {
-      const double value = ucb(acts[i]);
-      const bool better = value > best_value;
-      best = better ? i : best;
-      best_value = better ? value : best_value;
-    }
-    return node.act_begin + best;
+    const auto first_best = [&](auto ucb) {
+      int best = 0;
+      double best_value = ucb(acts[0]);
+      for (int i = 1; i < node.n_tried; ++i) {
+        const double value = ucb(acts[i]);
+        const bool better = value > best_value;
+        best = better ? i : best;
+        best_value = better ? value : best_value;
+      }
+      return node.act_begin + best;
+    };
+    // With a positive bonus and finite values, an untried action's factor of
+    // +infinity gives its +infinity: one multiply-add per action, no tests.
+    if (c_sqrt_ltn > 0.0 && finite_init_v_) return first_best([&](const ActNode& a) { return a.v + c_sqrt_ltn * a.inverse_sqrt_n; });
+    return first_best([&](const ActNode& a) {
+      if (a.n == 0) return explored ? std::numeric_limits<double>::infinity() : a.v;
+      return a.v + c_sqrt_ltn * a.inverse_sqrt_n;  // c sqrt(log N / n)
+    });
   }
 
   // A child of ha drawn with probability proportional to its generation count.
@@ -682,12 +698,13 @@ class Pomcpow {
     const double gamma = model_.discount();
     ++obs_[static_cast<std::size_t>(h)].total_n;
     ActNode& node = act_[static_cast<std::size_t>(ha)];
-    ++node.n;
+    set_visits(node, node.n + 1);
     if (opt_.backup == Backup::Sampled) {
       node.v += (total - node.v) / node.n;
     } else {
       // Mean reward, then the probability-weighted values of the children.
-      node.reward_mean += (reward - node.reward_mean) / node.n;
+      double& reward_mean = act_reward_mean_[static_cast<std::size_t>(ha)];
+      reward_mean += (reward - reward_mean) / node.n;
       // Observations not generated yet keep the parent's leaf value.
       double weight = 0.0, sum = 0.0;
       for (int c = node.first_child; c >= 0; c = obs_[static_cast<std::size_t>(c)].next_sibling) {
@@ -697,7 +714,7 @@ class Pomcpow {
       }
       if (weight < 1.0) sum += (1.0 - weight) * values_[static_cast<std::size_t>(h)].leaf_value;
       else sum /= weight;
-      node.v = node.reward_mean + gamma * sum;
+      node.v = reward_mean + gamma * sum;
       update_node_value(h);
     }
     return total;
@@ -759,6 +776,7 @@ class Pomcpow {
   std::vector<ObsNode> obs_;
   std::vector<NodeValue> values_;  // per observation node, Backup::Expected only
   std::vector<ActNode> act_;  // in blocks of num_actions(), one per expanded observation node
+  std::vector<double> act_reward_mean_;  // per action node, Backup::Expected only: its mean reward
   // The particle vectors' memory, behind a pointer so that it stays put when the planner moves.
   std::unique_ptr<SearchArena> arena_ = std::make_unique<SearchArena>();
   std::unique_ptr<SearchArena> spare_arena_ = std::make_unique<SearchArena>();  // reuse_tree: where the kept particles go
@@ -772,6 +790,7 @@ class Pomcpow {
   // generated observation's; POMCP's settings (follow_generated, and every
   // observation its own child) never do, so they keep none.
   const bool keep_particles_ = !(opt_.follow_generated && std::isinf(opt_.k_observation) && opt_.alpha_observation == 0.0);
+  const bool finite_init_v_ = std::isfinite(opt_.init_v);  // then every Q(ha) is finite (rewards are)
   std::vector<Observation> scratch_observations_;
   std::size_t dropped_ = 0;  // nodes dropped by keep_subtree since the last clear
   std::vector<int> scratch_obs_ids_, scratch_act_ids_, scratch_stack_;
