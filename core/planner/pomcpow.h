@@ -30,8 +30,9 @@
 // ceil(log(eps) / log(gamma)).
 //
 // The tree lives in flat vectors indexed by node id; observation nodes keep
-// their particles in per-node vectors that are reused, not freed, between
-// searches, so steady-state planning allocates nothing. One seeded random
+// their particles in a per-search arena (planner/particle_belief.h) whose
+// memory is reused between searches, so steady-state planning allocates
+// nothing. One seeded random
 // stream per planner; the model and the estimator draw from it.
 //
 // The model concept (GenerativePomdp) is all POMCPOW needs: a number of
@@ -49,6 +50,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "planner/particle_belief.h"
 #include "planner/pomcpow_options.h"
 #include "planner/search_arena.h"
 #include "random/cumulative_draw.h"
@@ -255,6 +257,12 @@ class Pomcpow {
     clear();
   }
 
+  // The particles' states are destroyed before their arenas.
+  ~Pomcpow() {
+    for (auto& b : beliefs_) b.destroy();
+  }
+  Pomcpow(Pomcpow&&) = default;  // the moved-from planner keeps no particles
+
   // Searches from the root belief, drawn from by `sample_root(rng)`, and
   // returns the action to take.
   template <class RootSampler>
@@ -372,21 +380,7 @@ class Pomcpow {
     int first_child = -1;      // observation children, linked through next_sibling
     int n_generated = 0;       // |C(ha)| counted with repeats, as POMCPOW.jl's generated list
   };
-  // The weighted particle belief of one observation node.
-  struct NodeBelief {
-    struct Particle {
-      State state;
-      double reward;
-    };
-    explicit NodeBelief(SearchArena* arena) : particles(ArenaAllocator<Particle>(arena)), cdf(ArenaAllocator<double>(arena)) {}
-    std::vector<Particle, ArenaAllocator<Particle>> particles;  // a drawn particle's state and reward share a cache line
-    std::vector<double, ArenaAllocator<double>> cdf;            // running sum of weights, apart: the draw searches it
-    void push(const State& s, double r, double w) {
-      particles.push_back({s, r});
-      cdf.push_back((cdf.empty() ? 0.0 : cdf.back()) + w);
-    }
-    std::size_t sample(Rng& rng) const { return draw_cumulative(cdf.data(), cdf.size(), rng); }
-  };
+  using NodeBelief = ParticleBelief<State>;  // the weighted particle belief of one observation node
 
  public:
   // The depth simulations start with: max_depth, limited by eps when gamma < 1.
@@ -404,7 +398,7 @@ class Pomcpow {
     const double nodes = t.observation_nodes;
     const double blocks = std::min(nodes, t.action_nodes);  // a node's block comes with its first action node
     return capacity(nodes) * (sizeof(ObsNode) + sizeof(NodeValue) + sizeof(NodeBelief)) + capacity(blocks * num_actions) * (sizeof(ActNode) + sizeof(double)) +
-           (reuse_tree ? 2.0 : 1.0) * (4.0 * t.particles * (sizeof(typename NodeBelief::Particle) + sizeof(double)) +
+           (reuse_tree ? 2.0 : 1.0) * (4.0 * t.particles * static_cast<double>(NodeBelief::bytes_per_particle) +
                                        static_cast<double>(SearchArena::kFirstBlock));
   }
 
@@ -420,7 +414,7 @@ class Pomcpow {
     dropped_ = 0;
     // The particles of the last search are dead: the node slots start empty
     // and the arena is reused from its start.
-    for (auto& b : beliefs_) b = NodeBelief(arena_.get());
+    for (auto& b : beliefs_) b.destroy();
     arena_->reset();
     root_ = new_obs_node(Observation{});
   }
@@ -432,7 +426,7 @@ class Pomcpow {
     obs_.push_back(node);
     if (opt_.backup == Backup::Expected) values_.emplace_back();
     // Slots past the tree are empty: clear() and compact_particles() empty them.
-    if (keep_particles_ && beliefs_.size() < obs_.size()) beliefs_.emplace_back(arena_.get());
+    if (keep_particles_ && beliefs_.size() < obs_.size()) beliefs_.emplace_back();
     return id;
   }
 
@@ -485,7 +479,7 @@ class Pomcpow {
       obs_[t] = node;
       if (opt_.backup == Backup::Expected) values_[t] = values_[o];
     }
-    if (keep_particles_) compact_particles(new_obs, static_cast<std::size_t>(n_obs));
+    if (keep_particles_) compact_particles(new_obs);
     dropped_ += obs_.size() - static_cast<std::size_t>(n_obs);
     obs_.resize(static_cast<std::size_t>(n_obs));
     if (opt_.backup == Backup::Expected) values_.resize(static_cast<std::size_t>(n_obs));
@@ -495,21 +489,19 @@ class Pomcpow {
     if (estimator_) estimator_->compact(new_obs);
   }
 
-  // Moves the kept nodes' particles (node o to slot new_obs[o], `kept` of
-  // them) into the spare arena, which becomes the arena, and empties the other
-  // slots: the dropped nodes' particles would otherwise stay in the arena
-  // until the tree is next cleared, and a reused tree is cleared rarely.
-  // Kept nodes only move down, so a slot is written after its old node is read.
-  void compact_particles(const std::vector<int>& new_obs, std::size_t kept) {
+  // Moves the kept nodes' particles (node o to slot new_obs[o]) into the
+  // spare arena, which becomes the arena: the dropped nodes' particles would
+  // otherwise stay in the arena until the tree is next cleared, and a reused
+  // tree is cleared rarely. Kept nodes only move down, and each old node is
+  // destroyed as it is read, so a slot is written after its old node is gone
+  // and the slots past the kept ones end empty.
+  void compact_particles(const std::vector<int>& new_obs) {
     spare_arena_->reset();
     for (std::size_t o = 0; o < new_obs.size(); ++o) {
-      if (new_obs[o] < 0) continue;
-      NodeBelief moved(spare_arena_.get());
-      moved.particles.assign(beliefs_[o].particles.begin(), beliefs_[o].particles.end());
-      moved.cdf.assign(beliefs_[o].cdf.begin(), beliefs_[o].cdf.end());
-      beliefs_[static_cast<std::size_t>(new_obs[o])] = std::move(moved);
+      const NodeBelief moved = new_obs[o] < 0 ? NodeBelief{} : beliefs_[o].copy_into(*spare_arena_);
+      beliefs_[o].destroy();
+      if (new_obs[o] >= 0) beliefs_[static_cast<std::size_t>(new_obs[o])] = moved;
     }
-    for (std::size_t t = kept; t < beliefs_.size(); ++t) beliefs_[t] = NodeBelief(spare_arena_.get());
     std::swap(arena_, spare_arena_);
   }
 
@@ -679,8 +671,8 @@ class Pomcpow {
       push_particle(hao, s, a, step, obs_[static_cast<std::size_t>(hao)].label);
       const NodeBelief& b = beliefs_[static_cast<std::size_t>(hao)];
       const std::size_t k = b.sample(rng_);
-      const State next = b.particles[k].state;
-      const double r = has_node_rewards_ ? step.reward : b.particles[k].reward;
+      const State next = b[k].state;
+      const double r = has_node_rewards_ ? step.reward : b[k].reward;
       total = r + gamma * simulate(hao, next, depth_left - 1);
     }
     return finish(h, ha, step.reward, total);
@@ -690,7 +682,7 @@ class Pomcpow {
   // weighted by Z(o | s, a, s'), where a particle may ever be drawn from it.
   void push_particle(int hao, const State& s, int a, const Transition<State, Observation>& step, const Observation& o) {
     if (!keep_particles_) return;
-    beliefs_[static_cast<std::size_t>(hao)].push(step.next, step.reward, model_.observation_weight(s, a, step.next, o));
+    beliefs_[static_cast<std::size_t>(hao)].push(*arena_, step.next, step.reward, model_.observation_weight(s, a, step.next, o));
   }
 
   // The backup of one simulation through (h, ha) that earned `reward` and returned `total`.

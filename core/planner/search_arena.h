@@ -1,21 +1,20 @@
-// Memory for the particle vectors of one search tree: a bump allocator that
-// hands out pieces of a few large blocks and frees nothing until reset().
+// Memory for the particle beliefs of one search tree (planner/particle_belief.h):
+// a bump allocator that hands out pieces of a few large blocks and frees
+// nothing until reset().
 //
-// Why: a search grows a few thousand small vectors by doubling (the weighted
+// Why: a search grows a few thousand small tables by doubling (the weighted
 // particle belief of every observation node). Through malloc that was about
 // 5% of an ATS search, and keeping each node slot's buffer from search to
 // search instead was slower still (7%, measured): the buffers were scattered,
 // each sized for the busiest node its slot ever held. From an arena, the
-// vectors of one search lie together in creation order in memory that the
-// last search also used, so they stay in cache; an outgrown buffer is simply
-// abandoned (a vector grown to n by doubling leaves at most n behind).
+// beliefs of one search lie together in creation order in memory that the
+// last search also used, so they stay in cache; an outgrown piece is simply
+// abandoned (a belief grown to n by doubling leaves at most n behind).
 #pragma once
 
 #include <algorithm>
 #include <cstddef>
 #include <memory>
-#include <new>
-#include <type_traits>
 #include <vector>
 
 namespace hublab::planner {
@@ -71,34 +70,6 @@ class SearchArena {
   std::size_t capacity_ = 0;   // of the last block
   std::size_t used_ = 0;       // of the last block
   std::size_t total_ = 0;      // of all blocks
-};
-
-// A standard allocator over a SearchArena, for std::vector. Deallocation does
-// nothing; the arena must outlive the containers, which follow it when moved,
-// swapped or assigned.
-template <class T>
-struct ArenaAllocator {
-  using value_type = T;
-  using propagate_on_container_copy_assignment = std::true_type;
-  using propagate_on_container_move_assignment = std::true_type;
-  using propagate_on_container_swap = std::true_type;
-
-  explicit ArenaAllocator(SearchArena* arena) : arena(arena) {}
-  template <class U>
-  ArenaAllocator(const ArenaAllocator<U>& other) : arena(other.arena) {}
-
-  T* allocate(std::size_t n) {
-    static_assert(alignof(T) <= alignof(std::max_align_t));
-    return static_cast<T*>(arena->allocate(n * sizeof(T), alignof(T)));
-  }
-  void deallocate(T*, std::size_t) noexcept {}
-
-  template <class U>
-  bool operator==(const ArenaAllocator<U>& other) const {
-    return arena == other.arena;
-  }
-
-  SearchArena* arena;
 };
 
 }  // namespace hublab::planner

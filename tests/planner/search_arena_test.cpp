@@ -1,5 +1,5 @@
-// The search tree's bump allocator: aligned, disjoint pieces; a reset that
-// reuses its memory; vectors over it that grow, move and swap like any vector.
+// The search tree's bump allocator: aligned, disjoint pieces, and a reset
+// that reuses its memory.
 #include "planner/search_arena.h"
 
 #include <algorithm>
@@ -39,22 +39,4 @@ TEST_CASE("search arena: after a reset, a search like the last allocates nothing
   REQUIRE(arena.bytes_held() == held);
   arena.reset();
   REQUIRE(static_cast<const std::byte*>(arena.allocate(8, 8)) == first);  // from the start again
-}
-
-TEST_CASE("search arena: vectors over it keep their values through growth, moves and swaps") {
-  SearchArena arena;
-  using Vec = std::vector<double, ArenaAllocator<double>>;
-  Vec a{ArenaAllocator<double>(&arena)}, b{ArenaAllocator<double>(&arena)};
-  for (int i = 0; i < 1000; ++i) a.push_back(i * 0.5);
-  for (int i = 0; i < 10; ++i) b.push_back(-i);
-  std::swap(a, b);
-  REQUIRE(b.size() == 1000);
-  REQUIRE(a.size() == 10);
-  for (int i = 0; i < 1000; ++i) REQUIRE(b[static_cast<std::size_t>(i)] == i * 0.5);
-  Vec c = std::move(b);
-  REQUIRE(c.size() == 1000);
-  REQUIRE(c.back() == 499.5);
-  REQUIRE(c.get_allocator() == a.get_allocator());
-  SearchArena other;
-  REQUIRE_FALSE(Vec(ArenaAllocator<double>(&other)).get_allocator() == a.get_allocator());
 }
