@@ -32,7 +32,7 @@ add_executable(hublab_core_tests
   planner/pomcpow_test.cpp
   planner/leaf_estimators_test.cpp
   planner/search_arena_test.cpp
-  planner/particle_belief_test.cpp
+  planner/weighted_particles_test.cpp
   ats/ats_test.cpp
   ats/estimate_then_plan_test.cpp
   api/episode_session_test.cpp

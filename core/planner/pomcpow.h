@@ -30,7 +30,7 @@
 // ceil(log(eps) / log(gamma)).
 //
 // The tree lives in flat vectors indexed by node id; observation nodes keep
-// their particles in a per-search arena (planner/particle_belief.h) whose
+// their particles in a per-search arena (planner/weighted_particles.h) whose
 // memory is reused between searches, so steady-state planning allocates
 // nothing. One seeded random
 // stream per planner; the model and the estimator draw from it.
@@ -50,7 +50,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "planner/particle_belief.h"
+#include "planner/weighted_particles.h"
 #include "planner/pomcpow_options.h"
 #include "planner/search_arena.h"
 #include "random/cumulative_draw.h"
@@ -380,7 +380,7 @@ class Pomcpow {
     int first_child = -1;      // observation children, linked through next_sibling
     int n_generated = 0;       // |C(ha)| counted with repeats, as POMCPOW.jl's generated list
   };
-  using NodeBelief = ParticleBelief<State>;  // the weighted particle belief of one observation node
+  using NodeBelief = WeightedParticles<State>;  // the weighted particle belief of one observation node
 
  public:
   // The depth simulations start with: max_depth, limited by eps when gamma < 1.

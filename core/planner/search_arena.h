@@ -1,4 +1,4 @@
-// Memory for the particle beliefs of one search tree (planner/particle_belief.h):
+// Memory for the particle beliefs of one search tree (planner/weighted_particles.h):
 // a bump allocator that hands out pieces of a few large blocks and frees
 // nothing until reset().
 //

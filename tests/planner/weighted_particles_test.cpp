@@ -2,7 +2,7 @@
 // through growth and copies, draws as draw_cumulative's, and the lives of
 // states that own memory (none leaked, none destroyed twice); then a search
 // whose states own memory, with tree reuse.
-#include "planner/particle_belief.h"
+#include "planner/weighted_particles.h"
 
 #include <catch2/catch.hpp>
 #include <string>
@@ -54,9 +54,9 @@ class CountedZeroLeaf : public LeafEstimator<Counted, int> {
 
 }  // namespace
 
-TEST_CASE("particle belief: particles and weights survive growth and copies; draws are draw_cumulative's") {
+TEST_CASE("weighted particles: particles and weights survive growth and copies; draws are draw_cumulative's") {
   SearchArena arena, other;
-  ParticleBelief<int> b;
+  WeightedParticles<int> b;
   std::vector<double> cdf;
   double total = 0.0;
   for (int i = 0; i < 1000; ++i) {
@@ -72,7 +72,7 @@ TEST_CASE("particle belief: particles and weights survive growth and copies; dra
     REQUIRE(b[static_cast<std::size_t>(i)].state == i);
     REQUIRE(b[static_cast<std::size_t>(i)].reward == -0.5 * i);
   }
-  const ParticleBelief<int> copy = b.copy_into(other);
+  const WeightedParticles<int> copy = b.copy_into(other);
   REQUIRE(copy.size() == 1000);
   REQUIRE(copy.capacity() == 1000);  // exactly as large as needed
   Rng r1(8), r2(8), r3(8);
@@ -84,14 +84,14 @@ TEST_CASE("particle belief: particles and weights survive growth and copies; dra
   REQUIRE(copy[999].state == 999);
 }
 
-TEST_CASE("particle belief: states that own memory live exactly as long as their belief") {
+TEST_CASE("weighted particles: states that own memory live exactly as long as their belief") {
   Counted::live = 0;
   {
     SearchArena arena, other;
-    ParticleBelief<Counted> b;
+    WeightedParticles<Counted> b;
     for (int i = 0; i < 100; ++i) b.push(arena, Counted(i), 0.0, 1.0);  // grows seven times
     REQUIRE(Counted::live == 100);
-    ParticleBelief<Counted> copy = b.copy_into(other);
+    WeightedParticles<Counted> copy = b.copy_into(other);
     REQUIRE(Counted::live == 200);
     REQUIRE(copy[57].state.name == b[57].state.name);
     b.destroy();

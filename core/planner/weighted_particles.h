@@ -30,7 +30,7 @@
 namespace hublab::planner {
 
 template <class State>
-class ParticleBelief {
+class WeightedParticles {
  public:
   struct Particle {
     State state;
@@ -55,8 +55,8 @@ class ParticleBelief {
   double total_weight() const { return size_ == 0 ? 0.0 : cdf_[size_ - 1]; }
 
   // The same particles in memory from `arena`, exactly as large as they need.
-  ParticleBelief copy_into(SearchArena& arena) const {
-    ParticleBelief copy;
+  WeightedParticles copy_into(SearchArena& arena) const {
+    WeightedParticles copy;
     if (size_ == 0) return copy;
     copy.grow(arena, size_);
     std::uninitialized_copy_n(particles_, size_, copy.particles_);
@@ -68,7 +68,7 @@ class ParticleBelief {
   // Ends the particles' lives and empties the handle (the memory stays with the arena).
   void destroy() {
     std::destroy_n(particles_, size_);
-    *this = ParticleBelief{};
+    *this = WeightedParticles{};
   }
 
   // The arena bytes a piece for n particles takes.
