@@ -94,10 +94,10 @@ HubPlanningModel::State HubPlanningModel::add_particle(std::uint32_t utility, co
     arm_dist_.push_back(dist);
     const double value = value_table_.empty() ? u.row(utility).dot(d.row(dist)) : value_table_[utility * nd + dist];
     values_.push_back(value);
-    if (k == 0 || value > best_value) {
-      best = k;
-      best_value = value;
-    }
+    // The first best, picked by selects: which arm a drawn state favours is unpredictable.
+    const bool better = k == 0 || value > best_value;
+    best = better ? k : best;
+    best_value = better ? value : best_value;
   }
   best_.push_back(best);
   return id;

@@ -32,12 +32,19 @@ class GuidedCumulative {
     guide_.assign(n, 0);
     const double total = n == 0 ? 0.0 : cdf_.back();
     scale_ = total > 0.0 ? static_cast<double>(n) / total : 0.0;
-    // guide_[j]: the first index whose entry exceeds bucket j's lower edge, j / scale_,
-    // found in one merge pass (edges and entries both increase).
+    // guide_[j]: the first index whose entry exceeds bucket j's lower edge,
+    // j / scale_, found in one merge pass (edges and entries both increase).
+    // Even weights put every entry at an edge, give or take rounding, so that
+    // whether a bucket's draws need a step would be a coin toss per bucket (a
+    // mispredicted branch, on ATS's prior). So an entry within a billionth of
+    // a bucket above its edge counts as below it: such a bucket's guide is
+    // one past it, and the few targets below that entry fall to draw()'s check
+    // and a full search (exact either way).
+    const double slack = scale_ > 0.0 ? 1e-9 / scale_ : 0.0;
     std::size_t i = 0;
     for (std::size_t j = 0; j < n; ++j) {
       const double edge = scale_ > 0.0 ? static_cast<double>(j) / scale_ : 0.0;
-      while (i < n && cdf_[i] <= edge) ++i;
+      while (i < n && cdf_[i] <= edge + slack) ++i;
       guide_[j] = static_cast<std::uint32_t>(i);
     }
   }
@@ -49,8 +56,9 @@ class GuidedCumulative {
     // target * scale_ is in [0, n]: a signed conversion (one instruction; an unsigned one is a branchy sequence).
     const std::size_t bucket = std::min(static_cast<std::size_t>(static_cast<std::int64_t>(target * scale_)), n - 1);
     std::size_t i = guide_[bucket];
-    // Every entry before the guide's must be <= target: rounding at a bucket's
-    // edge could break that (in principle), and then the whole table is searched.
+    // Every entry before the guide's must be <= target: a target just above its
+    // bucket's edge may be below the guide's slack (or, in principle, rounding
+    // at the edge), and then the whole table is searched.
     if (i > 0 && cdf_[i - 1] > target) {
       i = first_above(cdf_.data(), n, target);
     } else {

@@ -42,6 +42,12 @@ TEST_CASE("a guided table draws draw_cumulative's index for the same uniform") {
       for (double& w : weights) w = std::exp(-40.0 * rng.uniform());
       check_same_draws(weights, 2000);
     }
+    SECTION("even weights: every entry at a bucket's edge, give or take rounding") {
+      for (double& w : weights) w = 1.0 / static_cast<double>(n);
+      check_same_draws(weights, 5000);
+      for (double& w : weights) w = 1.0;
+      check_same_draws(weights, 5000);
+    }
     SECTION("all zero: the last index, as draw_cumulative") {
       check_same_draws(std::vector<double>(n, 0.0), 50);
     }
