@@ -86,7 +86,7 @@ class HubPlanningModel {
   std::vector<std::uint32_t> arm_dist_;
   std::vector<double> values_;
   std::vector<int> best_;
-  // Cumulative weights of the root belief's factors: utility, then each arm's.
+  // The root belief's factors as guided tables: the utility weights, then each arm's.
   GuidedCumulative root_utility_;
   std::vector<GuidedCumulative> root_arms_;
   std::vector<double> dist_cdf_;  // per candidate distribution, cumulative over items

@@ -32,8 +32,8 @@
 // The tree lives in flat vectors indexed by node id; observation nodes keep
 // their particles in a per-search arena (planner/weighted_particles.h) whose
 // memory is reused between searches, so steady-state planning allocates
-// nothing. One seeded random
-// stream per planner; the model and the estimator draw from it.
+// nothing. One seeded random stream per planner; the model and the estimator
+// draw from it.
 //
 // The model concept (GenerativePomdp) is all POMCPOW needs: a number of
 // actions, a discount, a terminal test, a generative step and observation
@@ -50,9 +50,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "planner/weighted_particles.h"
 #include "planner/pomcpow_options.h"
 #include "planner/search_arena.h"
+#include "planner/weighted_particles.h"
 #include "random/cumulative_draw.h"
 #include "random/rng.h"
 
@@ -390,7 +390,7 @@ class Pomcpow {
   // backup's values and mean rewards counted whatever the backup; a block of num_actions
   // action nodes per expanded observation node) at the capacity
   // doubling gives them (the next power of two), and the particles (a state,
-  // a reward and a weight each) in the arena: vectors grown by doubling
+  // a reward and a weight each) in the arena: beliefs grown by doubling
   // leave up to as much again behind, and the arena's blocks double too;
   // with `reuse_tree` a second arena takes the kept particles at each step.
   static double memory_bytes(const TreeSize& t, int num_actions, bool reuse_tree) {
@@ -769,7 +769,7 @@ class Pomcpow {
   std::vector<NodeValue> values_;  // per observation node, Backup::Expected only
   std::vector<ActNode> act_;  // in blocks of num_actions(), one per expanded observation node
   std::vector<double> act_reward_mean_;  // per action node, Backup::Expected only: its mean reward
-  // The particle vectors' memory, behind a pointer so that it stays put when the planner moves.
+  // The particles' memory, behind a pointer so that it stays put when the planner moves.
   std::unique_ptr<SearchArena> arena_ = std::make_unique<SearchArena>();
   std::unique_ptr<SearchArena> spare_arena_ = std::make_unique<SearchArena>();  // reuse_tree: where the kept particles go
   std::vector<NodeBelief> beliefs_;
