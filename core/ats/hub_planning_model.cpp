@@ -42,15 +42,7 @@ HubPlanningModel::HubPlanningModel(const HubModel& model, double planning_discou
 }
 
 double HubPlanningModel::compute_answer_likelihood(std::size_t v, Observation code) const {
-  const int label = code % 2;
-  const int pair = (code / 2) % pairs_;
-  const int teacher = (code / 2) / pairs_;
-  const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(pair)];
-  const auto& u = model_.grid().utilities();
-  const double beta = model_.grid().teacher_beta(v, teacher);
-  const double ui = u(static_cast<Eigen::Index>(v), q.first), uj = u(static_cast<Eigen::Index>(v), q.second);
-  // Label 0 as the sigmoid of the negated gap, not 1 - p: exact for large beta.
-  return label == 1 ? HubModel::prefer_second_probability(beta, ui, uj) : HubModel::prefer_second_probability(beta, uj, ui);
+  return model_.answer_probability(v, (code / 2) / pairs_, (code / 2) % pairs_, code % 2);
 }
 
 double HubPlanningModel::memory_bytes(const GridCounts& g, double particles) {

@@ -74,10 +74,7 @@ Observation HubModel::sample_observation(const HubState& s, int action, Rng& rng
   obs.teacher = selection_ == Selection::General ? static_cast<int>(rng.below(static_cast<std::uint64_t>(num_teachers())))
                                                  : teacher_of(action);
   obs.pair = static_cast<int>(rng.categorical(pair_probabilities_));
-  const auto& q = scenario_->query_profile[static_cast<std::size_t>(obs.pair)];
-  const auto& u = grid_->utilities();
-  const double p = prefer_second_probability(grid_->teacher_beta(s.utility, obs.teacher), u(s.utility, q.first), u(s.utility, q.second));
-  obs.label = rng.bernoulli(p) ? 1 : 0;
+  obs.label = rng.bernoulli(answer_probability(s.utility, obs.teacher, obs.pair, 1)) ? 1 : 0;
   return obs;
 }
 
@@ -90,14 +87,17 @@ double HubModel::observation_probability(const HubState& s, int action, const Ob
       obs.teacher >= num_teachers() || (obs.label != 0 && obs.label != 1))
     return 0.0;
   if (selection_ == Selection::Specific && obs.teacher != teacher_of(action)) return 0.0;
-  const auto& q = scenario_->query_profile[static_cast<std::size_t>(obs.pair)];
+  return observation_prior(action, obs) * answer_probability(s.utility, obs.teacher, obs.pair, obs.label);
+}
+
+double HubModel::answer_probability(std::size_t utility, int teacher, int pair, int label) const {
+  const auto& q = scenario_->query_profile[static_cast<std::size_t>(pair)];
   const auto& u = grid_->utilities();
-  const double beta = grid_->teacher_beta(s.utility, obs.teacher);
-  const double u_first = u(s.utility, q.first), u_second = u(s.utility, q.second);
+  const auto v = static_cast<Eigen::Index>(utility);
+  const double beta = grid_->teacher_beta(utility, teacher);
+  const double u_first = u(v, q.first), u_second = u(v, q.second);
   // Label 0 as sigmoid of the negated gap, not 1 - p: exact for large beta.
-  const double p_label = obs.label == 1 ? prefer_second_probability(beta, u_first, u_second)
-                                        : prefer_second_probability(beta, u_second, u_first);
-  return observation_prior(action, obs) * p_label;
+  return label == 1 ? prefer_second_probability(beta, u_first, u_second) : prefer_second_probability(beta, u_second, u_first);
 }
 
 double HubModel::observation_prior(int action, const Observation& obs) const {

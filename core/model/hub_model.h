@@ -90,6 +90,9 @@ class HubModel {
 
   // P(label = 1): the teacher prefers the second item, sigmoid(beta * (u_second - u_first)).
   static double prefer_second_probability(double beta, double u_first, double u_second);
+  // P(label | utility hypothesis, teacher, pair): the answer's likelihood alone, without the
+  // pair's and the teacher's probability. Label 0 is the sigmoid of the negated gap, not 1 - P(1).
+  double answer_probability(std::size_t utility, int teacher, int pair, int label) const;
 
   double query_pair_probability(int pair) const { return pair_probabilities_[static_cast<std::size_t>(pair)]; }
 

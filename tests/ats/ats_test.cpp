@@ -93,13 +93,20 @@ double exact_q(const HubModel& m, const ProductBelief& b, int a, int d, int dept
   return q;
 }
 
+// Runs `check` on each small test HUB (irregular levels; hidden betas) under both selection modes.
+void for_each_small_hub(const std::function<void(const HubModel&)>& check) {
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()})
+    for (Selection sel : {Selection::Specific, Selection::General}) {
+      INFO(sc.name << (sel == Selection::General ? ", general selection" : ", specific selection"));
+      const HubModel m(sc, sel);
+      check(m);
+    }
+}
+
 }  // namespace
 
 TEST_CASE("the planning model's observations follow the HUB model's (5 standard errors)") {
-  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()})
-  for (Selection sel : {Selection::Specific, Selection::General}) {
-    INFO(sc.name);
-    const HubModel m(sc, sel);
+  for_each_small_hub([](const HubModel& m) {
     HubPlanningModel pm(m, m.discount());
     ProductBelief b(m);
     pm.set_root_belief(b);
@@ -107,7 +114,7 @@ TEST_CASE("the planning model's observations follow the HUB model's (5 standard 
     const auto particle = pm.sample_particle(rng);
     const HubState s = pm.state(particle);
     for (int a = 0; a < m.num_actions(); ++a) {
-      CHECK(pm.generate(particle, a, rng).reward == Approx(m.expected_reward(s, a)).margin(sel == Selection::General && !m.is_arm(a) ? 0.5 : 1e-12));
+      CHECK(pm.generate(particle, a, rng).reward == Approx(m.expected_reward(s, a)).margin(m.selection() == Selection::General && !m.is_arm(a) ? 0.5 : 1e-12));
       std::map<int, int> counts;
       const int n = 40000;
       for (int k = 0; k < n; ++k) ++counts[pm.generate(particle, a, rng).observation];
@@ -116,48 +123,39 @@ TEST_CASE("the planning model's observations follow the HUB model's (5 standard 
         CHECK(pm.decode(a, code) == o);
         const double p = m.observation_probability(s, a, o);
         CHECK(std::abs(counts[code] - n * p) <= 5 * std::sqrt(n * p * (1 - p)) + 1e-9);
-        // The weight is the likelihood without the state-independent factors.
-        if (!m.is_arm(a)) {
-          const double factor = m.query_pair_probability(o.pair) * (sel == Selection::General ? 1.0 / m.num_teachers() : 1.0);
-          CHECK(pm.observation_weight(particle, a, particle, code) * factor == Approx(p).margin(1e-12));
-        } else {
-          CHECK(pm.observation_weight(particle, a, particle, code) == Approx(p).margin(1e-12));
-        }
+        // The weight is the likelihood without the state-independent factors (1 for a pull).
+        CHECK(pm.observation_weight(particle, a, particle, code) * m.observation_prior(a, o) == Approx(p).margin(1e-12));
       }
     }
-  }
+  });
 }
 
 TEST_CASE("the planning model's tables hold the HUB model's exact values for every utility hypothesis") {
-  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()})
-    for (Selection sel : {Selection::Specific, Selection::General}) {
-      INFO(sc.name);
-      const HubModel m(sc, sel);
-      HubPlanningModel tabulated(m, m.discount());
-      HubPlanningModel computed(m, m.discount(), 0.0);  // no tables: every value computed when asked
-      const auto& g = m.grid();
-      std::vector<std::uint32_t> arms(static_cast<std::size_t>(m.num_arms()));
-      for (std::uint32_t v = 0; v < g.num_utility_vectors(); ++v) {
-        for (std::size_t k = 0; k < arms.size(); ++k) arms[k] = static_cast<std::uint32_t>((v + 3 * k) % g.num_distributions());
-        const auto s = tabulated.add_particle(v, arms.data());
-        REQUIRE(computed.add_particle(v, arms.data()) == s);
-        const HubState h = tabulated.state(s);
-        for (int a = 0; a < m.num_actions(); ++a) {
-          if (m.is_arm(a)) {
-            CHECK(tabulated.arm_value(s, a) == Approx(m.expected_reward(h, a)).margin(1e-12));
-            CHECK(tabulated.arm_value(s, a) == computed.arm_value(s, a));
-            continue;
-          }
-          for (const auto& o : observations(m, a)) {
-            const int code = tabulated.encode(o);
-            // Bit for bit: the weight times the state-independent factor is the model's likelihood.
-            const double factor = m.query_pair_probability(o.pair) * (sel == Selection::General ? 1.0 / m.num_teachers() : 1.0);
-            CHECK(tabulated.observation_weight(s, a, s, code) * factor == m.observation_probability(h, a, o));
-            CHECK(tabulated.observation_weight(s, a, s, code) == computed.observation_weight(s, a, s, code));
-          }
+  for_each_small_hub([](const HubModel& m) {
+    HubPlanningModel tabulated(m, m.discount());
+    HubPlanningModel computed(m, m.discount(), 0.0);  // no tables: every value computed when asked
+    const auto& g = m.grid();
+    std::vector<std::uint32_t> arms(static_cast<std::size_t>(m.num_arms()));
+    for (std::uint32_t v = 0; v < g.num_utility_vectors(); ++v) {
+      for (std::size_t k = 0; k < arms.size(); ++k) arms[k] = static_cast<std::uint32_t>((v + 3 * k) % g.num_distributions());
+      const auto s = tabulated.add_particle(v, arms.data());
+      REQUIRE(computed.add_particle(v, arms.data()) == s);
+      const HubState h = tabulated.state(s);
+      for (int a = 0; a < m.num_actions(); ++a) {
+        if (m.is_arm(a)) {
+          CHECK(tabulated.arm_value(s, a) == Approx(m.expected_reward(h, a)).margin(1e-12));
+          CHECK(tabulated.arm_value(s, a) == computed.arm_value(s, a));
+          continue;
+        }
+        for (const auto& o : observations(m, a)) {
+          const int code = tabulated.encode(o);
+          // Bit for bit: the weight times the state-independent factor is the model's likelihood.
+          CHECK(tabulated.observation_weight(s, a, s, code) * m.observation_prior(a, o) == m.observation_probability(h, a, o));
+          CHECK(tabulated.observation_weight(s, a, s, code) == computed.observation_weight(s, a, s, code));
         }
       }
     }
+  });
 }
 
 TEST_CASE("history posteriors equal the product belief and give exact predictive probabilities") {

@@ -143,7 +143,7 @@ export class Explorer {
     for (const el of this.all('[data-part]')) el.hidden = hidden.has(el.dataset.part);
     const plots = new Set(this.config.plots.length ? this.config.plots : PLOTS);
     // The rationality plot only where the agent weighs candidate betas for some teacher (known once a run opens).
-    const hiddenBetas = (this.info?.beta_candidates ?? []).some((c) => c.length > 0);
+    const hiddenBetas = this.hiddenTeachers().length > 0;
     for (const el of this.all('[data-plot]'))
       if (el.dataset.plot !== 'seeds') el.hidden = !plots.has(el.dataset.plot) || this.config.mode === 'seeds' || (el.dataset.plot === 'rationality' && !hiddenBetas);
     const seeds = this.config.mode === 'seeds';
