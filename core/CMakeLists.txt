@@ -11,6 +11,7 @@ add_library(hublab_core STATIC
   scenario/scenario_error.cpp
   scenario/presets.cpp
   scenario/task_select.cpp
+  model/answer_table.cpp
   model/hub_model.cpp
   model/environment.cpp
   estimation/rationality.cpp

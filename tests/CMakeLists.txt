@@ -14,6 +14,7 @@ add_executable(hublab_core_tests
   scenario/scenario_test.cpp
   scenario/scenario_json_test.cpp
   scenario/presets_test.cpp
+  model/answer_table_test.cpp
   model/hub_model_test.cpp
   estimation/rationality_test.cpp
   estimation/query_bounds_test.cpp

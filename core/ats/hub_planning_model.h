@@ -91,8 +91,9 @@ class HubPlanningModel {
   std::vector<GuidedCumulative> root_arms_;
   std::vector<double> dist_cdf_;  // per candidate distribution, cumulative over items
   std::vector<double> value_table_;  // [utility vector][distribution]: dot(u, d)
-  // [utility vector][query observation code]: the answer's probability, the
-  // same bits as computing it (a sigmoid, and a division when betas are hidden).
+  // [utility vector][query observation code]: the model's answer table
+  // (model/answer_table.h) laid out per hypothesis, so that a particle's
+  // answer probabilities are adjacent: the same numbers, one load each.
   std::vector<double> answer_table_;
   std::size_t codes_ = 0;  // query observation codes: teachers x pairs x 2
 };

@@ -50,32 +50,22 @@ HistoryPosteriors::HistoryPosteriors(const HubModel& model)
   arm_blocks_ = ChunkedSlots(nd_);
   scratch_.resize(std::max(nu_, nd_));
   const auto& grid = model.grid();
-  level_.resize(n);
+  value_.resize(n);
   for (int i = 0; i < items_; ++i) {
-    auto& lv = level_[static_cast<std::size_t>(i)];
-    lv.reserve(nu_);
-    for (std::size_t v = 0; v < nu_; ++v) lv.push_back(static_cast<std::uint16_t>(grid.level_of(v, i)));
+    auto& values = value_[static_cast<std::size_t>(i)];
+    values.reserve(nu_);
+    for (std::size_t v = 0; v < nu_; ++v) values.push_back(grid.value_index(i, grid.level_of(v, i)));
   }
   // The distribution table is row-major: each item's column, contiguous.
   item_likelihood_.reserve(n * nd_);
   for (int i = 0; i < items_; ++i)
     for (std::size_t r = 0; r < nd_; ++r) item_likelihood_.push_back(grid.distributions()(static_cast<Eigen::Index>(r), i));
-  // Per teacher, over (candidate beta, winner level, loser level): one candidate when its beta is known.
   beta_level_.resize(static_cast<std::size_t>(model.num_teachers()));
   for (int m = 0; m < model.num_teachers(); ++m) {
-    const auto& betas = grid.beta_values(m);
-    if (betas.size() > 1) {
-      auto& bl = beta_level_[static_cast<std::size_t>(m)];
-      bl.reserve(nu_);
-      for (std::size_t v = 0; v < nu_; ++v) bl.push_back(static_cast<std::uint16_t>(grid.beta_level_of(v, m)));
-    }
-    for (int w = 0; w < items_; ++w)
-      for (int l = 0; l < items_; ++l) {
-        answer_offset_.push_back(answer_likelihood_.size());
-        for (double beta : betas)
-          for (double uw : grid.levels(w))
-            for (double ul : grid.levels(l)) answer_likelihood_.push_back(sigmoid(beta * (uw - ul)));
-      }
+    if (grid.beta_values(m).size() <= 1) continue;
+    auto& bl = beta_level_[static_cast<std::size_t>(m)];
+    bl.reserve(nu_);
+    for (std::size_t v = 0; v < nu_; ++v) bl.push_back(static_cast<std::uint16_t>(grid.beta_level_of(v, m)));
   }
 }
 
@@ -86,9 +76,8 @@ double HistoryPosteriors::memory_bytes(const GridCounts& g, double nodes, double
   const double node_records = capacity(nodes) * (sizeof(Node) + 4.0 * (k + 1.0));
   // The root's factors, then one factor per parent, in either pool (each pool rounds up to whole chunks).
   const double factors = 8.0 * (nu + k * nd + parents * std::max(nu, nd)) + ChunkedSlots::memory_bytes(std::max(nu, nd), 2.0);
-  // Per utility hypothesis its levels and (at most one per teacher) candidate indices; the answer tables.
-  const double tables = 2.0 * (n + g.teachers) * nu + 8.0 * n * nd +
-                        8.0 * g.teachers * n * n * g.max_beta_candidates * g.max_levels * g.max_levels + 8.0 * std::max(nu, nd);
+  // Per utility hypothesis its value indices and (at most one per teacher) candidate indices; the items' likelihoods.
+  const double tables = 2.0 * (n + g.teachers) * nu + 8.0 * n * nd + 8.0 * std::max(nu, nd);
   return stats + node_records + factors + tables;
 }
 
@@ -196,17 +185,14 @@ double HistoryPosteriors::weigh(const double* src, double* dst, int action, cons
   const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(o.pair)];
   const int winner = o.label == 1 ? q.second : q.first;
   const int loser = o.label == 1 ? q.first : q.second;
-  const double* table = answer_likelihood_.data() +
-                        answer_offset_[(static_cast<std::size_t>(o.teacher) * static_cast<std::size_t>(items_) + static_cast<std::size_t>(winner)) *
-                                           static_cast<std::size_t>(items_) + static_cast<std::size_t>(loser)];
-  const std::uint16_t* lw = level_[static_cast<std::size_t>(winner)].data();
-  const std::uint16_t* ll = level_[static_cast<std::size_t>(loser)].data();
-  const std::size_t loser_levels = model_.grid().levels(loser).size();
+  const double* table = model_.answers().teacher_table(o.teacher);
+  const std::size_t g = model_.answers().num_values();
+  const std::uint16_t* vw = value_[static_cast<std::size_t>(winner)].data();
+  const std::uint16_t* vl = value_[static_cast<std::size_t>(loser)].data();
   const std::uint16_t* bl = beta_level_[static_cast<std::size_t>(o.teacher)].data();
   if (beta_level_[static_cast<std::size_t>(o.teacher)].empty())  // a known beta
-    return weigh_pass(src, dst, nu_, [=](std::size_t v) { return table[lw[v] * loser_levels + ll[v]]; });
-  const std::size_t level_pairs = model_.grid().levels(winner).size() * loser_levels;
-  return weigh_pass(src, dst, nu_, [=](std::size_t v) { return table[bl[v] * level_pairs + lw[v] * loser_levels + ll[v]]; });
+    return weigh_pass(src, dst, nu_, [=](std::size_t v) { return table[vw[v] * g + vl[v]]; });
+  return weigh_pass(src, dst, nu_, [=](std::size_t v) { return table[(bl[v] * g + vw[v]) * g + vl[v]]; });
 }
 
 const double* HistoryPosteriors::factor(int node, int f) {

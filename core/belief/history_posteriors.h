@@ -16,12 +16,11 @@
 // leaves, most of its nodes, then cost a few hundred bytes each, and an inner
 // node one factor, not |U| + K D doubles.
 //
-// Answer likelihoods sigmoid(beta (u_w - u_l)) depend on v only through the
-// levels of w and l (and, for a teacher of unknown rationality, the beta
-// candidate v names): they are tabulated per (teacher, winner, loser) over
-// (candidate,) level pairs, and each utility hypothesis's levels are stored
-// once (|U| N small integers, plus |U| per unknown teacher), so no table
-// grows with |U| times the pairs.
+// Answer likelihoods depend on v only through the utility values of the two
+// items (and, for a teacher of unknown rationality, the beta candidate v
+// names): they are read from the model's AnswerTable, and each utility
+// hypothesis's value indices are stored once (|U| N small integers, plus |U|
+// per unknown teacher), so no table grows with |U| times the pairs.
 #pragma once
 
 #include <cstdint>
@@ -95,11 +94,9 @@ class HistoryPosteriors {
   std::size_t nu_, nd_;
   int items_, arms_;
   std::size_t mean_d_offset_ = 0, values_offset_ = 0;
-  std::vector<std::vector<std::uint16_t>> level_;  // [item][v]: level index of item in utility vector v
+  std::vector<std::vector<std::uint16_t>> value_;  // [item][v]: the value index (AnswerTable) of item's utility in hypothesis v
   std::vector<double> item_likelihood_;            // [item][d] = d(item)
   std::vector<std::vector<std::uint16_t>> beta_level_;  // [teacher][v]: candidate index of its beta (empty: beta known)
-  std::vector<double> answer_likelihood_;          // [(teacher * N + winner) * N + loser][(candidate * L_w + level_w) * L_l + level_l]
-  std::vector<std::size_t> answer_offset_;         // where each (teacher, winner, loser) table starts
   std::vector<Node> nodes_;
   std::vector<int> factor_ids_;  // [node][K + 1]; -1: the node's own changed factor, not stored
   ChunkedSlots stats_;           // [node]: E[u] (N), E[d_k] (K x N), arm values (K)

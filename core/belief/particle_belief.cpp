@@ -44,10 +44,7 @@ double ParticleBelief::likelihood(std::size_t i, int action, const Observation& 
   const auto& grid = model_.grid();
   if (model_.is_arm(action)) return grid.distributions()(static_cast<Eigen::Index>(arms(i)[action]), obs.item);
   const QueryPair& q = model_.scenario().query_profile[static_cast<std::size_t>(obs.pair)];
-  const auto& u = grid.utilities();
-  const auto v = static_cast<Eigen::Index>(utility_[i]);
-  const double p = HubModel::prefer_second_probability(grid.teacher_beta(utility_[i], obs.teacher), u(v, q.first), u(v, q.second));
-  return obs.label == 1 ? p : 1.0 - p;
+  return model_.answers().original_code_probability(utility_[i], obs.teacher, q.first, q.second, obs.label);
 }
 
 void ParticleBelief::update(int action, const Observation& obs) {

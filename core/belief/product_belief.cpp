@@ -81,13 +81,9 @@ void ProductBelief::update_preference(int teacher, int pair, int label) {
       (label != 0 && label != 1))
     throw std::out_of_range("ProductBelief::update_preference: teacher, pair or label out of range");
   const auto& q = sc.query_profile[static_cast<std::size_t>(pair)];
-  const auto& grid = model_->grid();
-  const auto& u = grid.utilities();
-  // The preferred item's utility minus the other's, times the teacher's beta under the hypothesis.
-  const int winner = label == 1 ? q.second : q.first;
-  const int loser = label == 1 ? q.first : q.second;
+  const AnswerTable& answers = model_->answers();
   for (Eigen::Index v = 0; v < utility_.size(); ++v)
-    scratch_[v] = utility_[v] * sigmoid(grid.teacher_beta(static_cast<std::size_t>(v), teacher) * (u(v, winner) - u(v, loser)));
+    scratch_[v] = utility_[v] * answers.probability(static_cast<std::size_t>(v), teacher, q.first, q.second, label);
   if (!normalise(scratch_)) throw std::domain_error("observation has probability zero under the belief");
   utility_.swap(scratch_);
 }

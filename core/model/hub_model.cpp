@@ -6,22 +6,17 @@
 
 namespace hublab {
 
-double sigmoid(double x) {
-  if (x >= 0.0) return 1.0 / (1.0 + std::exp(-x));
-  const double e = std::exp(x);
-  return e / (1.0 + e);
-}
-
 HubModel::HubModel(const Scenario& scenario, Selection selection)
     : scenario_(std::make_shared<const Scenario>(copy_without_generated_list(scenario))),
-      grid_(std::make_shared<const HypothesisGrid>(scenario)), selection_(selection) {
+      grid_(std::make_shared<const HypothesisGrid>(scenario)), answers_(std::make_shared<const AnswerTable>(*grid_)), selection_(selection) {
   double total = 0.0;
   for (const auto& q : scenario_->query_profile) total += q.weight;
   for (const auto& q : scenario_->query_profile) pair_probabilities_.push_back(q.weight / total);
 }
 
 HubModel::HubModel(const HubModel& shared, Selection selection)
-    : scenario_(shared.scenario_), grid_(shared.grid_), selection_(selection), pair_probabilities_(shared.pair_probabilities_) {}
+    : scenario_(shared.scenario_), grid_(shared.grid_), answers_(shared.answers_), selection_(selection),
+      pair_probabilities_(shared.pair_probabilities_) {}
 
 std::string HubModel::observation_text(const Observation& obs) const {
   const auto& sc = *scenario_;
@@ -92,12 +87,7 @@ double HubModel::observation_probability(const HubState& s, int action, const Ob
 
 double HubModel::answer_probability(std::size_t utility, int teacher, int pair, int label) const {
   const auto& q = scenario_->query_profile[static_cast<std::size_t>(pair)];
-  const auto& u = grid_->utilities();
-  const auto v = static_cast<Eigen::Index>(utility);
-  const double beta = grid_->teacher_beta(utility, teacher);
-  const double u_first = u(v, q.first), u_second = u(v, q.second);
-  // Label 0 as sigmoid of the negated gap, not 1 - p: exact for large beta.
-  return label == 1 ? prefer_second_probability(beta, u_first, u_second) : prefer_second_probability(beta, u_second, u_first);
+  return answers_->probability(utility, teacher, q.first, q.second, label);
 }
 
 double HubModel::observation_prior(int action, const Observation& obs) const {
@@ -121,10 +111,6 @@ void HubModel::observations(int action, std::vector<Observation>& out) const {
 double discounted_steps(double gamma, int n) {
   if (n <= 0) return 0.0;
   return gamma == 1.0 ? n : (1.0 - std::pow(gamma, n)) / (1.0 - gamma);
-}
-
-double HubModel::prefer_second_probability(double beta, double u_first, double u_second) {
-  return sigmoid(beta * (u_second - u_first));
 }
 
 }  // namespace hublab

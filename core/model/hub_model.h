@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "model/answer_table.h"
 #include "random/rng.h"
 #include "scenario/grid.h"
 #include "scenario/scenario.h"
@@ -88,23 +89,21 @@ class HubModel {
   // (teacher, pair, label) for a query, in that nesting order.
   void observations(int action, std::vector<Observation>& out) const;
 
-  // P(label = 1): the teacher prefers the second item, sigmoid(beta * (u_second - u_first)).
-  static double prefer_second_probability(double beta, double u_first, double u_second);
   // P(label | utility hypothesis, teacher, pair): the answer's likelihood alone, without the
-  // pair's and the teacher's probability. Label 0 is the sigmoid of the negated gap, not 1 - P(1).
+  // pair's and the teacher's probability (model/answer_table.h).
   double answer_probability(std::size_t utility, int teacher, int pair, int label) const;
+  // The answer likelihoods every belief reads.
+  const AnswerTable& answers() const { return *answers_; }
 
   double query_pair_probability(int pair) const { return pair_probabilities_[static_cast<std::size_t>(pair)]; }
 
  private:
   std::shared_ptr<const Scenario> scenario_;
   std::shared_ptr<const HypothesisGrid> grid_;
+  std::shared_ptr<const AnswerTable> answers_;  // refers to *grid_
   Selection selection_;
   std::vector<double> pair_probabilities_;
 };
-
-// Numerically stable logistic function 1 / (1 + exp(-x)).
-double sigmoid(double x);
 
 // sum_{i < n} gamma^i: what n more steps of a constant unit reward are worth (0 for n <= 0).
 double discounted_steps(double gamma, int n);

@@ -1,5 +1,6 @@
 #include "scenario/grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -15,7 +16,12 @@ constexpr double kGridTolerance = 1e-9;
 }  // namespace
 
 HypothesisGrid::HypothesisGrid(const Scenario& scenario)
-    : num_items_(scenario.num_items()), num_arms_(scenario.num_arms()), levels_(scenario.utility_levels) {
+    : num_items_(scenario.num_items()), num_arms_(scenario.num_arms()), levels_(scenario.utility_levels),
+      values_(distinct_utility_values(levels_)) {
+  for (const auto& lv : levels_) {  // validation keeps the values below 2^16
+    auto& index = value_index_.emplace_back();
+    for (double x : lv) index.push_back(static_cast<std::uint16_t>(std::lower_bound(values_.begin(), values_.end(), x) - values_.begin()));
+  }
   std::size_t count = 1;
   for (const auto& lv : levels_) {
     strides_.push_back(count);

@@ -43,6 +43,7 @@ class HypothesisGrid {
 
   int num_items() const { return num_items_; }
   int num_arms() const { return num_arms_; }
+  int num_teachers() const { return static_cast<int>(beta_values_.size()); }
   // The number of utility hypotheses |U|: utility vectors times beta profiles.
   std::size_t num_utility_vectors() const { return static_cast<std::size_t>(utilities_.rows()); }
   // The number of beta profiles B (1 when every teacher's beta is known).
@@ -67,6 +68,12 @@ class HypothesisGrid {
   // The level index of item i in utility hypothesis v.
   int level_of(std::size_t v, int item) const;
   const std::vector<double>& levels(int item) const { return levels_[static_cast<std::size_t>(item)]; }
+  // The distinct values among all items' levels, ascending (distinct_utility_values),
+  // and the index among them of item i's level l.
+  const std::vector<double>& utility_values() const { return values_; }
+  std::uint16_t value_index(int item, int level) const {
+    return value_index_[static_cast<std::size_t>(item)][static_cast<std::size_t>(level)];
+  }
 
   // The hypothesis of these utility values and the teachers' true betas.
   std::optional<std::uint32_t> find_utility(const std::vector<double>& values) const;
@@ -95,6 +102,8 @@ class HypothesisGrid {
   int num_items_ = 0;
   int num_arms_ = 0;
   std::vector<std::vector<double>> levels_;
+  std::vector<double> values_;                            // distinct level values, ascending
+  std::vector<std::vector<std::uint16_t>> value_index_;  // [item][level]: its index in values_
   std::vector<std::size_t> strides_;
   std::size_t plain_utility_vectors_ = 1;         // utility vectors, without beta profiles
   std::vector<std::vector<double>> beta_values_;  // [teacher]: candidates, or {beta} when known

@@ -104,6 +104,14 @@ Scenario with_known_betas(Scenario sc, const std::vector<double>& betas) {
   return sc;
 }
 
+std::vector<double> distinct_utility_values(const std::vector<std::vector<double>>& utility_levels) {
+  std::vector<double> values;
+  for (const auto& levels : utility_levels) values.insert(values.end(), levels.begin(), levels.end());
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  return values;
+}
+
 double beta_profile_count(const std::vector<Teacher>& teachers) {
   double count = 1.0;
   for (const auto& t : teachers)
@@ -121,6 +129,7 @@ GridCounts grid_counts(const Scenario& sc) {
   for (const auto& levels : sc.utility_levels) g.max_levels = std::max(g.max_levels, static_cast<double>(levels.size()));
   for (const auto& t : sc.teachers)
     g.max_beta_candidates = std::max(g.max_beta_candidates, static_cast<double>(t.beta_candidates.size()));
+  g.utility_values = static_cast<double>(distinct_utility_values(sc.utility_levels).size());
   g.pairs = sc.query_profile.empty() ? g.items * (g.items - 1.0) : static_cast<double>(sc.query_profile.size());
   return g;
 }

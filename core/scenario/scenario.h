@@ -100,6 +100,10 @@ double simplex_grid_size(int num_items, int resolution);
 // as a double for the same reason.
 double utility_vector_count(const std::vector<std::vector<double>>& utility_levels);
 
+// The distinct values among all items' utility levels, ascending (equal
+// doubles once): an answer's likelihood depends on the items only through these.
+std::vector<double> distinct_utility_values(const std::vector<std::vector<double>>& utility_levels);
+
 // The index of the teacher's true beta among its candidates (within 1e-9,
 // as grid values are compared); nullopt when it is none of them or known.
 std::optional<std::size_t> beta_candidate_index(const Teacher& teacher);
@@ -129,6 +133,7 @@ struct GridCounts {
   double utility_vectors = 0, distributions = 0, items = 0, arms = 0, teachers = 0, pairs = 0;
   double max_levels = 0;  // the most utility levels of any item
   double max_beta_candidates = 1;  // the most candidate betas of any teacher (1: known)
+  double utility_values = 0;  // distinct values among the items' levels (distinct_utility_values)
 };
 GridCounts grid_counts(const Scenario& scenario);
 

@@ -84,6 +84,8 @@ void validate_grid(const Scenario& sc, const ValidationLimits& limits) {
     std::set<std::vector<double>> seen(sc.arm_distributions.begin(), sc.arm_distributions.end());
     if (seen.size() != sc.arm_distributions.size()) throw ScenarioError("grid.arm_distributions", "contains a distribution twice");
   }
+  if (grid_counts(sc).utility_values > 65535.0)
+    throw ScenarioError("grid.utility_levels", "more than 65,535 distinct utility values among the items' levels");
   check_belief_memory(belief_memory_bytes(sc), limits);
   if (grid_counts(sc).utility_vectors > 4.0e9)
     throw ScenarioError("grid.utility_levels", "more than 2^32 utility hypotheses (utility vectors times the unknown teachers' beta candidates)");
@@ -161,6 +163,8 @@ double belief_memory_bytes(const Scenario& sc) {
   // The model keeps its own copy of an explicit list (a generated one it drops) and of an explicit arm prior.
   if (sc.arm_resolution == 0) bytes += g.distributions * vector_bytes(g.items);
   for (const auto& weights : sc.prior.arms) bytes += 2.0 * vector_bytes(static_cast<double>(weights.size()));
+  // The model's answer table (model/answer_table.h): per teacher, candidate and pair of distinct utility values.
+  bytes += g.teachers * vector_bytes(g.max_beta_candidates * g.utility_values * g.utility_values);
   return bytes;
 }
 

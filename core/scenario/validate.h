@@ -27,7 +27,8 @@ struct ValidationLimits {
 double belief_memory_bytes(const Scenario& scenario);
 // The same from the grid's counts alone, so that a grid too large is
 // rejected before anything is built: |U| utility vectors, D distributions per
-// arm, N items, K arms.
+// arm, N items, K arms (all but the small tables the scenario version adds:
+// explicit lists and priors, and the model's answer table).
 double belief_memory_bytes(double utility_vectors, double distributions, double items, double arms);
 // One episode's exact belief and the scratch its summaries use.
 double episode_belief_bytes(double utility_vectors, double distributions, double items, double arms);

@@ -116,7 +116,7 @@ TEST_CASE("the rationality posterior equals brute-force enumeration of (utility 
           const int c[3] = {c0, c1, c2};
           double p = w[v] * candidate_prior[c0] * candidate_prior[c1] * candidate_prior[c2];
           for (const auto& [m, i, j, label] : answers)
-            p *= HubModel::prefer_second_probability(candidates[static_cast<std::size_t>(c[m])], u(v, i), u(v, j)) * (label == 1 ? 1.0 : -1.0) +
+            p *= preference_likelihood(candidates[static_cast<std::size_t>(c[m])], u(v, j), u(v, i)) * (label == 1 ? 1.0 : -1.0) +
                  (label == 1 ? 0.0 : 1.0);
           total += p;
           for (int m = 0; m < 3; ++m) marginal[static_cast<std::size_t>(m)][static_cast<std::size_t>(c[m])] += p;

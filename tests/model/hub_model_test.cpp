@@ -29,11 +29,11 @@ std::vector<Observation> all_observations(const HubModel& m, int action) {
 TEST_CASE("the Boltzmann preference matches equation 1 of the paper") {
   // P(i > j) = exp(b u_i) / (exp(b u_i) + exp(b u_j)); label 1 means the second item wins.
   const double b = 0.7, ui = 2.0, uj = -1.0;
-  CHECK(HubModel::prefer_second_probability(b, ui, uj) == Approx(std::exp(b * uj) / (std::exp(b * ui) + std::exp(b * uj))));
-  CHECK(HubModel::prefer_second_probability(0.0, 5.0, -5.0) == 0.5);
+  CHECK(preference_likelihood(b, uj, ui) == Approx(std::exp(b * uj) / (std::exp(b * ui) + std::exp(b * uj))));
+  CHECK(preference_likelihood(0.0, -5.0, 5.0) == 0.5);
   // Extreme gaps stay finite and exact.
-  CHECK(HubModel::prefer_second_probability(50.0, 8.0, -2.0) > 0.0);
-  CHECK(HubModel::prefer_second_probability(50.0, -2.0, 8.0) == 1.0);
+  CHECK(preference_likelihood(50.0, -2.0, 8.0) > 0.0);
+  CHECK(preference_likelihood(50.0, 8.0, -2.0) == 1.0);
 }
 
 TEST_CASE("a teacher of unknown rationality answers with the state's beta: the truth's in the world") {

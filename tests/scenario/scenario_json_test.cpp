@@ -180,8 +180,9 @@ TEST_CASE("a grid too large is rejected from its counts, before it is built") {
   ValidationLimits limits;
   limits.memory_bytes = std::uint64_t(600) << 20;
   CHECK_THROWS_WITH(parse_scenario(text, limits), "grid: the exact belief needs 1.49 GiB, more than the memory limit of 600 MiB");
-  // The estimate from the counts equals the one from the built scenario.
+  // The estimate from the counts equals the one from the built scenario, but
+  // for the model's answer table (one teacher: 3 x 3 likelihoods in one vector).
   const Scenario small = parse_scenario(R"({"items": ["a","b","c"], "arms": ["x"], "teachers": [{"beta": 1}],
     "grid": {"utility_levels": [0, 1, 2], "arm_resolution": 4}})", ValidationLimits{});
-  CHECK(belief_memory_bytes(small) == belief_memory_bytes(27.0, 15.0, 3.0, 1.0));
+  CHECK(belief_memory_bytes(small) == belief_memory_bytes(27.0, 15.0, 3.0, 1.0) + 40.0 + 8.0 * 9.0);
 }
