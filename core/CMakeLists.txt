@@ -11,6 +11,7 @@ add_library(hublab_core STATIC
   scenario/scenario_error.cpp
   scenario/presets.cpp
   scenario/task_select.cpp
+  scenario/scenario_source.cpp
   model/answer_table.cpp
   model/hub_model.cpp
   model/environment.cpp
@@ -31,9 +32,14 @@ add_library(hublab_core STATIC
   ats/estimate_then_plan.cpp
   registry/policy_registry.cpp
   experiment/episode.cpp
+  experiment/open_episode.cpp
+  experiment/series.cpp
   experiment/trace.cpp
   experiment/suites.cpp
+  experiment/metrics.cpp
   experiment/summary.cpp
+  experiment/checked_json.cpp
+  experiment/record_json.cpp
   experiment/plan.cpp
   experiment/run_memory.cpp
   experiment/rationality_study.cpp

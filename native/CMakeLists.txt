@@ -23,6 +23,7 @@ add_library(hublab_native STATIC
   cli/output_file.cpp
   cli/validators.cpp
   cli/list_commands.cpp
+  cli/episode_request.cpp
   cli/run_command.cpp
   cli/bench_command.cpp
   cli/experiment_commands.cpp

@@ -11,7 +11,14 @@ target_link_options(hublab_wasm PRIVATE
   # TOOLCHAIN.md); node loads the module as a worker would, given the binary.
   -sENVIRONMENT=web,worker
   -sALLOW_MEMORY_GROWTH=1 -sFILESYSTEM=0)
+# node, to write the series' typings from the module just linked.
+if(CMAKE_CROSSCOMPILING_EMULATOR)
+  set(hublab_node ${CMAKE_CROSSCOMPILING_EMULATOR})
+else()
+  find_program(hublab_node node REQUIRED)
+endif()
 add_custom_command(TARGET hublab_wasm POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/hublab.mjs ${CMAKE_CURRENT_SOURCE_DIR}/hublab.d.ts
           ${CMAKE_CURRENT_BINARY_DIR}
-  COMMENT "Copying the JS wrapper and its types beside the module")
+  COMMAND ${hublab_node} ${CMAKE_CURRENT_SOURCE_DIR}/write-series-types.mjs ${CMAKE_CURRENT_BINARY_DIR}
+  COMMENT "Copying the JS wrapper and its types beside the module; the series' types from the series table")

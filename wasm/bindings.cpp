@@ -22,6 +22,7 @@
 #include "api/version.h"
 #include "policy/policy_options.h"
 #include "scenario/presets.h"
+#include "scenario/scenario_source.h"
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
 
@@ -65,14 +66,15 @@ val typed_array(const char* type, const std::vector<T>& v) {
   return val::global(type).new_(emscripten::typed_memory_view(v.size(), v.data()));
 }
 
-// The scenario of a catalog call: a preset name or scenario JSON text.
-hublab::Scenario scenario_arg(const val& v) {
-  const std::string text = string_arg(v, "scenario");
-  if (hublab::is_preset(text)) return hublab::load_preset(text);
+// A browser tab's limits (the session configuration's default too).
+hublab::ValidationLimits browser_limits() {
   hublab::ValidationLimits limits;
-  limits.memory_bytes = std::uint64_t(1) << 30;
-  return hublab::parse_scenario(text, limits);
+  limits.memory_bytes = hublab::ValidationLimits::kBrowserMemoryBytes;
+  return limits;
 }
+
+// The scenario of a catalog call: a preset name or scenario JSON text.
+hublab::Scenario scenario_arg(const val& v) { return hublab::resolve_scenario(string_arg(v, "scenario"), browser_limits()); }
 
 // One episode, owned by JS: free it with .delete() (the wrapper does).
 class Session {
@@ -117,8 +119,9 @@ val presets() { return guarded([] { return val(hublab::presets_json().dump()); }
 val presetJson(val name) { return guarded([&] { return val(hublab::preset_json(string_arg(name, "name"))); }); }
 val checkScenario(val text, val memory_limit_mib) {
   return guarded([&] {
-    hublab::ValidationLimits limits;
-    limits.memory_bytes = static_cast<std::uint64_t>(int_arg(memory_limit_mib, "memory_limit_mib", 1, 1 << 20)) << 20;
+    hublab::ValidationLimits limits = browser_limits();
+    if (!memory_limit_mib.isUndefined())
+      limits.memory_bytes = static_cast<std::uint64_t>(int_arg(memory_limit_mib, "memory_limit_mib", 1, 1 << 20)) << 20;
     return val(hublab::check_scenario_text(string_arg(text, "scenario"), limits).dump());
   });
 }
@@ -130,6 +133,7 @@ val seriesNames() {
     return val(names.dump());
   });
 }
+val seriesInfo() { return guarded([] { return val(hublab::series_json().dump()); }); }
 std::string version() { return hublab::kVersion; }
 
 // Bytes the C++ heap has handed out and not taken back: for leak tests.
@@ -144,6 +148,7 @@ EMSCRIPTEN_BINDINGS(hublab) {
   emscripten::function("policies", &policies);
   emscripten::function("suites", &suites);
   emscripten::function("seriesNames", &seriesNames);
+  emscripten::function("seriesInfo", &seriesInfo);
   emscripten::function("heapBytesInUse", &heapBytesInUse);
   emscripten::function("version", &version);
   emscripten::class_<Session>("Session")

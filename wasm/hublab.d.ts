@@ -1,4 +1,8 @@
 // Types of hublab.mjs, the JavaScript API of the WebAssembly module (docs/WASM.md).
+// The series' names and types come from the series table, generated beside this
+// file when the module is built (hublab-series.d.ts).
+import type { SeriesName, SeriesTypes } from './hublab-series';
+export type { SeriesName, SeriesTypes };
 
 export class HublabError extends Error {
   /** The field the message names ("policy naive.T", "config.seed", "teachers[1].beta"). */
@@ -55,19 +59,14 @@ export interface StepEvent {
   reward: number;
 }
 
-export type IntegerSeries = 'action' | 'item' | 'pair' | 'label' | 'teacher' | 'code' | 'belief_best_arm' | 'tree_queries';
-export type DoubleSeries = 'reward' | 'expected_reward' | 'discounted_return' | 'entropy' | 'mean_utility' | 'utility_sd' |
-  'item_marginals' | 'arm_value_mean' | 'arm_value_sd' | 'arm_best_probability' | 'true_beta_probability';
-
 export class Episode {
   advance(n?: number): number;
   readonly t: number;
   readonly steps: number;
   readonly done: boolean;
   readonly info: any;
-  series(name: IntegerSeries, from?: number, to?: number): Int32Array;
-  series(name: DoubleSeries, from?: number, to?: number): Float64Array;
-  seriesWidth(name: IntegerSeries | DoubleSeries): number;
+  series<N extends SeriesName>(name: N, from?: number, to?: number): SeriesTypes[N];
+  seriesWidth(name: SeriesName): number;
   insight(t?: number): Insight;
   events(from?: number, to?: number): StepEvent[];
   step(t?: number): any;
@@ -85,7 +84,9 @@ export class Hublab {
     { ok: true; facts: any; scenario: any } | { ok: false; field: string; reason: string; message: string };
   policies(scenario?: string | object): PolicyInfo[];
   suites(scenario?: string | object): { name: string; summary: string; policies: string[] }[];
-  seriesNames(): string[];
+  seriesNames(): SeriesName[];
+  seriesInfo(): { name: SeriesName; type: 'integer' | 'real'; shape: 'scalar' | 'item' | 'item_level' | 'arm' | 'teacher';
+    meaning: string; in_trace: boolean; trace_group: string | null }[];
   heapBytesInUse(): number;
   openEpisode(config: EpisodeConfig): Episode;
   withEpisode<T>(config: EpisodeConfig, fn: (episode: Episode) => T): T;

@@ -101,15 +101,18 @@ export class Hublab {
   presetScenario(name) { return JSON.parse(unwrap(this.#m.presetJson(name))); }
   // Checks a scenario (object or JSON text): {ok: true, facts, scenario} or
   // {ok: false, field, reason, message}. Never throws for a bad scenario.
-  checkScenario(scenario, { memoryLimitMiB = 1024 } = {}) {
+  // The memory limit defaults to the core's for a browser tab (1 GiB).
+  checkScenario(scenario, { memoryLimitMiB } = {}) {
     return json(this.#m.checkScenario(typeof scenario === 'string' ? scenario : JSON.stringify(scenario), memoryLimitMiB));
   }
   // Every policy with its option schema, for a scenario (preset name or object).
   policies(scenario = 'fruit') { return json(this.#m.policies(scenarioText(scenario))); }
   // The experiment suites' policy lists, for a scenario.
   suites(scenario = 'fruit') { return json(this.#m.suites(scenarioText(scenario))); }
-  // The names of the series an Episode offers.
+  // The names of the series an Episode offers (core/experiment/series.h).
   seriesNames() { return json(this.#m.seriesNames()); }
+  // Every series: [{name, type: 'integer' | 'real', shape, meaning, in_trace, trace_group}].
+  seriesInfo() { return json(this.#m.seriesInfo()); }
   // Bytes of C++ heap in use (for leak checks).
   heapBytesInUse() { return this.#m.heapBytesInUse(); }
 

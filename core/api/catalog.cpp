@@ -77,4 +77,19 @@ nlohmann::ordered_json suites_json(const Scenario& sc) {
   return out;
 }
 
+nlohmann::ordered_json series_json(const SeriesLayout* layout) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  const auto& table = series_table();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const SeriesSpec& s = table[i];
+    nlohmann::ordered_json j{{"name", s.name}, {"type", series_type_name(s.type)}, {"shape", series_shape_name(s.shape)}};
+    if (layout) j["width"] = layout->width(i);
+    j["meaning"] = s.meaning;
+    j["in_trace"] = s.in_trace;
+    j["trace_group"] = s.trace_group ? nlohmann::ordered_json(s.trace_group) : nlohmann::ordered_json(nullptr);
+    out.push_back(j);
+  }
+  return out;
+}
+
 }  // namespace hublab

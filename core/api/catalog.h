@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "experiment/series.h"
 #include "scenario/scenario.h"
 #include "scenario/validate.h"
 
@@ -33,5 +34,10 @@ nlohmann::ordered_json policies_json(const Scenario& scenario);
 
 // [{"name", "summary", "policies"}] of every suite, for `scenario`.
 nlohmann::ordered_json suites_json(const Scenario& scenario);
+
+// Every per-step series (experiment/series.h), in the table's order:
+// [{"name", "type", "shape", "meaning", "in_trace", "trace_group"}], and with
+// a layout each one's "width" in that model.
+nlohmann::ordered_json series_json(const SeriesLayout* layout = nullptr);
 
 }  // namespace hublab

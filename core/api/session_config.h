@@ -11,35 +11,27 @@
 //                                          and run index: with the task they
 //                                          fix the episode
 //    "steps": 1000,                        default: the scenario's
-//    "memory_limit_mib": 1024}             largest exact belief allowed
+//    "memory_limit_mib": 1024}             the run's memory estimate must fit
+//                                          (default: ValidationLimits::kBrowserMemoryBytes)
+//
+// It is an EpisodeRequest (experiment/open_episode.h) written as JSON.
 #pragma once
 
 #include <cstdint>
 #include <string>
 
-#include "scenario/scenario.h"
-#include "scenario/validate.h"
+#include "experiment/open_episode.h"
 
 namespace hublab {
-
-struct SessionConfig {
-  Scenario scenario;  // validated
-  Task task;
-  std::string policy = "random";
-  std::uint64_t seed = 1;
-  int run = 0;
-  int steps = 0;  // resolved: the scenario's when not given
-  ValidationLimits limits;  // memory_limit_mib (1 GiB when not given): checked against the whole run's estimate
-};
 
 // The largest seed a front end may pass: every integer up to 2^53 is exact in
 // a JavaScript number.
 constexpr std::uint64_t kMaxPortableSeed = std::uint64_t(1) << 53;
 
 // Parses and checks a configuration (malformed JSON, a wrong type, an unknown
-// key, a value out of range, an invalid scenario or task): ScenarioError
-// naming the field ("config.seed", "teachers[1].beta", ...). The policy
-// specification is checked when the session builds its factory.
-SessionConfig parse_session_config(const std::string& json_text);
+// key, a value out of range, an invalid scenario): ScenarioError naming the
+// field ("config.seed", "teachers[1].beta", ...). The task and the policy
+// specification are checked when the episode opens (open_episode).
+EpisodeRequest parse_session_config(const std::string& json_text);
 
 }  // namespace hublab

@@ -53,6 +53,12 @@ Episode::Episode(std::shared_ptr<const HubModel> model, const PolicyFactory& fac
         true_beta_levels_.emplace_back(m, model_->grid().beta_level_of(truth_.utility, m));
       }
   }
+  true_beta_now_.assign(static_cast<std::size_t>(model_->num_teachers()), 1.0);  // a known beta is certain
+  update_true_beta();
+}
+
+void Episode::update_true_beta() {
+  for (const auto& [m, level] : true_beta_levels_) true_beta_now_[static_cast<std::size_t>(m)] = belief_.beta_marginal(m)[level];
 }
 
 const StepTrace& Episode::step() {
@@ -65,9 +71,11 @@ const StepTrace& Episode::step() {
   discount_ *= model_->discount();  // the paper's convention: gamma^t from t = 1
   record_.sampled_discounted += discount_ * out.reward;
   record_.sampled_undiscounted += out.reward;
+  discounted_expected_ += discount_ * out.expected_reward;
   record_.codes.push_back(step_code(*model_, action, out.observation));
+  update_true_beta();
   for (const auto& [m, level] : true_beta_levels_)
-    record_.true_beta_probability[static_cast<std::size_t>(m)].push_back(belief_.beta_marginal(m)[level]);
+    record_.true_beta_probability[static_cast<std::size_t>(m)].push_back(true_beta_now_[static_cast<std::size_t>(m)]);
   last_ = StepTrace{t_, action, out.observation, out.reward, out.expected_reward};
   return last_;
 }

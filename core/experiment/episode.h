@@ -80,9 +80,16 @@ class Episode {
   const StepTrace& last() const { return last_; }
 
   const ProductBelief& belief() const { return belief_; }
+  // sum_{s <= t} gamma^s times the expected reward of step s (the paper's
+  // discounted return, exponent from 1), kept as the steps are taken.
+  double discounted_expected_return() const { return discounted_expected_; }
+  // The exact posterior probability of teacher m's true beta now (1 when its beta is known).
+  double true_beta_probability(int teacher) const { return true_beta_now_[static_cast<std::size_t>(teacher)]; }
   const HubModel& model() const { return *model_; }
   const HubState& truth() const { return truth_; }
   const Task& task() const { return task_; }
+  // The policy's label (its specification), as records name it.
+  const std::string& policy_label() const { return record_.policy; }
   // What the policy thought at its last decision.
   PolicyInsight inspect() const { return policy_->inspect(); }
   // The record so far, with the policy's current estimates (the final record once done()).
@@ -98,9 +105,12 @@ class Episode {
   int steps_ = 0;
   int t_ = 0;
   double discount_ = 1.0;  // gamma^t
+  double discounted_expected_ = 0.0;
   StepTrace last_;
   EpisodeRecord record_;
   std::vector<std::pair<int, int>> true_beta_levels_;  // (teacher, its true beta's candidate index), unknown teachers only
+  std::vector<double> true_beta_now_;                   // per teacher: true_beta_probability()
+  void update_true_beta();
 };
 
 // Runs one episode to the end and returns its record.

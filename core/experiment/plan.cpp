@@ -5,6 +5,7 @@
 #include <map>
 #include <tuple>
 
+#include "experiment/checked_json.h"
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
 
@@ -55,49 +56,8 @@ nlohmann::json config_to_json(const ExperimentConfig& c) {
   return {{"scenario", scenario}, {"tasks", tasks}, {"policies", c.policies}, {"runs", c.runs}, {"steps", c.steps}, {"seed", c.seed}};
 }
 
-namespace {
-
-// Checked reads for files hublab wrote but a person (or a disk) may have
-// changed: a wrong type or an out-of-range number is a ScenarioError naming
-// the field, never a silent conversion (a JSON float read as an int is
-// undefined behaviour).
-const nlohmann::json& member(const nlohmann::json& d, const std::string& where, const char* key) {
-  if (!d.is_object()) throw ScenarioError(where, "must be a JSON object");
-  const auto it = d.find(key);
-  if (it == d.end()) throw ScenarioError(where + "." + key, "is required");
-  return *it;
-}
-
-std::int64_t integer_in(const nlohmann::json& v, const std::string& field, std::int64_t lo, std::int64_t hi) {
-  if (!v.is_number_integer()) throw ScenarioError(field, "must be an integer");
-  if (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) throw ScenarioError(field, "out of range");
-  const auto x = v.get<std::int64_t>();
-  if (x < lo || x > hi) throw ScenarioError(field, "out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  return x;
-}
-
-double finite_number(const nlohmann::json& v, const std::string& field) {
-  if (!v.is_number()) throw ScenarioError(field, "must be a number");
-  const double x = v.get<double>();
-  if (!std::isfinite(x)) throw ScenarioError(field, "must be finite");
-  return x;
-}
-
-std::string text(const nlohmann::json& v, const std::string& field) {
-  if (!v.is_string()) throw ScenarioError(field, "must be a string");
-  return v.get<std::string>();
-}
-
-std::vector<double> numbers(const nlohmann::json& v, const std::string& field) {
-  if (!v.is_array()) throw ScenarioError(field, "must be an array");
-  std::vector<double> out;
-  for (std::size_t i = 0; i < v.size(); ++i) out.push_back(finite_number(v[i], field + "[" + std::to_string(i) + "]"));
-  return out;
-}
-
-}  // namespace
-
 ExperimentConfig config_from_json(const nlohmann::json& doc) {
+  using namespace checked;
   ExperimentConfig c;
   c.scenario = scenario_from_json(member(doc, "config", "scenario"));
   const nlohmann::json& tasks = member(doc, "config", "tasks");
@@ -120,59 +80,6 @@ ExperimentConfig config_from_json(const nlohmann::json& doc) {
     throw ScenarioError("config.seed", "must be an integer >= 0");
   c.seed = seed.get<std::uint64_t>();
   return c;
-}
-
-nlohmann::json record_to_json(const EpisodeRecord& r) {
-  nlohmann::json doc = {{"policy", r.policy},
-                        {"task", r.task},
-                        {"run", r.run},
-                        {"sampled_discounted", r.sampled_discounted},
-                        {"sampled_undiscounted", r.sampled_undiscounted},
-                        {"utility_estimate", r.utility_estimate},
-                        {"arm_value_estimate", r.arm_value_estimate},
-                        {"codes", r.codes}};
-  if (!r.true_beta_probability.empty()) doc["true_beta_probability"] = r.true_beta_probability;
-  return doc;
-}
-
-std::string record_to_line(const EpisodeRecord& r) {
-  using nlohmann::json;
-  // The members in nlohmann::json's (sorted) order, each value dumped as it would be.
-  std::string line = "{\"arm_value_estimate\":" + json(r.arm_value_estimate).dump() + ",\"codes\":[";
-  line.reserve(line.size() + 3 * r.codes.size() + 256);
-  for (std::size_t i = 0; i < r.codes.size(); ++i) {
-    if (i > 0) line += ',';
-    line += std::to_string(r.codes[i]);
-  }
-  line += "],\"policy\":" + json(r.policy).dump() + ",\"run\":" + json(r.run).dump() +
-          ",\"sampled_discounted\":" + json(r.sampled_discounted).dump() + ",\"sampled_undiscounted\":" + json(r.sampled_undiscounted).dump() +
-          ",\"task\":" + json(r.task).dump();
-  if (!r.true_beta_probability.empty()) line += ",\"true_beta_probability\":" + json(r.true_beta_probability).dump();
-  line += ",\"utility_estimate\":" + json(r.utility_estimate).dump() + "}";
-  return line;
-}
-
-EpisodeRecord record_from_json(const nlohmann::json& d) {
-  EpisodeRecord r;
-  r.policy = text(member(d, "record", "policy"), "record.policy");
-  r.task = text(member(d, "record", "task"), "record.task");
-  r.run = static_cast<int>(integer_in(member(d, "record", "run"), "record.run", 0, 1'000'000));
-  r.sampled_discounted = finite_number(member(d, "record", "sampled_discounted"), "record.sampled_discounted");
-  r.sampled_undiscounted = finite_number(member(d, "record", "sampled_undiscounted"), "record.sampled_undiscounted");
-  r.utility_estimate = numbers(member(d, "record", "utility_estimate"), "record.utility_estimate");
-  r.arm_value_estimate = numbers(member(d, "record", "arm_value_estimate"), "record.arm_value_estimate");
-  if (d.contains("true_beta_probability")) {
-    const nlohmann::json& per_teacher = d["true_beta_probability"];
-    if (!per_teacher.is_array()) throw ScenarioError("record.true_beta_probability", "must be an array (one per teacher)");
-    for (std::size_t m = 0; m < per_teacher.size(); ++m)
-      r.true_beta_probability.push_back(numbers(per_teacher[m], "record.true_beta_probability[" + std::to_string(m) + "]"));
-  }
-  const nlohmann::json& codes = member(d, "record", "codes");
-  if (!codes.is_array()) throw ScenarioError("record.codes", "must be an array");
-  r.codes.reserve(codes.size());
-  for (std::size_t i = 0; i < codes.size(); ++i)
-    r.codes.push_back(static_cast<int>(integer_in(codes[i], "record.codes[" + std::to_string(i) + "]", 0, 1'000'000)));
-  return r;
 }
 
 void check_record(const ExperimentConfig& cfg, const EpisodeRecord& r) {

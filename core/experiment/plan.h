@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "experiment/episode.h"
+#include "experiment/record_json.h"
 #include "scenario/scenario.h"
 
 namespace hublab {
@@ -51,12 +52,6 @@ void sort_in_plan_order(const ExperimentConfig& config, std::vector<EpisodeRecor
 nlohmann::json config_to_json(const ExperimentConfig& config);
 ExperimentConfig config_from_json(const nlohmann::json& doc);
 
-nlohmann::json record_to_json(const EpisodeRecord& record);
-// record_to_json(record).dump(), byte for byte, written without building the
-// JSON document: a long episode's codes as a JSON array take 16 bytes per step
-// and more while it grows (a 2 M-step record: 80 MB), as text 2 to 3.
-std::string record_to_line(const EpisodeRecord& record);
-EpisodeRecord record_from_json(const nlohmann::json& doc);
 // Checks that a record read back belongs to `cfg` (its policy, task, run,
 // step count, step codes and estimate sizes): ScenarioError otherwise, so a
 // damaged or edited results file cannot reach the summary's arrays.

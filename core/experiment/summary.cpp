@@ -5,6 +5,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "experiment/metrics.h"
 #include "scenario/grid.h"
 
 namespace hublab {
@@ -47,12 +48,6 @@ const PolicySummary* ExperimentSummary::find(const std::string& label) const {
 
 namespace {
 
-// The metric names, in the order tables print them.
-const std::vector<std::string> kMetrics = {
-    "discounted_return", "undiscounted_return", "return_over_max", "best_arm_frac", "best_arm_frac_first100",
-    "best_arm_frac_last100", "query_frac", "query_frac_first100", "query_frac_last100", "sampled_discounted_return",
-    "sampled_undiscounted_return", "utility_l2", "arm_value_l2"};
-
 struct TaskFacts {
   std::vector<double> arm_values;
   double best = 0.0;
@@ -61,12 +56,6 @@ struct TaskFacts {
 
 Spread spread_of(const std::vector<double>& x) {
   return {mean_of(x), quantile(x, 0.5), quantile(x, 0.25), quantile(x, 0.75), static_cast<int>(x.size())};
-}
-
-double l2(const std::vector<double>& a, const std::vector<double>& b) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
-  return std::sqrt(s);
 }
 
 }  // namespace
@@ -100,7 +89,8 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
   for (const auto& t : tasks) out.tasks.push_back(t.name);
 
   // values[p][metric][task] -> per-episode values
-  const std::size_t nm = kMetrics.size();
+  const auto& metrics = metric_table();
+  const std::size_t nm = metrics.size();
   std::vector<std::vector<std::vector<std::vector<double>>>> values(
       labels.size(), std::vector<std::vector<std::vector<double>>>(nm, std::vector<std::vector<double>>(tasks.size())));
   std::vector<PolicySummary> summaries(labels.size());
@@ -132,8 +122,8 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
     const TaskFacts& f = facts[ti->second];
     PolicySummary& ps = summaries[pi->second];
     ++ps.episodes;
-    double disc = 0.0, undisc = 0.0, g = 1.0;
-    double best_all = 0, best_first = 0, best_last = 0, q_all = 0, q_first = 0, q_last = 0;
+    EpisodeOutcome o{rec, f.utility, f.arm_values, f.best, steps, window};
+    double g = 1.0;
     for (int t = 0; t < steps; ++t) {
       const int code = rec.codes[static_cast<std::size_t>(t)];
       if (code < 0 || code >= n_codes) throw std::invalid_argument("record with an invalid step code");
@@ -141,36 +131,36 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
       const double r = arm ? f.arm_values[static_cast<std::size_t>(code)] : -sc.teachers[static_cast<std::size_t>(code - k_arms)].cost;
       const bool best = arm && std::abs(r - f.best) <= 1e-12;
       g *= sc.discount;
-      disc += g * r;
-      undisc += r;
+      o.discounted += g * r;
+      o.undiscounted += r;
       const auto ts = static_cast<std::size_t>(t / bin);
       ps.curves.expected_reward[ts] += r;
-      if (t + 1 == ps.curves.t[ts]) ps.curves.discounted_cumulative[ts] += disc;
+      if (t + 1 == ps.curves.t[ts]) ps.curves.discounted_cumulative[ts] += o.discounted;
       ps.curves.best_arm[ts] += best ? 1.0 : 0.0;
       ps.curves.query[ts] += arm ? 0.0 : 1.0;
       ps.curves.action[static_cast<std::size_t>(code)][ts] += 1.0;
       for (std::size_t m = 0; m < rec.true_beta_probability.size(); ++m)
         if (!rec.true_beta_probability[m].empty()) ps.curves.true_beta_probability[m][ts] += rec.true_beta_probability[m][static_cast<std::size_t>(t)];
       if (!arm) queries_by_teacher[pi->second][static_cast<std::size_t>(code - k_arms)] += 1.0;
-      best_all += best;
-      q_all += !arm;
+      o.best_all += best;
+      o.query_all += !arm;
       if (t < window) {
-        best_first += best;
-        q_first += !arm;
+        o.best_first += best;
+        o.query_first += !arm;
       }
       if (t >= steps - window) {
-        best_last += best;
-        q_last += !arm;
+        o.best_last += best;
+        o.query_last += !arm;
       }
     }
-    const double values_of_episode[] = {
-        disc, undisc, f.best > 0 ? undisc / (steps * f.best) : std::nan(""), best_all / steps, best_first / window,
-        best_last / window, q_all / steps, q_first / window, q_last / window, rec.sampled_discounted,
-        rec.sampled_undiscounted, l2(rec.utility_estimate, f.utility), l2(rec.arm_value_estimate, f.arm_values)};
-    for (std::size_t m = 0; m < nm; ++m)
-      if (!std::isnan(values_of_episode[m])) values[pi->second][m][ti->second].push_back(values_of_episode[m]);
+    for (std::size_t m = 0; m < nm; ++m) {
+      const double value = metrics[m].value(o);
+      if (!std::isnan(value)) values[pi->second][m][ti->second].push_back(value);
+    }
   }
 
+  const std::size_t discounted = metric_index("discounted_return"), utility_l2 = metric_index("utility_l2"),
+                    arm_value_l2 = metric_index("arm_value_l2");
   for (std::size_t p = 0; p < labels.size(); ++p) {
     PolicySummary& ps = summaries[p];
     const double n = std::max(1, ps.episodes);
@@ -193,12 +183,12 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
         task_means.push_back(mean_of(per_task));
         all.insert(all.end(), per_task.begin(), per_task.end());
       }
-      ps.metrics.emplace_back(kMetrics[m], Stat{mean_of(all), standard_error(task_means), standard_error(all),
-                                                static_cast<int>(task_means.size()), static_cast<int>(all.size())});
-      if (kMetrics[m] == "utility_l2") ps.utility_l2 = spread_of(all);
-      if (kMetrics[m] == "arm_value_l2") ps.arm_value_l2 = spread_of(all);
+      ps.metrics.emplace_back(metrics[m].name, Stat{mean_of(all), standard_error(task_means), standard_error(all),
+                                                    static_cast<int>(task_means.size()), static_cast<int>(all.size())});
+      if (m == utility_l2) ps.utility_l2 = spread_of(all);
+      if (m == arm_value_l2) ps.arm_value_l2 = spread_of(all);
     }
-    for (const auto& per_task : values[p][0]) ps.task_discounted.push_back(per_task.empty() ? std::nan("") : mean_of(per_task));
+    for (const auto& per_task : values[p][discounted]) ps.task_discounted.push_back(per_task.empty() ? std::nan("") : mean_of(per_task));
     double total_q = 0.0;
     for (double q : queries_by_teacher[p]) total_q += q;
     for (double q : queries_by_teacher[p]) {
@@ -209,8 +199,9 @@ ExperimentSummary summarize(const Scenario& sc, const std::vector<Task>& tasks, 
 
   for (std::size_t a = 0; a < labels.size(); ++a)
     for (std::size_t b = a + 1; b < labels.size(); ++b)
-      for (std::size_t m : {std::size_t(0), std::size_t(1)}) {
-        PairedDifference d{labels[a], labels[b], kMetrics[m]};
+      for (std::size_t m = 0; m < nm; ++m) {
+        if (!metrics[m].paired) continue;
+        PairedDifference d{labels[a], labels[b], metrics[m].name};
         std::vector<double> diffs;
         for (std::size_t t = 0; t < tasks.size(); ++t) {
           if (values[a][m][t].empty() || values[b][m][t].empty()) continue;

@@ -5,28 +5,39 @@
 namespace hublab {
 namespace {
 
-std::vector<double> to_vector(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+// Whether a traced series has a value at a step of this kind.
+bool shown(const SeriesSpec& s, bool query) {
+  return s.when == TraceWhen::Always || (s.when == TraceWhen::OnQuery) == query;
+}
+
+nlohmann::ordered_json value_json(const SeriesLayout& layout, std::size_t i, const std::vector<double>& row) {
+  const SeriesSpec& s = series_table()[i];
+  const double* v = row.data() + layout.offset(i);
+  const int w = layout.width(i);
+  const auto one = [&](double x) { return s.type == SeriesType::Integer ? nlohmann::ordered_json(static_cast<int>(x)) : nlohmann::ordered_json(x); };
+  if (s.shape == SeriesShape::Scalar) return one(v[0]);
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (int j = 0; j < w; ++j) out.push_back(one(v[j]));
+  return out;
+}
 
 }  // namespace
 
-nlohmann::ordered_json step_to_json(const HubModel& model, const StepTrace& s, const BeliefSummary& b) {
-  nlohmann::ordered_json j{{"t", s.t},
-                           {"action", s.action},
-                           {"action_name", model.action_name(s.action)},
-                           {"observation", model.observation_text(s.observation)},
-                           {"reward", s.reward},
-                           {"expected_reward", s.expected_reward},
-                           {"belief_entropy", b.entropy},
-                           {"belief_best_arm", b.best_arm}};
-  if (s.observation.is_query())
-    j["query"] = {{"pair", s.observation.pair}, {"label", s.observation.label}, {"teacher", s.observation.teacher}};
-  else
-    j["item"] = s.observation.item;
-  j["mean_utility"] = to_vector(b.mean_utility);
-  j["utility_sd"] = to_vector(b.utility_sd);
-  j["arm_value_mean"] = to_vector(b.arm_value_mean);
-  j["arm_value_sd"] = to_vector(b.arm_value_sd);
-  j["arm_best_probability"] = to_vector(b.arm_best_probability);
+nlohmann::ordered_json trace_step_json(const SeriesLayout& layout, int t, const std::vector<double>& row) {
+  const HubModel& model = layout.model();
+  const int action = layout.action_of(row);
+  const Observation observation = layout.observation_of(row);
+  const bool query = observation.is_query();
+  nlohmann::ordered_json j{{"t", t},
+                           {"action", action},
+                           {"action_name", model.action_name(action)},
+                           {"observation", model.observation_text(observation)}};
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    const SeriesSpec& s = series_table()[i];
+    if (!s.in_trace || !shown(s, query)) continue;
+    if (s.trace_group) j[s.trace_group][s.name] = value_json(layout, i, row);
+    else j[s.name] = value_json(layout, i, row);
+  }
   return j;
 }
 
@@ -37,32 +48,44 @@ std::string csv_field(const std::string& s) {
   return q + "\"";
 }
 
-std::string trace_csv_header(const HubModel& model) {
-  const auto& sc = model.scenario();
-  std::string out = "t,action,observation,reward,expected_reward,belief_entropy,belief_best_arm";
-  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string chains here.
-  const auto column = [&out](const char* prefix, const std::string& name) {
-    std::string label = prefix;
-    label += name;
-    out += ',';
-    out += csv_field(label);
-  };
-  for (const auto& item : sc.items) column("mean_utility:", item);
-  for (const auto& arm : sc.arms) {
-    column("arm_value_mean:", arm);
-    column("arm_value_sd:", arm);
+std::string trace_csv_header(const SeriesLayout& layout) {
+  std::string out = "t,action,observation";
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    const SeriesSpec& s = series_table()[i];
+    if (!s.in_trace) continue;
+    for (int j = 0; j < layout.width(i); ++j) {
+      // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string chains here.
+      std::string label = s.name;
+      if (s.shape != SeriesShape::Scalar) {
+        label += ':';
+        label += layout.element_name(i, j);
+      }
+      out += ',';
+      out += csv_field(label);
+    }
   }
   return out;
 }
 
-std::string trace_csv_row(const HubModel& model, const StepTrace& s, const BeliefSummary& b) {
+std::string trace_csv_row(const SeriesLayout& layout, int t, const std::vector<double>& row) {
+  const HubModel& model = layout.model();
+  const int action = layout.action_of(row);
+  const Observation observation = layout.observation_of(row);
+  const bool query = observation.is_query();
   std::ostringstream out;
   out.precision(10);
-  out << s.t << "," << csv_field(model.action_name(s.action)) << "," << csv_field(model.observation_text(s.observation)) << ","
-      << s.reward << "," << s.expected_reward << "," << b.entropy << ","
-      << csv_field(model.scenario().arms[static_cast<std::size_t>(b.best_arm)]);
-  for (Eigen::Index i = 0; i < b.mean_utility.size(); ++i) out << "," << b.mean_utility[i];
-  for (int k = 0; k < model.num_arms(); ++k) out << "," << b.arm_value_mean[k] << "," << b.arm_value_sd[k];
+  out << t << "," << csv_field(model.action_name(action)) << "," << csv_field(model.observation_text(observation));
+  for (std::size_t i = 0; i < layout.size(); ++i) {
+    const SeriesSpec& s = series_table()[i];
+    if (!s.in_trace) continue;
+    const double* v = row.data() + layout.offset(i);
+    for (int j = 0; j < layout.width(i); ++j) {
+      out << ",";
+      if (!shown(s, query)) continue;
+      if (s.type == SeriesType::Integer) out << static_cast<int>(v[j]);
+      else out << v[j];
+    }
+  }
   return out.str();
 }
 

@@ -1,25 +1,29 @@
 // An episode's steps as text: the per-step trace of `hublab run` (CSV or JSON
 // lines), and a policy's insight as JSON. Native and WebAssembly front ends
 // write traces with these functions, so their formats cannot drift apart.
+//
+// A trace step is its time t, the action (index and name), the observation in
+// words, then every series of experiment/series.h marked in_trace, in table
+// order, read from one row of a SeriesLayout. JSON: a scalar series as a
+// number, a wider one as an array, a series with a trace group nested in an
+// object of that name ("query": {pair, label, teacher}), and a series shown
+// only on pulls or only on queries left out on the other steps. CSV: one
+// column per number ("mean_utility:Apple"), such cells left empty.
 #pragma once
 
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "belief/belief_summary.h"
-#include "experiment/episode.h"
+#include "experiment/series.h"
 
 namespace hublab {
 
-// One step as a JSON object: t, action (index and name), observation (in words
-// and as indices), reward, expected reward, and the belief after the step:
-// entropy, best arm, mean utilities, arm value means and sds, and the
-// probability that each arm is best.
-nlohmann::ordered_json step_to_json(const HubModel& model, const StepTrace& step, const BeliefSummary& belief);
+// Step t of a trace from its row of all series (SeriesLayout::fill).
+nlohmann::ordered_json trace_step_json(const SeriesLayout& layout, int t, const std::vector<double>& row);
 
 // The CSV trace: its header line and one row per step (no newline at the end).
-std::string trace_csv_header(const HubModel& model);
-std::string trace_csv_row(const HubModel& model, const StepTrace& step, const BeliefSummary& belief);
+std::string trace_csv_header(const SeriesLayout& layout);
+std::string trace_csv_row(const SeriesLayout& layout, int t, const std::vector<double>& row);
 // A CSV field, quoted when it holds a comma, a quote or a newline.
 std::string csv_field(const std::string& text);
 

@@ -104,19 +104,45 @@ const std::vector<int>& paper_task_ids() {
   return ids;
 }
 
-std::vector<PresetInfo> list_presets() {
-  return {{"fruit", "the paper's Figure 1: apples and bananas, two arms, a noisy and an expert teacher"},
-          {"paper-recommendation", "the paper's main instance with its 20 tasks (PROTOCOL.md section 1)"},
-          {"covid-vaccine", "the paper's COVID-19 vaccine trial (section 4.1), reconstructed: tests as teachers at their costs"}};
+namespace {
+
+struct Preset {
+  PresetInfo info;
+  std::string (*json)();
+};
+
+// The presets, in listing order: one row each.
+const std::vector<Preset>& presets() {
+  static const std::vector<Preset> all = {
+      {{"fruit", "the paper's Figure 1: apples and bananas, two arms, a noisy and an expert teacher"}, [] { return std::string(kFruit); }},
+      {{"paper-recommendation", "the paper's main instance with its 20 tasks (PROTOCOL.md section 1)"}, paper_recommendation_json},
+      {{"covid-vaccine", "the paper's COVID-19 vaccine trial (section 4.1), reconstructed: tests as teachers at their costs"},
+       covid_vaccine_json},
+  };
+  return all;
 }
 
-bool is_preset(const std::string& name) { return name == "fruit" || name == "paper-recommendation" || name == "covid-vaccine"; }
+const Preset* find_preset(const std::string& name) {
+  for (const auto& p : presets())
+    if (p.info.name == name) return &p;
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<PresetInfo> list_presets() {
+  std::vector<PresetInfo> out;
+  for (const auto& p : presets()) out.push_back(p.info);
+  return out;
+}
+
+bool is_preset(const std::string& name) { return find_preset(name) != nullptr; }
 
 std::string preset_json(const std::string& name) {
-  if (name == "fruit") return kFruit;
-  if (name == "paper-recommendation") return paper_recommendation_json();
-  if (name == "covid-vaccine") return covid_vaccine_json();
-  throw ScenarioError("scenario", "unknown preset \"" + name + "\" (see `hublab list`)");
+  if (const Preset* p = find_preset(name)) return p->json();
+  std::string names;
+  for (const auto& p : presets()) names += (names.empty() ? "" : ", ") + p.info.name;
+  throw ScenarioError("scenario", "unknown preset \"" + name + "\" (presets: " + names + ")");
 }
 
 Scenario load_preset(const std::string& name) { return parse_scenario(preset_json(name)); }

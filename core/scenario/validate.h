@@ -10,10 +10,14 @@
 namespace hublab {
 
 struct ValidationLimits {
-  // Upper bound on the memory the exact belief and its tables may take. The
-  // native CLI defaults to 4 GiB (option --memory-limit); a browser page would
-  // pass less.
-  std::uint64_t memory_bytes = std::uint64_t(4) << 30;
+  // The memory limits by default: natively (the CLI's --memory-limit) and in a
+  // browser tab (the wasm module's sessions and scenario checks), which cannot
+  // hold much more.
+  static constexpr std::uint64_t kNativeMemoryBytes = std::uint64_t(4) << 30;
+  static constexpr std::uint64_t kBrowserMemoryBytes = std::uint64_t(1) << 30;
+  // Upper bound on the memory a run may take: the exact belief and its tables
+  // when a scenario is loaded, the whole run's estimate when it starts.
+  std::uint64_t memory_bytes = kNativeMemoryBytes;
   // Upper bound on the episode length.
   int max_steps = 10'000'000;
 };

@@ -9,37 +9,31 @@
 #include "api/episode_session.h"
 #include "cli/commands.h"
 #include "cli/validators.h"
-#include "cli/scenario_source.h"
-#include "scenario/scenario_json.h"
+#include "cli/episode_request.h"
 #include "runner/parallel_episodes.h"
 
 namespace hublab::cli {
 namespace {
 
 struct BenchArgs {
-  std::string scenario = "paper-recommendation";
-  std::string policy = "ats-posterior";
-  std::string task = "1217";
-  std::uint64_t seed = 1;
+  EpisodeArgs episode{"paper-recommendation", "ats-posterior", "1217", 1, 0, 200};  // -n: the timed steps
   int warmup = 5;
-  int steps = 200;
-  double memory_limit = 4096;
 };
 
 int bench(const BenchArgs& a) {
-  const Scenario sc = load_scenario(a.scenario, limits_from(a.memory_limit));
-  const nlohmann::json config{{"scenario", scenario_to_json(sc)}, {"task", a.task}, {"policy", a.policy}, {"seed", a.seed},
-                              {"steps", a.warmup + a.steps}, {"memory_limit_mib", a.memory_limit}};
-  EpisodeSession session(parse_session_config(config.dump()));
+  const int steps = a.episode.steps;
+  EpisodeRequest request = episode_request(a.episode);
+  request.steps = a.warmup + steps;
+  EpisodeSession session(request);
   session.advance(a.warmup);  // first-time allocations and tables, as in the wasm run
   const double start = steady_seconds();
-  session.advance(a.steps);
+  session.advance(steps);
   const double seconds = steady_seconds() - start;
   long long queries = 0;
-  for (int q : session.integer_series("tree_queries", a.warmup + 1, a.warmup + a.steps + 1)) queries += q;
-  std::cout << nlohmann::json{{"policy", a.policy}, {"steps", a.steps}, {"seconds", seconds}, {"tree_queries", queries},
+  for (int q : session.integer_series("tree_queries", a.warmup + 1, a.warmup + steps + 1)) queries += q;
+  std::cout << nlohmann::json{{"policy", a.episode.policy}, {"steps", steps}, {"seconds", seconds}, {"tree_queries", queries},
                               {"queries_per_second", seconds > 0 ? static_cast<double>(queries) / seconds : 0.0},
-                              {"steps_per_second", seconds > 0 ? a.steps / seconds : 0.0}}
+                              {"steps_per_second", seconds > 0 ? steps / seconds : 0.0}}
                    .dump()
             << "\n";
   return 0;
@@ -50,13 +44,13 @@ int bench(const BenchArgs& a) {
 void add_bench_command(CLI::App& app, Action& action) {
   static BenchArgs a;
   auto* cmd = app.add_subcommand("bench", "Time the decisions of one episode (tree queries/s); the wasm benchmark runs the same");
-  cmd->add_option("scenario", a.scenario, "Preset name or scenario file")->capture_default_str();
-  cmd->add_option("-p,--policy", a.policy, "Policy specification")->capture_default_str();
-  cmd->add_option("-t,--task", a.task, "Task")->capture_default_str();
-  cmd->add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->check(seed_up_to(std::uint64_t(1) << 53));  // the session's JSON config holds it exactly
+  cmd->add_option("scenario", a.episode.scenario, "Preset name or scenario file")->capture_default_str();
+  cmd->add_option("-p,--policy", a.episode.policy, "Policy specification")->capture_default_str();
+  cmd->add_option("-t,--task", a.episode.task, "Task")->capture_default_str();
+  cmd->add_option("-s,--seed", a.episode.seed, "Master seed")->capture_default_str()->check(seed_up_to());
   cmd->add_option("--warmup", a.warmup, "Untimed steps first")->capture_default_str()->check(CLI::Range(0, 1'000'000));
-  cmd->add_option("-n,--steps", a.steps, "Timed steps")->capture_default_str()->check(CLI::Range(1, 1'000'000));
-  add_memory_limit_option(*cmd, a.memory_limit);
+  cmd->add_option("-n,--steps", a.episode.steps, "Timed steps")->capture_default_str()->check(CLI::Range(1, 1'000'000));
+  add_memory_limit_option(*cmd, a.episode.memory_limit);
   cmd->callback([&action] { action = [] { return bench(a); }; });
 }
 

@@ -18,7 +18,9 @@ void add_bench_command(CLI::App& app, Action& action);        // bench
 void add_experiment_commands(CLI::App& app, Action& action);  // experiment, merge
 void add_study_commands(CLI::App& app, Action& action);       // rationality, bounds
 
-// --memory-limit, shared by every command that loads a scenario (MiB).
+// --memory-limit, shared by every command that loads a scenario (MiB); its
+// default is the native one (ValidationLimits::kNativeMemoryBytes).
+inline constexpr double kDefaultMemoryLimitMiB = static_cast<double>(ValidationLimits::kNativeMemoryBytes) / (1024.0 * 1024.0);
 void add_memory_limit_option(CLI::App& command, double& mebibytes);
 ValidationLimits limits_from(double mebibytes);
 

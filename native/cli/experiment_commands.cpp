@@ -50,7 +50,7 @@ struct ExperimentArgs {
   bool resume = false;
   bool force = false;
   bool quiet = false;
-  double memory_limit = 4096;
+  double memory_limit = kDefaultMemoryLimitMiB;
   // The cost sweep's knobs (Appendix C): the teachers' costs (empty: the
   // scenario's), then multiplied by cost_scale.
   std::vector<double> costs;

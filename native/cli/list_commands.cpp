@@ -46,7 +46,7 @@ void add_list_commands(CLI::App& app, Action& action) {
   });
 
   static std::string show_name;
-  static double show_limit = 4096;
+  static double show_limit = kDefaultMemoryLimitMiB;
   auto* show = app.add_subcommand("show", "Print a scenario as JSON, every field explicit");
   show->add_option("scenario", show_name, "Preset name or scenario file")->required();
   add_memory_limit_option(*show, show_limit);
@@ -58,7 +58,7 @@ void add_list_commands(CLI::App& app, Action& action) {
   });
 
   static std::vector<std::string> files;
-  static double validate_limit = 4096;
+  static double validate_limit = kDefaultMemoryLimitMiB;
   static std::vector<std::string> validate_policies;
   static int validate_steps = 0;
   static int validate_jobs = 1;

@@ -7,6 +7,7 @@
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
+#include "scenario/scenario_source.h"
 
 namespace hublab::cli {
 
@@ -21,7 +22,7 @@ std::string read_text_file(const std::string& path, const std::string& field) {
 }
 
 Scenario load_scenario(const std::string& name_or_path, const ValidationLimits& limits) {
-  if (is_preset(name_or_path)) return parse_scenario(preset_json(name_or_path), limits);
+  if (is_preset(name_or_path)) return resolve_scenario(name_or_path, limits);
   if (name_or_path.find('/') == std::string::npos && name_or_path.find(".json") == std::string::npos) {
     std::ifstream probe(name_or_path);
     if (!probe) throw ScenarioError("scenario", "\"" + name_or_path + "\" is neither a preset (see `hublab list`) nor a readable file");

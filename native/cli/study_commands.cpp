@@ -99,7 +99,7 @@ struct BoundsArgs {
   int r = 0;  // 0: one correct answer per unordered pair
   int trials = 100000;
   std::uint64_t seed = 1;
-  double memory_limit = 4096;
+  double memory_limit = kDefaultMemoryLimitMiB;
 };
 
 int bounds(const BoundsArgs& a) {

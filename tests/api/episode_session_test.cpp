@@ -131,13 +131,15 @@ TEST_CASE("a session's trace, rebuilt from its columns, equals the trace of the 
   const std::string config = R"({"scenario": "paper-recommendation", "task": "3191", "policy": "ats:queries=100", "seed": 2, "run": 1, "steps": 20})";
   EpisodeSession s(parse_session_config(config));
   s.advance(20);
-  const SessionConfig c = parse_session_config(config);
-  const PolicyFactory f(parse_policy_spec(c.policy), c.scenario);
-  Episode e(std::make_shared<const HubModel>(c.scenario, f.selection()), f, c.task, c.seed, c.run, c.steps);
+  const OpenedEpisode opened = open_episode(parse_session_config(config));
+  Episode& e = *opened.episode;
+  const SeriesLayout layout(e.model());
   std::string jsonl;
+  std::vector<double> row;
   while (!e.done()) {
     const StepTrace& step = e.step();  // before the belief is read: one call per statement
-    jsonl += step_to_json(e.model(), step, summarize_belief(e.belief())).dump() + "\n";
+    layout.fill(e, &step, row);
+    jsonl += trace_step_json(layout, step.t, row).dump() + "\n";
   }
   CHECK(s.trace_text("jsonl") == jsonl);
   // Step 7 alone is the trace's seventh line.

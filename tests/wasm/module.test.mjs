@@ -88,7 +88,7 @@ test('bad input from JS gives an Error with the message the CLI prints', () => {
   assert.equal(rejects({ scenario: 'fruit', policy: 'ats:depth=0' }), cliMessage(['run', 'fruit', '-p', 'ats:depth=0']));
   assert.equal(rejects({ scenario: 'fruit', policy: 'naive:estimator=best' }), cliMessage(['run', 'fruit', '-p', 'naive:estimator=best']));
   // (The CLI also tries a file of that name; the module has no files.)
-  assert.equal(rejects({ scenario: 'nope' }), 'scenario: unknown preset "nope" (see `hublab list`)');
+  assert.equal(rejects({ scenario: 'nope' }), 'scenario: unknown preset "nope" (presets: fruit, paper-recommendation, covid-vaccine)');
   assert.match(cliMessage(['run', 'nope']), /^scenario: "nope" is neither a preset/);
   const broken = { items: ['a', 'b'], arms: ['x'], teachers: [{ beta: -1 }], grid: { utility_levels: [0, 1], arm_resolution: 1 } };
   fs.writeFileSync('/tmp/hublab-broken.json', JSON.stringify(broken));

@@ -42,26 +42,26 @@ for (const c of cases) {
       assert.equal(native.length, c.steps);
       hub.withEpisode({ scenario: c.scenario, task: c.task, policy, seed: c.seed, run: c.run, steps: c.steps }, (ep) => {
         ep.advance(c.steps);
-        const s = (name) => ep.series(name);
-        const [action, item, pair, label, teacher, reward, expected, entropy, best] =
-          ['action', 'item', 'pair', 'label', 'teacher', 'reward', 'expected_reward', 'entropy', 'belief_best_arm'].map(s);
-        const wide = Object.fromEntries(['mean_utility', 'utility_sd', 'arm_value_mean', 'arm_value_sd', 'arm_best_probability']
-          .map((name) => [name, { data: s(name), width: ep.seriesWidth(name) }]));
+        // Every series the trace holds, from the series table: integers exactly, reals to 1e-12.
+        const traced = ep.info.series.filter((d) => d.in_trace);
+        assert.ok(traced.length >= 13, 'the trace holds the step and the belief summary');
+        const data = Object.fromEntries(traced.map((d) => [d.name, ep.series(d.name)]));
+        const [action, reward, expected] = ['action', 'reward', 'expected_reward'].map((name) => ep.series(name));
         native.forEach((n, i) => {
           const t = i + 1;
           assert.equal(action[t], n.action, `step ${t} action`);
-          if (n.query) {
-            assert.deepEqual([pair[t], label[t], teacher[t]], [n.query.pair, n.query.label, n.query.teacher], `step ${t} answer`);
-          } else {
-            assert.equal(item[t], n.item, `step ${t} item`);
-          }
           assert.equal(reward[t], n.reward, `step ${t} reward`);
           assert.equal(expected[t], n.expected_reward, `step ${t} expected reward`);
-          assert.equal(best[t], n.belief_best_arm, `step ${t} best arm`);
-          close(entropy[t], n.belief_entropy, `step ${t} entropy`);
-          for (const [name, { data, width }] of Object.entries(wide)) {
-            assert.equal(n[name].length, width, name);
-            n[name].forEach((v, j) => close(data[t * width + j], v, `step ${t} ${name}[${j}]`));
+          for (const d of traced) {
+            const value = d.trace_group ? n[d.trace_group]?.[d.name] : n[d.name];
+            const row = Array.from(data[d.name].subarray(t * d.width, (t + 1) * d.width));
+            if (value === undefined) {   // shown only on pulls or only on queries: -1 on the other steps
+              assert.deepEqual(row, [-1], `step ${t} ${d.name} (not shown)`);
+              continue;
+            }
+            const values = d.shape === 'scalar' ? [value] : value;
+            assert.equal(values.length, d.width, d.name);
+            values.forEach((v, j) => (d.type === 'integer' ? assert.equal(row[j], v, `step ${t} ${d.name}[${j}]`) : close(row[j], v, `step ${t} ${d.name}[${j}]`)));
           }
         });
         // The final records agree too (estimates and sampled returns).

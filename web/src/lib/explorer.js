@@ -442,7 +442,7 @@ export class Explorer {
       for (let r = 0; r < rows.discounted_return.length; r++) {
         d.t.push(p.from + r);
         d.reward.push(rows.discounted_return[r]);
-        d.entropy.push(rows.entropy[r]);
+        d.entropy.push(rows.belief_entropy[r]);
         for (let a = 0; a < k; a++) d.best[a].push(rows.arm_best_probability[r * k + a]);
         for (let m = 0; m < nTeachers; m++) d.trueBeta[m].push(rows.true_beta_probability[r * nTeachers + m]);
         for (let j = 0; j < nItems; j++) {

@@ -25,8 +25,8 @@ import { loadHublab } from '../wasm/hublab.mjs';
 
 const SLICE_MS = 30;
 const ORACLE = 'oracle';
-const SERIES = ['discounted_return', 'expected_reward', 'entropy', 'arm_best_probability', 'mean_utility', 'utility_sd', 'true_beta_probability', 'code'];
 let hub = null;
+let SERIES = [];   // every series of the core's table (hub.seriesNames()), posted as it grows
 const sessions = new Map();   // id -> {episodes: [{label, episode, sent}], running, stepsPerSecond, nextDue, seeds}
 let timer = null;
 
@@ -208,6 +208,7 @@ function warmUp(ms) {
 
 loadHublab().then((h) => {
   hub = h;
+  SERIES = hub.seriesNames();
   warmUp(250);
   post({ type: 'ready', version: hub.version, presets: hub.presets(), policies: hub.policies('paper-recommendation') });
 }, (error) => post({ type: 'error', id: null, message: `the WebAssembly module did not load: ${error}`, field: 'module' }));

@@ -1,0 +1,26 @@
+// The episode a command names with its arguments (run, bench): the scenario
+// (a preset or a file), task, policy, seed, run, steps and memory limit, as
+// the core's EpisodeRequest, errors naming the options.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "cli/commands.h"
+#include "experiment/open_episode.h"
+
+namespace hublab::cli {
+
+struct EpisodeArgs {
+  std::string scenario;
+  std::string policy = "random";
+  std::string task;
+  std::uint64_t seed = 1;
+  int run = 0;
+  int steps = 0;  // 0: the scenario's
+  double memory_limit = kDefaultMemoryLimitMiB;
+};
+
+EpisodeRequest episode_request(const EpisodeArgs& args);
+
+}  // namespace hublab::cli
