@@ -20,7 +20,7 @@ add_custom_command(
 
 add_library(hublab_native STATIC
   cli/scenario_source.cpp
-  cli/output_file.cpp
+  runner/output_file.cpp
   cli/validators.cpp
   cli/list_commands.cpp
   cli/episode_request.cpp
@@ -32,8 +32,12 @@ add_library(hublab_native STATIC
   runner/progress.cpp
   runner/parallel_episodes.cpp
   runner/interrupt.cpp
+  runner/experiment_run.cpp
   report/paper_reference.cpp
+  report/table.cpp
   report/summary_table.cpp
+  report/sweep_report.cpp
+  report/study_tables.cpp
   report/report_html.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/report_template.cpp
 )

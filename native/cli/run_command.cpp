@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "cli/commands.h"
-#include "cli/output_file.h"
+#include "runner/output_file.h"
 #include "cli/episode_request.h"
 #include "cli/validators.h"
 #include "experiment/open_episode.h"

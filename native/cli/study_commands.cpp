@@ -12,12 +12,13 @@
 
 #include "api/version.h"
 #include "cli/commands.h"
-#include "cli/output_file.h"
+#include "runner/output_file.h"
 #include "cli/scenario_source.h"
 #include "cli/validators.h"
-#include "estimation/query_bounds.h"
 #include "experiment/rationality_study.h"
 #include "report/report_html.h"
+#include "report/study_tables.h"
+#include "report/table.h"
 
 namespace hublab::cli {
 namespace {
@@ -33,25 +34,6 @@ struct RationalityArgs {
   std::string out = "results/rationality";
   bool quiet = false;
 };
-
-std::string mean_se(const MeanAndError& m) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(4) << m.mean << " +- " << m.se;
-  return s.str();
-}
-
-std::string list(const std::vector<double>& v) {
-  std::ostringstream s;
-  for (std::size_t i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v[i];
-  return s.str();
-}
-
-std::string tied_split(const RationalityStudyResult& r) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(3) << r.paper_scaled_tied_pair.mean << " (" << r.paper_scaled_tied_pair.n << " runs) / "
-    << r.paper_scaled_untied_pair.mean << " (" << r.paper_scaled_untied_pair.n << ")";
-  return s.str();
-}
 
 int rationality(const RationalityArgs& a) {
   std::vector<RationalityStudySettings> settings;
@@ -70,19 +52,14 @@ int rationality(const RationalityArgs& a) {
         if (!(betas == a.betas && steps == a.steps)) add(betas, steps);
   nlohmann::ordered_json doc{{"kind", "rationality"}, {"experiment", "teacher rationality (paper section 4.2)"}, {"hublab_version", kVersion},
                              {"settings", nlohmann::ordered_json::array()}};
-  std::ostringstream table;
-  table << "| betas | steps | runs | answers per run | paper's estimator: MSE, scaled | (its pair tied in truth / not) | posterior means: MSE, scaled (same runs) | posterior means: MSE, absolute | runs without a paper estimate |\n"
-        << "|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<RationalityStudyResult> results;
   for (std::size_t k = 0; k < settings.size(); ++k) {
-    if (!a.quiet) std::cerr << "setting " << k + 1 << "/" << settings.size() << ": betas " << list(settings[k].betas) << ", " << settings[k].steps << " steps\n";
-    const RationalityStudyResult r = run_rationality_study(settings[k]);
-    doc["settings"].push_back(rationality_study_to_json(r));
-    std::string undefined = std::to_string(r.paper_undefined);
-    for (const auto& [why, n] : r.undefined_reasons) undefined += " (" + std::to_string(n) + " " + why + ")";
-    table << "| " << list(r.settings.betas) << " | " << r.settings.steps << " | " << r.settings.runs << " | " << std::fixed << std::setprecision(1)
-          << r.mean_queries << " | " << mean_se(r.paper_scaled) << " | " << tied_split(r) << " | " << mean_se(r.posterior_scaled) << " | " << mean_se(r.posterior_absolute) << " | "
-          << undefined << " |\n";
+    if (!a.quiet) std::cerr << "setting " << k + 1 << "/" << settings.size() << ": betas " << number_list(settings[k].betas) << ", " << settings[k].steps << " steps\n";
+    results.push_back(run_rationality_study(settings[k]));
+    doc["settings"].push_back(rationality_study_to_json(results.back()));
   }
+  std::ostringstream table;
+  print_rationality_table(table, results);
   fs::create_directories(a.out);
   write_file_atomically((fs::path(a.out) / "summary.json").string(), doc.dump(1) + "\n");
   write_file_atomically((fs::path(a.out) / "table.md").string(), table.str());
@@ -104,25 +81,8 @@ struct BoundsArgs {
 
 int bounds(const BoundsArgs& a) {
   const Scenario sc = load_scenario(a.scenario, limits_from(a.memory_limit));
-  const int pairs = sc.num_items() * (sc.num_items() - 1) / 2;
-  const int r = a.r > 0 ? a.r : pairs;
   Rng rng(a.seed);
-  std::cout << "scenario " << sc.name << ": " << sc.num_items() << " items (" << pairs << " pairs), confidence " << a.confidence << ", r = " << r
-            << (a.r > 0 ? "" : " (one correct answer per pair)") << ", " << a.trials << " simulated trials per quantile\n\n"
-            << "| teacher | beta | worst accuracy p | Thm 3.2 as printed | corrected upper | exact quantile (r) | simulated (r) | Thm 3.3 as printed | corrected lower | exact quantile (pairs) | simulated (pairs) |\n"
-            << "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (int m = 0; m < sc.num_teachers(); ++m) {
-    const double p = worst_accuracy(sc, m);
-    std::cout << std::setprecision(4) << "| " << sc.teachers[static_cast<std::size_t>(m)].name << " | " << sc.teachers[static_cast<std::size_t>(m)].beta << " | "
-              << p << " | " << paper_upper_bound(r, p, a.confidence) << " | " << markov_upper_bound(r, p, a.confidence) << " | "
-              << negative_binomial_quantile(r, p, a.confidence) << " | " << simulated_quantile(r, p, a.confidence, a.trials, rng) << " | "
-              << paper_lower_bound(sc.num_items(), p, a.confidence) << " | " << markov_lower_bound(pairs, p, a.confidence) << " | "
-              << negative_binomial_quantile(pairs, p, a.confidence) << " | " << simulated_quantile(pairs, p, a.confidence, a.trials, rng) << " |\n";
-  }
-  std::cout << "\nAn upper bound must be at least the quantile beside it, a lower bound at most. Theorem 3.2 as printed,\n"
-               "r (1 - p) / (p kappa), falls as the confidence rises and is below the quantile; Theorem 3.3 as printed is\n"
-               "negative once the confidence exceeds p. Corrected (Markov's inequality used the right way round):\n"
-               "upper r + r (1 - p) / (p (1 - kappa)), lower kappa n / p for n pairs (docs/REPRODUCTION.md).\n";
+  print_bounds_table(std::cout, sc, a.confidence, a.r, a.trials, rng);
   return 0;
 }
 

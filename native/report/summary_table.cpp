@@ -6,59 +6,33 @@
 #include <vector>
 
 #include "report/paper_reference.h"
+#include "report/table.h"
 
 namespace hublab::cli {
 namespace {
 
-std::string format(const char* fmt, double a, double b = 0.0) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, fmt, a, b);
-  return buf;
-}
-
-}  // namespace
-
-namespace {
-
 // The table as cells, then rendered as aligned text or as Markdown.
-std::vector<std::vector<std::string>> table_rows(const ExperimentSummary& s, bool paper) {
+TableRows table_rows(const ExperimentSummary& s, bool paper) {
   const PolicySummary* oracle = s.find("oracle");
-  std::vector<std::vector<std::string>> rows;
+  TableRows rows;
   rows.push_back({"policy", "discounted", "paper", "/oracle", "ret/max", "best100", "queries/1st100", "teacher split %"});
   for (const auto& p : s.policies) {
     const auto& d = p.metric("discounted_return");
     std::string split;
     for (double share : p.teacher_share) {
       if (!split.empty()) split += "/";
-      split += format("%.0f", 100.0 * share);
+      split += cell("%.0f", 100.0 * share);
     }
     if (p.metric("query_frac").mean == 0.0) split = "none";
     std::string ref;
     if (paper)
-      if (auto n = paper_numbers_for(parse_policy_spec(p.label))) ref = format("%.1f", n->discounted);
+      if (auto n = paper_numbers_for(parse_policy_spec(p.label))) ref = cell("%.1f", n->discounted);
     const double o = oracle ? oracle->metric("discounted_return").mean : 0.0;
-    rows.push_back({p.label, format("%.1f +- %.1f", d.mean, d.se_task), ref, o > 0 ? format("%.3f", d.mean / o) : "",
-                    format("%.3f", p.metric("return_over_max").mean), format("%.3f", p.metric("best_arm_frac_last100").mean),
-                    format("%.3f/%.3f", p.metric("query_frac").mean, p.metric("query_frac_first100").mean), split});
+    rows.push_back({p.label, cell("%.1f +- %.1f", d.mean, d.se_task), ref, o > 0 ? cell("%.3f", d.mean / o) : "",
+                    cell("%.3f", p.metric("return_over_max").mean), cell("%.3f", p.metric("best_arm_frac_last100").mean),
+                    cell("%.3f/%.3f", p.metric("query_frac").mean, p.metric("query_frac_first100").mean), split});
   }
   return rows;
-}
-
-void render(std::ostream& out, const std::vector<std::vector<std::string>>& rows, TableFormat f) {
-  std::vector<std::size_t> width(rows[0].size(), 0);
-  for (const auto& r : rows)
-    for (std::size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size());
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    for (std::size_t c = 0; c < rows[i].size(); ++c) {
-      if (f == TableFormat::Markdown) out << "| " << rows[i][c] << " ";
-      else out << rows[i][c] << std::string(width[c] - rows[i][c].size() + 2, ' ');
-    }
-    out << (f == TableFormat::Markdown ? "|\n" : "\n");
-    if (i == 0 && f == TableFormat::Markdown) {
-      for (std::size_t c = 0; c < rows[i].size(); ++c) out << "|---";
-      out << "|\n";
-    }
-  }
 }
 
 }  // namespace
@@ -69,15 +43,15 @@ void print_summary_table(std::ostream& out, const ExperimentSummary& s, const Sc
   out << "scenario " << sc.name << ": " << s.tasks.size() << " tasks x " << runs << " runs x " << s.steps
       << " steps; discounted return mean +- SE over task means" << (paper ? "; paper: PROTOCOL.md section 3" : "")
       << "\n\n";
-  render(out, table_rows(s, paper), f);
+  render_table(out, table_rows(s, paper), f);
   const char* bullet = f == TableFormat::Markdown ? "- " : "  ";
   if (paper) {
     out << "\npaper rows matched:\n";
     for (const auto& p : s.policies)
       if (auto n = paper_numbers_for(parse_policy_spec(p.label)))
-        out << bullet << p.label << " ~ " << n->row << ": " << format("%.1f +- %.1f", n->discounted, n->discounted_se)
-            << " discounted, " << format("%.3f ret/max, %.3f best100", n->return_over_max, n->best_arm_last100)
-            << format(", queries %.3f/%.3f", n->query_all, n->query_first100) << "\n";
+        out << bullet << p.label << " ~ " << n->row << ": " << cell("%.1f +- %.1f", n->discounted, n->discounted_se)
+            << " discounted, " << cell("%.3f ret/max, %.3f best100", n->return_over_max, n->best_arm_last100)
+            << cell(", queries %.3f/%.3f", n->query_all, n->query_first100) << "\n";
   }
   // Paired by task: the first ATS policy with posterior leaves (or else the first policy) against every other.
   const PolicySummary* ref = nullptr;
@@ -89,7 +63,7 @@ void print_summary_table(std::ostream& out, const ExperimentSummary& s, const Sc
     for (const auto& d : s.paired) {
       if (d.metric != "discounted_return" || (d.a != ref->label && d.b != ref->label)) continue;
       const bool first = d.a == ref->label;
-      out << bullet << (first ? d.b : d.a) << ": " << format("%+.1f +- %.1f", first ? d.mean : -d.mean, d.se) << " (better on "
+      out << bullet << (first ? d.b : d.a) << ": " << cell("%+.1f +- %.1f", first ? d.mean : -d.mean, d.se) << " (better on "
           << (first ? d.a_better : d.n_tasks - d.a_better) << "/" << d.n_tasks << " tasks)\n";
     }
   }

@@ -5,10 +5,9 @@
 #include <ostream>
 
 #include "experiment/summary.h"
+#include "report/table.h"
 
 namespace hublab::cli {
-
-enum class TableFormat { Text, Markdown };
 
 // The table, the paper's matching rows, and paired differences by task
 // against the first ats-posterior policy (or the first policy).

@@ -1,4 +1,4 @@
-#include "cli/output_file.h"
+#include "runner/output_file.h"
 
 #include <cstdio>
 #include <filesystem>
