@@ -28,6 +28,8 @@ add_library(hublab_core STATIC
   policy/myopic.cpp
   ats/hub_planning_model.cpp
   ats/leaf_values.cpp
+  ats/ats_search_sampled.cpp
+  ats/ats_search_expected.cpp
   ats/ats_policy.cpp
   ats/estimate_then_plan.cpp
   registry/policy_registry.cpp

@@ -14,6 +14,8 @@ planner::PomcpowOptions seeded(planner::PomcpowOptions o, std::uint64_t seed) {
   return o;
 }
 
+
+
 }  // namespace
 
 AtsPolicy::AtsPolicy(const PolicyContext& ctx, AtsOptions options)
@@ -22,7 +24,8 @@ AtsPolicy::AtsPolicy(const PolicyContext& ctx, AtsOptions options)
       posteriors_(needs_posteriors(options_.leaf) || options_.exact_rewards ? std::make_unique<HistoryPosteriors>(ctx.model)
                                                                              : nullptr),
       estimator_(planning_, posteriors_.get(), options_.leaf),
-      planner_(planning_, seeded(options_.search, ctx.seed)),
+      search_(options_.expected_backup ? make_search<planner::ExpectedBackup>(planning_, seeded(options_.search, ctx.seed))
+                                       : make_search<planner::SampledBackup>(planning_, seeded(options_.search, ctx.seed))),
       steps_(ctx.steps) {
   estimator_.set_exact_rewards(options_.exact_rewards);
   // The filter's own stream, so that the planner's draws do not depend on it.
@@ -31,26 +34,17 @@ AtsPolicy::AtsPolicy(const PolicyContext& ctx, AtsOptions options)
 
 int AtsPolicy::act(const ProductBelief& belief) {
   if (!filter_) planning_.set_root_belief(belief);  // root particles from the exact belief (the filter has its own)
-  estimator_.begin_search(belief, planner_.planning_depth(), steps_ - step_);
-  if (filter_) {
-    last_action_ = planner_.plan(
-        [this](Rng& rng) {
-          const std::size_t i = filter_->draw(rng);
-          return planning_.add_particle(filter_->utility(i), filter_->arms(i));
-        },
-        estimator_);
-  } else {
-    last_action_ = planner_.plan([this](Rng& rng) { return planning_.sample_particle(rng); }, estimator_);
-  }
+  estimator_.begin_search(belief, search_->planning_depth(), steps_ - step_);
+  last_action_ = search_->plan(AtsRoots{planning_, filter_.get()}, estimator_);
   estimator_.end_search();
-  last_search_ = planner_.summary();
+  last_search_ = search_->summary();
   return last_action_;
 }
 
 void AtsPolicy::observe(int action, const Observation& obs) {
   ++step_;
   if (filter_) filter_->update(action, obs);
-  planner_.advance(action, planning_.encode(obs));
+  search_->advance(action, planning_.encode(obs));
 }
 
 PolicyInsight AtsPolicy::inspect() const {
@@ -105,10 +99,8 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
                           ? planner::FinalCriterion::MaxQ
                           : planner::FinalCriterion::MaxTries;
   s.reuse_tree = opts.get_bool("reuse", d.reuse, "keep the subtree of what happened for the next step");
-  s.backup = opts.get_choice("backup", posterior_default ? "expected" : "sampled", {"sampled", "expected"},
-                             "sampled: running means; expected: children weighted by exact observation probabilities") == "sampled"
-                 ? planner::Backup::Sampled
-                 : planner::Backup::Expected;
+  o.expected_backup = opts.get_choice("backup", posterior_default ? "expected" : "sampled", {"sampled", "expected"},
+                                      "sampled: running means; expected: children weighted by exact observation probabilities") == "expected";
   s.max_observation_nodes = static_cast<std::size_t>(
       opts.get_int("max_nodes", 200'000, 16, 100'000'000, "memory budget: most observation nodes in the tree"));
   s.max_time = opts.get_double("time", std::numeric_limits<double>::infinity(), 1e-6, std::numeric_limits<double>::infinity(),
@@ -122,8 +114,8 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
       opts.field("rollout"));
   s.estimate_at_depth_limit = opts.get_bool("depth_limit_value", o.leaf == LeafKind::Posterior, "value nodes at the depth limit");
   // The posterior leaf is the value of exploiting the posterior forever: a policy the agent can follow.
-  s.leaf_is_lower_bound = o.leaf == LeafKind::Posterior && s.backup == planner::Backup::Expected;
-  s.expand_all_observations = opts.get_bool("expand_all", s.backup == planner::Backup::Expected,
+  s.leaf_is_lower_bound = o.leaf == LeafKind::Posterior && o.expected_backup;
+  s.expand_all_observations = opts.get_bool("expand_all", o.expected_backup,
                                             "create every observation child at once (needs backup=expected)");
   o.planning_discount = opts.get_double("gamma", -1.0, -1.0, 1.0, "discount inside the tree; -1: the scenario's (1: the paper's \"finite\" ATS)");
   o.exact_rewards = opts.get_bool("exact_rewards", o.leaf == LeafKind::Posterior, "tree rewards from each node's exact posterior");
@@ -144,11 +136,11 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discoun
   const double query_outcomes = 2.0 * g.pairs * (selection == Selection::General ? g.teachers : 1.0);
   const planner::TreeSize t = planner::tree_size_bound(o.search, gamma, static_cast<int>(std::min(g.items, query_outcomes)),
                                                        static_cast<int>(std::min(std::max(g.items, query_outcomes), 1e9)), steps);
-  double bytes = planner::Pomcpow<HubPlanningModel>::memory_bytes(t, actions, o.search.reuse_tree) +
-                 HubPlanningModel::memory_bytes(g, t.particles / std::max(1, planner::planning_depth(o.search, gamma)));
-  if (needs_posteriors(o.leaf) || o.exact_rewards)  // the posteriors, and each node's observation probability
-    bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes, std::min(t.observation_nodes, t.action_nodes)) +
-             16.0 * t.observation_nodes + 16.0 * steps;
+  const double tree = o.expected_backup ? search_bytes<planner::ExpectedBackup>(t, actions, o.search.reuse_tree)
+                                       : search_bytes<planner::SampledBackup>(t, actions, o.search.reuse_tree);
+  double bytes = tree + HubPlanningModel::memory_bytes(g, t.particles / std::max(1, planner::planning_depth(o.search, gamma)));
+  if (needs_posteriors(o.leaf) || o.exact_rewards)  // the posteriors (the tree counts each node's handle and probability)
+    bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes, std::min(t.observation_nodes, t.action_nodes)) + 16.0 * steps;
   // The filter: each particle's state twice (resampling) and its cumulative weight.
   bytes += o.filter_particles * (2.0 * 4.0 * (1.0 + g.arms) + 8.0);
   return bytes;

@@ -9,7 +9,7 @@
 #include "ats/leaf_values.h"
 #include "belief/history_posteriors.h"
 #include "belief/particle_belief.h"
-#include "planner/pomcpow.h"
+#include "ats/ats_search.h"
 #include "policy/policy.h"
 #include "policy/policy_entry.h"
 
@@ -17,6 +17,8 @@ namespace hublab {
 
 struct AtsOptions {
   planner::PomcpowOptions search;
+  // The backup rule (planner/backups.h): expected needs posteriors.
+  bool expected_backup = false;
   // The discount inside the tree; negative means the scenario's (the paper's
   // "finite" variant plans with 1).
   double planning_discount = -1.0;
@@ -46,7 +48,7 @@ class AtsPolicy : public Policy {
   std::unique_ptr<HistoryPosteriors> posteriors_;
   std::unique_ptr<ParticleBelief> filter_;  // belief=particles only
   HubLeafEstimator estimator_;
-  planner::Pomcpow<HubPlanningModel> planner_;
+  std::unique_ptr<AtsSearch> search_;  // POMCPOW under the chosen backup rule
   int steps_ = 0;
   int step_ = 0;
   int last_action_ = -1;

@@ -13,7 +13,7 @@
 
 #include "belief/product_belief.h"
 #include "model/hub_model.h"
-#include "planner/pomcpow.h"
+#include "planner/pomdp_model.h"
 #include "random/cumulative_draw.h"
 #include "random/guided_cumulative.h"
 

@@ -39,17 +39,29 @@ void HubLeafEstimator::begin_search(const ProductBelief& belief, int planning_de
   }
 }
 
-void HubLeafEstimator::clear() {
+void HubLeafEstimator::clear(HubNodeData& root) {
   model_.clear_particles();
+  root = HubNodeData{};
   if (!posteriors_) return;
   if (!belief_) throw std::logic_error("HubLeafEstimator: the tree was cleared outside a search");
   posteriors_->reset(0, *belief_);
+  root.posterior = 0;
+  next_posterior_ = 1;
 }
 
-void HubLeafEstimator::compact(const std::vector<int>& new_id) {
-  for (std::size_t old = 0; old < new_id.size() && old < probability_.size(); ++old)
-    if (new_id[old] >= 0) probability_[static_cast<std::size_t>(new_id[old])] = probability_[old];  // new ids never exceed old ones
-  if (posteriors_) posteriors_->compact(new_id);
+void HubLeafEstimator::compacted(std::span<HubNodeData> kept) {
+  if (!posteriors_) return;
+  // The kept nodes' posteriors, renumbered in the nodes' order (which is the
+  // order they were derived in, so handles only move down), the new root's 0.
+  scratch_ids_.assign(static_cast<std::size_t>(next_posterior_), -1);
+  std::int32_t next = 0;
+  for (HubNodeData& node : kept)
+    if (node.posterior >= 0) {
+      scratch_ids_[static_cast<std::size_t>(node.posterior)] = next;
+      node.posterior = next++;
+    }
+  posteriors_->compact(scratch_ids_);
+  next_posterior_ = next;
 }
 
 void HubLeafEstimator::set_exact_rewards(bool on) {
@@ -57,12 +69,12 @@ void HubLeafEstimator::set_exact_rewards(bool on) {
   exact_rewards_ = on;
 }
 
-double HubLeafEstimator::node_reward(int node, int action) {
+double HubLeafEstimator::node_reward(const HubNodeData& node, int action) {
   const auto& hub = model_.hub();
-  return hub.is_arm(action) ? posteriors_->arm_values(node)[action] : 0.0 - hub.query_cost(action);
+  return hub.is_arm(action) ? posteriors_->arm_values(node.posterior)[action] : 0.0 - hub.query_cost(action);
 }
 
-void HubLeafEstimator::observations(int, int action, std::vector<HubPlanningModel::Observation>& out) {
+void HubLeafEstimator::observations(const HubNodeData&, int action, std::vector<HubPlanningModel::Observation>& out) {
   scratch_.clear();
   model_.hub().observations(action, scratch_);
   for (const auto& o : scratch_) out.push_back(model_.encode(o));
@@ -74,26 +86,27 @@ double HubLeafEstimator::geometric_sum(int steps) const {
   return discounted_steps(model_.discount(), steps);
 }
 
-double HubLeafEstimator::estimate(const HubPlanningModel::State& s, const planner::Leaf<HubPlanningModel::Observation>& leaf, Rng& rng) {
-  if (posteriors_ && leaf.parent >= 0) {
+double HubLeafEstimator::estimate(const HubPlanningModel::State& s, const Leaf& leaf, Rng& rng) {
+  HubNodeData& node = *leaf.data;
+  if (posteriors_ && leaf.parent >= 0) {  // a new node: its posterior from its parent's
     const Observation o = model_.decode(leaf.action, *leaf.observation);
-    if (probability_.size() <= static_cast<std::size_t>(leaf.node)) probability_.resize(static_cast<std::size_t>(leaf.node) + 1, 0.0);
-    double p = posteriors_->try_derive(leaf.node, leaf.parent, leaf.action, o);
+    node.posterior = next_posterior_++;
+    const double p = posteriors_->try_derive(node.posterior, leaf.parent_data->posterior, leaf.action, o);
     if (p == 0.0) {
       // An enumerated observation the history rules out: probability 0, never visited.
-      probability_[static_cast<std::size_t>(leaf.node)] = 0.0;
+      node.probability = 0.0;
       return 0.0;
     }
-    probability_[static_cast<std::size_t>(leaf.node)] = p * model_.hub().observation_prior(leaf.action, o);
+    node.probability = p * model_.hub().observation_prior(leaf.action, o);
   }
   const int n = leaf.depth_left;
   switch (kind_) {
     case LeafKind::Posterior: {
       const int depth = planning_depth_ - leaf.depth_left;  // actions taken from the root to reach the leaf
-      return posteriors_->greedy_value(leaf.node) * geometric_sum(steps_left_ - depth);
+      return posteriors_->greedy_value(node.posterior) * geometric_sum(steps_left_ - depth);
     }
     case LeafKind::BestArm:
-      return model_.arm_value(s, posteriors_->greedy_arm(leaf.node)) * geometric_sum(n);
+      return model_.arm_value(s, posteriors_->greedy_arm(node.posterior)) * geometric_sum(n);
     case LeafKind::BestArmParticle:
       return model_.arm_value(s, model_.best_arm(s)) * geometric_sum(n);
     case LeafKind::RandomArm:

@@ -20,10 +20,13 @@
 // planning discount.
 #pragma once
 
+#include <cstdint>
+#include <span>
 #include <string>
 
 #include "ats/hub_planning_model.h"
 #include "belief/history_posteriors.h"
+#include "planner/leaf_estimator.h"
 
 namespace hublab {
 
@@ -33,7 +36,15 @@ enum class LeafKind { RandomAction, RandomArm, BestArm, BestArmParticle, Posteri
 LeafKind parse_leaf_kind(const std::string& text, const std::string& field);
 bool needs_posteriors(LeafKind kind);
 
-class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, HubPlanningModel::Observation> {
+// What the estimator keeps in each observation node of the tree: the handle
+// of the node's exact posterior in the HistoryPosteriors (-1 without
+// posteriors) and the probability of the observation that created it.
+struct HubNodeData {
+  std::int32_t posterior = -1;
+  double probability = 0.0;  // P(o | parent, a), with the pair's and the teacher's probability
+};
+
+class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, HubPlanningModel::Observation, HubNodeData> {
  public:
   // `posteriors` may be null unless the kind needs them.
   HubLeafEstimator(HubPlanningModel& model, HistoryPosteriors* posteriors, LeafKind kind);
@@ -44,20 +55,21 @@ class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, 
   // After each search: the belief may go away (the estimator keeps no pointer to it).
   void end_search() { belief_ = nullptr; }
 
-  double estimate(const HubPlanningModel::State& s, const planner::Leaf<HubPlanningModel::Observation>& leaf, Rng& rng) override;
-  void clear() override;
-  void compact(const std::vector<int>& new_id) override;
+  using Leaf = planner::Leaf<HubPlanningModel::Observation, HubNodeData>;
+  double estimate(const HubPlanningModel::State& s, const Leaf& leaf, Rng& rng) override;
+  void clear(HubNodeData& root) override;
+  void compacted(std::span<HubNodeData> kept) override;
   // With exact_rewards, the tree's rewards are the expected rewards under each
   // node's exact posterior (needs posteriors).
   void set_exact_rewards(bool on);
   bool has_node_rewards() const override { return exact_rewards_; }
-  double node_reward(int node, int action) override;
-  // Exact observation probabilities from the node posteriors (Backup::Expected).
+  double node_reward(const HubNodeData& node, int action) override;
+  // Exact observation probabilities from the node posteriors (ExpectedBackup).
   bool has_observation_probabilities() const override { return posteriors_ != nullptr; }
-  double observation_probability(int node) override { return probability_[static_cast<std::size_t>(node)]; }
+  double observation_probability(const HubNodeData& node) override { return node.probability; }
   // Every observation of an action (expand_all_observations).
   bool enumerates_observations() const override { return posteriors_ != nullptr; }
-  void observations(int node, int action, std::vector<HubPlanningModel::Observation>& out) override;
+  void observations(const HubNodeData& node, int action, std::vector<HubPlanningModel::Observation>& out) override;
 
  private:
   double geometric_sum(int steps) const;
@@ -70,7 +82,8 @@ class HubLeafEstimator : public planner::LeafEstimator<HubPlanningModel::State, 
   int steps_left_ = 0;
   std::vector<Observation> scratch_;  // observations being enumerated
   bool exact_rewards_ = false;
-  std::vector<double> probability_;  // P(o | parent, a) of each node's observation
+  std::int32_t next_posterior_ = 0;  // the handle the next derived posterior gets
+  std::vector<int> scratch_ids_;      // compacted(): old handle -> new
   std::vector<double> geometric_;    // geometric_[n] = sum_{i < n} gamma^i, for n up to the steps left
 };
 

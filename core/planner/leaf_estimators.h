@@ -15,7 +15,8 @@
 #include <limits>
 #include <utility>
 
-#include "planner/pomcpow.h"
+#include "planner/leaf_estimator.h"
+#include "planner/pomcpow_options.h"
 
 namespace hublab::planner {
 
@@ -71,8 +72,9 @@ class ValueFunctionLeaf : public LeafEstimator<typename Model::State, typename M
 // POMCP (Silver and Veness 2010) as POMCPOW settings: every action tried at a
 // node from its first visit (no action widening), every new observation its
 // own child (no observation widening; equal observations still share one),
-// sampled backups, and POMCP's descent along the generated observation and
+// and POMCP's descent along the generated observation and
 // state (follow_generated). Pair it with RandomRolloutLeaf for POMCP's rollouts.
+// Plan with the sampled backup, Pomcpow's default (planner/backups.h).
 // (A POMCP root belief is a particle set; here the root sampler gives it.)
 inline PomcpowOptions pomcp_options(PomcpowOptions o = {}) {
   o.enable_action_pw = false;
@@ -80,7 +82,6 @@ inline PomcpowOptions pomcp_options(PomcpowOptions o = {}) {
   o.alpha_observation = 0.0;  // k * N^0 = infinity, also at N = 0 (where infinity * 0^(1/2) would be NaN)
   o.check_repeat_obs = true;
   o.follow_generated = true;
-  o.backup = Backup::Sampled;
   o.expand_all_observations = false;
   return o;
 }

@@ -1,4 +1,5 @@
-// Every option of the POMCPOW planner, with POMCPOW.jl's defaults.
+// Every option of the POMCPOW planner, with POMCPOW.jl's defaults (the backup
+// rule, a compile-time choice, is in planner/backups.h).
 #pragma once
 
 #include <cstdint>
@@ -6,23 +7,6 @@
 #include <limits>
 
 namespace hublab::planner {
-
-// How an action node's value is backed up.
-enum class Backup {
-  // POMCPOW's: Q(ha) is the running mean of the returns sampled through it.
-  Sampled,
-  // Q(ha) = mean reward + gamma * sum_o P(o | h, a) V(hao), over the generated
-  // observation children with the exact probabilities the leaf estimator
-  // supplies; observations not generated yet count at the leaf value of h.
-  // V(c) = max over tried actions of Q(ca) (c's leaf value before any), or at
-  // least c's leaf value with leaf_is_lower_bound. This is the
-  // Bellman backup of the belief MDP on the part of the tree built so far: it
-  // removes the noise of sampling observations, which otherwise swamps small
-  // differences in the value of information. UCB still decides where the tree
-  // grows. Needs an estimator with observation probabilities
-  // (LeafEstimator::has_observation_probabilities).
-  Expected,
-};
 
 // How the action to take is chosen from the root's children once search ends.
 enum class FinalCriterion {
@@ -47,12 +31,12 @@ struct PomcpowOptions {
   // Exploration constant of the UCB criterion Q + c sqrt(log N(h) / N(ha)), on raw values.
   double ucb_c = 1.0;
   FinalCriterion final_criterion = FinalCriterion::MaxQ;
-  Backup backup = Backup::Sampled;
-  // Backup::Expected: the leaf value is what some policy the agent can follow
+  // (The backup rule is the planner's second template argument: planner/backups.h.)
+  // ExpectedBackup: the leaf value is what some policy the agent can follow
   // earns from the node (for example: exploit the current belief forever), so
   // a node is worth at least that much however its tried actions look.
   bool leaf_is_lower_bound = false;
-  // Backup::Expected: when an action is first tried at a node, create all of
+  // ExpectedBackup: when an action is first tried at a node, create all of
   // its observation children at once (the estimator enumerates them), so that
   // its value starts as the exact one-step expectation of the leaf values
   // instead of leaning on whichever observations were sampled first (a

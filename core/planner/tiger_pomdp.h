@@ -4,7 +4,7 @@
 // libraries' Tiger). examples/tiger writes the same model as a user would.
 #pragma once
 
-#include "planner/pomcpow.h"
+#include "planner/pomdp_model.h"
 
 namespace hublab::planner {
 

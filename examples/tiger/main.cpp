@@ -4,7 +4,7 @@
 // A tiger is behind the left or the right door. Listening costs 1 and hears
 // the tiger's side correctly with probability 0.85; opening the tiger's door
 // costs 100, the other door earns 10, and then the tiger is placed afresh.
-// Everything the planner needs of a model is below (planner/pomcpow.h lists it).
+// Everything the planner needs of a model is below (planner/pomdp_model.h lists it).
 #include <hublab/hublab.h>
 
 #include <cstdio>

@@ -11,6 +11,7 @@
 #include "experiment/episode.h"
 #include "model/environment.h"
 #include "planner/leaf_estimators.h"
+#include "planner/pomcpow.h"
 #include "planner/tiger_pomdp.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_json.h"

@@ -1,6 +1,7 @@
 // The stock leaf estimators and POMCP settings on the tiger problem, and the
 // model concept's requirements.
 #include "planner/leaf_estimators.h"
+#include "planner/pomcpow.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -3,6 +3,7 @@
 #include "planner/pomcpow.h"
 
 #include <catch2/catch.hpp>
+#include <tuple>
 #include <cmath>
 #include <vector>
 
@@ -42,38 +43,31 @@ double exact_v(double p, int d) {
 }
 
 // A leaf worth 0 (the finite horizon), which also knows each node's belief,
-// so that it can supply exact rewards and observation probabilities.
-class TigerLeaf : public LeafEstimator<int, int> {
+// so that it can supply exact rewards and observation probabilities: each
+// node's P(tiger left) and the probability of the observation that created it
+// are the estimator's payload, kept in the tree's nodes.
+struct TigerNode {
+  double belief = 0.5;
+  double probability = 1.0;
+};
+
+class TigerLeaf : public LeafEstimator<int, int, TigerNode> {
  public:
   bool exact = false;
-  double estimate(const int&, const Leaf<int>& leaf, Rng&) override {
-    if (leaf.parent >= 0) {
-      grow(leaf.node);
-      const auto [next, prob] = update(belief_[static_cast<std::size_t>(leaf.parent)], leaf.action, *leaf.observation);
-      belief_[static_cast<std::size_t>(leaf.node)] = next;
-      prob_[static_cast<std::size_t>(leaf.node)] = prob;
-    }
+  double estimate(const int&, const Leaf<int, TigerNode>& leaf, Rng&) override {
+    if (leaf.parent >= 0) std::tie(leaf.data->belief, leaf.data->probability) = update(leaf.parent_data->belief, leaf.action, *leaf.observation);
     return 0.0;
   }
-  void clear() override {
-    belief_.assign(1, 0.5);
-    prob_.assign(1, 1.0);
-  }
+  void clear(TigerNode& root) override { root = TigerNode{}; }
   bool has_node_rewards() const override { return exact; }
-  double node_reward(int node, int action) override { return expected_reward(belief_[static_cast<std::size_t>(node)], action); }
+  double node_reward(const TigerNode& node, int action) override { return expected_reward(node.belief, action); }
   bool has_observation_probabilities() const override { return exact; }
-  double observation_probability(int node) override { return prob_[static_cast<std::size_t>(node)]; }
-
- private:
-  void grow(int node) {
-    if (belief_.size() <= static_cast<std::size_t>(node)) {
-      belief_.resize(static_cast<std::size_t>(node) + 1, 0.5);
-      prob_.resize(static_cast<std::size_t>(node) + 1, 1.0);
-    }
-  }
-  std::vector<double> belief_{0.5};
-  std::vector<double> prob_{1.0};
+  double observation_probability(const TigerNode& node) override { return node.probability; }
 };
+
+// Planners whose nodes hold the TigerLeaf's payload.
+template <class Model = Tiger>
+using TigerPlanner = Pomcpow<Model, SampledBackup, TigerNode>;
 
 double root_q(const TreeSummary& t, int action) {
   for (const auto& r : t.root)
@@ -98,9 +92,8 @@ TEST_CASE("pomcpow with expected backups reproduces the exact expectimax values 
     const Tiger tiger;
     PomcpowOptions o = tiger_options(20000, depth);
     o.ucb_c = 1000.0;  // explore widely, so that every branch of the horizon is built
-    o.backup = Backup::Expected;
     o.seed = 3;
-    Pomcpow<Tiger> planner(tiger, o);
+    Pomcpow<Tiger, ExpectedBackup, TigerNode> planner(tiger, o);
     TigerLeaf leaf;
     leaf.exact = true;
     const int action = planner.plan(sample_uniform_tiger, leaf);
@@ -125,7 +118,7 @@ TEST_CASE("pomcpow's sampled root values approach the exact ones as queries grow
     PomcpowOptions o = tiger_options(queries, depth);
     o.ucb_c = 100.0;
     o.seed = 11;
-    Pomcpow<Tiger> planner(tiger, o);
+    TigerPlanner<> planner(tiger, o);
     TigerLeaf leaf;
     const int action = planner.plan(sample_uniform_tiger, leaf);
     const double q_listen = root_q(planner.summary(), 0);
@@ -151,7 +144,7 @@ TEST_CASE("POMCP's descent along the generated observation reaches the exact val
       o.follow_generated = follow;
       o.ucb_c = 100.0;
       o.seed = 11;
-      Pomcpow<Tiger> planner(tiger, o);
+      TigerPlanner<> planner(tiger, o);
       TigerLeaf leaf;
       const int action = planner.plan(sample_uniform_tiger, leaf);
       errors.push_back(std::abs(root_q(planner.summary(), 0) - exact_q(0.5, 0, depth)));
@@ -168,7 +161,7 @@ TEST_CASE("pomcpow options: widening, final criterion, budget, default action an
   TigerLeaf leaf;
   PomcpowOptions o = tiger_options(500, 2);
   o.final_criterion = FinalCriterion::MaxTries;
-  Pomcpow<Tiger> planner(tiger, o);
+  TigerPlanner<> planner(tiger, o);
   const int action = planner.plan(sample_uniform_tiger, leaf);
   const TreeSummary t = planner.summary();
   CHECK(t.queries == 500);
@@ -182,7 +175,7 @@ TEST_CASE("pomcpow options: widening, final criterion, budget, default action an
 
   // A memory budget stops the search early.
   o.max_observation_nodes = 10;
-  Pomcpow<Tiger> small(tiger, o);
+  TigerPlanner<> small(tiger, o);
   small.plan(sample_uniform_tiger, leaf);
   CHECK(small.summary().observation_nodes <= 11);
   CHECK(small.summary().queries < 500);
@@ -193,7 +186,7 @@ TEST_CASE("pomcpow options: widening, final criterion, budget, default action an
   o.max_time = 1.0;
   o.clock = [&now] { return now += 0.1; };
   o.clock_check_interval = 1;
-  Pomcpow<Tiger> timed(tiger, o);
+  TigerPlanner<> timed(tiger, o);
   timed.plan(sample_uniform_tiger, leaf);
   CHECK(timed.summary().queries < 20);
 
@@ -204,10 +197,10 @@ TEST_CASE("pomcpow options: widening, final criterion, budget, default action an
   const Failing failing;
   o = PomcpowOptions{};
   o.default_action = 2;
-  Pomcpow<Failing> fallback(failing, o);
+  TigerPlanner<Failing> fallback(failing, o);
   CHECK(fallback.plan(sample_uniform_tiger, leaf) == 2);
   o.default_action = -1;
-  Pomcpow<Failing> rethrow(failing, o);
+  TigerPlanner<Failing> rethrow(failing, o);
   CHECK_THROWS_AS(rethrow.plan(sample_uniform_tiger, leaf), std::runtime_error);
   CHECK_THROWS_AS(Pomcpow<Tiger>(tiger, [] { PomcpowOptions x; x.max_time = 1; return x; }()), std::invalid_argument);
 }
@@ -217,11 +210,13 @@ TEST_CASE("tree reuse keeps the subtree of the step taken") {
   TigerLeaf leaf;
   PomcpowOptions o = tiger_options(2000, 3);
   o.reuse_tree = true;
-  Pomcpow<Tiger> planner(tiger, o);
+  TigerPlanner<> planner(tiger, o);
   planner.plan(sample_uniform_tiger, leaf);
   const TreeSummary before = planner.summary();
   planner.advance(0, 1);  // listened, heard right
   const TreeSummary kept = planner.summary();
+  // The new root's payload moved with it: the belief after hearing the tiger on the right.
+  CHECK(planner.tree().payload(planner.tree().root()).belief == Approx(0.15));
   // Only the subtree below (listen, right) is kept: the rest is dropped.
   CHECK(kept.observation_nodes > 1);
   CHECK(kept.observation_nodes < before.observation_nodes);
