@@ -1,54 +1,8 @@
 # The hublab core: scenario, model, belief, policies, experiment. No threads,
 # files, clocks or processes in here: it builds for WebAssembly unchanged.
-add_library(hublab_core STATIC
-  random/mt19937_64.cpp
-  random/rng.cpp
-  scenario/scenario.cpp
-  scenario/grid.cpp
-  scenario/validate.cpp
-  scenario/scenario_json.cpp
-  scenario/strict_json.cpp
-  scenario/scenario_error.cpp
-  scenario/presets.cpp
-  scenario/task_select.cpp
-  scenario/scenario_source.cpp
-  model/answer_table.cpp
-  model/hub_model.cpp
-  model/environment.cpp
-  estimation/rationality.cpp
-  estimation/query_bounds.cpp
-  belief/product_belief.cpp
-  belief/belief_summary.cpp
-  belief/history_posteriors.cpp
-  belief/particle_belief.cpp
-  policy/policy.cpp
-  policy/policy_options.cpp
-  policy/baselines.cpp
-  policy/naive.cpp
-  policy/myopic.cpp
-  ats/hub_planning_model.cpp
-  ats/leaf_values.cpp
-  ats/ats_search_sampled.cpp
-  ats/ats_search_expected.cpp
-  ats/ats_policy.cpp
-  ats/estimate_then_plan.cpp
-  registry/policy_registry.cpp
-  experiment/episode.cpp
-  experiment/open_episode.cpp
-  experiment/series.cpp
-  experiment/trace.cpp
-  experiment/suites.cpp
-  experiment/metrics.cpp
-  experiment/summary.cpp
-  experiment/checked_json.cpp
-  experiment/record_json.cpp
-  experiment/plan.cpp
-  experiment/run_memory.cpp
-  experiment/rationality_study.cpp
-  api/session_config.cpp
-  api/episode_session.cpp
-  api/catalog.cpp
-)
+# Every source file of core/: a new file (a policy, a model) needs no line here.
+file(GLOB_RECURSE hublab_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(hublab_core STATIC ${hublab_core_sources})
 configure_file(api/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/api/version.h @ONLY)
 add_library(hublab::core ALIAS hublab_core)
 set_target_properties(hublab_core PROPERTIES EXPORT_NAME core OUTPUT_NAME hublab)

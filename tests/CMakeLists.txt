@@ -5,39 +5,10 @@
 add_library(hublab_test_main OBJECT test_main.cpp)
 target_link_libraries(hublab_test_main PUBLIC hublab_vendor)
 
-add_executable(hublab_core_tests
-  support/small_scenarios.cpp
-  random/cumulative_draw_test.cpp
-  random/guided_cumulative_test.cpp
-  random/rng_test.cpp
-  scenario/grid_test.cpp
-  scenario/scenario_test.cpp
-  scenario/scenario_json_test.cpp
-  scenario/presets_test.cpp
-  model/answer_table_test.cpp
-  model/hub_model_test.cpp
-  estimation/rationality_test.cpp
-  estimation/query_bounds_test.cpp
-  belief/product_belief_test.cpp
-  belief/calibration_test.cpp
-  belief/history_posteriors_test.cpp
-  belief/particle_belief_test.cpp
-  policy/naive_test.cpp
-  policy/oracle_test.cpp
-  registry/policy_registry_test.cpp
-  experiment/summary_test.cpp
-  experiment/rationality_study_test.cpp
-  experiment/episode_test.cpp
-  experiment/long_episodes_test.cpp
-  scenario/strict_json_test.cpp
-  planner/pomcpow_test.cpp
-  planner/leaf_estimators_test.cpp
-  planner/search_arena_test.cpp
-  planner/weighted_particles_test.cpp
-  ats/ats_test.cpp
-  ats/estimate_then_plan_test.cpp
-  api/episode_session_test.cpp
-)
+# Every *_test.cpp below tests/ (tests/fuzz holds libFuzzer targets, not tests):
+# a new test file needs no line here.
+file(GLOB_RECURSE hublab_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(hublab_core_tests support/small_scenarios.cpp ${hublab_test_sources})
 target_include_directories(hublab_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hublab_core_tests PRIVATE hublab_core hublab_test_main)
 if(EMSCRIPTEN)
@@ -49,6 +20,11 @@ catch_discover_tests(hublab_core_tests TEST_PREFIX "core: ")
 if(NOT EMSCRIPTEN)
   add_test(NAME "native: command-line interface"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/native/cli_test.sh $<TARGET_FILE:hublab>)
+endif()
+if(NOT EMSCRIPTEN)
+  find_package(Python3 COMPONENTS Interpreter REQUIRED)
+  add_test(NAME "docs: ARCHITECTURE.md's layer table against the includes and imports"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/architecture_test.py ${PROJECT_SOURCE_DIR})
 endif()
 if(NOT EMSCRIPTEN AND NOT HUBLAB_SANITIZE)
   # Peak RSS means nothing under the sanitizers' shadow memory.

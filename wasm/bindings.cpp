@@ -133,6 +133,8 @@ val seriesNames() {
     return val(names.dump());
   });
 }
+val parseSpec(val text) { return guarded([&] { return val(hublab::parse_spec_json(string_arg(text, "spec")).dump()); }); }
+val formatSpec(val spec) { return guarded([&] { return val(hublab::format_spec_json(string_arg(spec, "spec")).dump()); }); }
 val seriesInfo() { return guarded([] { return val(hublab::series_json().dump()); }); }
 std::string version() { return hublab::kVersion; }
 
@@ -149,6 +151,8 @@ EMSCRIPTEN_BINDINGS(hublab) {
   emscripten::function("suites", &suites);
   emscripten::function("seriesNames", &seriesNames);
   emscripten::function("seriesInfo", &seriesInfo);
+  emscripten::function("parseSpec", &parseSpec);
+  emscripten::function("formatSpec", &formatSpec);
   emscripten::function("heapBytesInUse", &heapBytesInUse);
   emscripten::function("version", &version);
   emscripten::class_<Session>("Session")

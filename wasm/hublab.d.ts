@@ -87,6 +87,12 @@ export class Hublab {
   seriesNames(): SeriesName[];
   seriesInfo(): { name: SeriesName; type: 'integer' | 'real'; shape: 'scalar' | 'item' | 'item_level' | 'arm' | 'teacher';
     meaning: string; in_trace: boolean; trace_group: string | null }[];
+  /** A policy specification by the core's grammar ("naive:T=50,teacher=2"); never throws for bad input. */
+  parseSpec(text: string): { ok: true; name: string; options: { key: string; value: string }[]; text: string } |
+    { ok: false; field: string; reason: string; message: string };
+  /** The specification of a name and options (options with an empty value left out). */
+  formatSpec(spec: { name: string; options: { key: string; value: string }[] }): { ok: true; text: string } |
+    { ok: false; field: string; reason: string; message: string };
   heapBytesInUse(): number;
   openEpisode(config: EpisodeConfig): Episode;
   withEpisode<T>(config: EpisodeConfig, fn: (episode: Episode) => T): T;

@@ -113,6 +113,10 @@ export class Hublab {
   seriesNames() { return json(this.#m.seriesNames()); }
   // Every series: [{name, type: 'integer' | 'real', shape, meaning, in_trace, trace_group}].
   seriesInfo() { return json(this.#m.seriesInfo()); }
+  // A policy specification by the core's grammar: {ok: true, name, options: [{key, value}], text}
+  // or {ok: false, field, reason, message}; formatSpec({name, options}) writes one back ({ok, text}).
+  parseSpec(text) { return json(this.#m.parseSpec(text)); }
+  formatSpec(spec) { return json(this.#m.formatSpec(JSON.stringify(spec))); }
   // Bytes of C++ heap in use (for leak checks).
   heapBytesInUse() { return this.#m.heapBytesInUse(); }
 

@@ -1,5 +1,6 @@
 #include "api/catalog.h"
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 
@@ -8,8 +9,18 @@
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
+#include "scenario/strict_json.h"
 
 namespace hublab {
+
+namespace {
+
+// What every check reports of bad input: {"ok": false, field, reason, message}.
+nlohmann::ordered_json error_json(const ScenarioError& e) {
+  return {{"ok", false}, {"field", e.field()}, {"reason", e.reason()}, {"message", e.what()}};
+}
+
+}  // namespace
 
 nlohmann::ordered_json presets_json() {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
@@ -47,7 +58,7 @@ nlohmann::ordered_json check_scenario_text(const std::string& text, const Valida
     const Scenario sc = parse_scenario(text, limits);
     return {{"ok", true}, {"facts", scenario_facts(sc)}, {"scenario", scenario_to_json(sc)}};
   } catch (const ScenarioError& e) {
-    return {{"ok", false}, {"field", e.field()}, {"reason", e.reason()}, {"message", e.what()}};
+    return error_json(e);
   } catch (const std::bad_alloc&) {
     const std::string reason = "out of memory while checking the scenario: the grid is too large for this machine";
     return {{"ok", false}, {"field", "grid"}, {"reason", reason}, {"message", "grid: " + reason}};
@@ -75,6 +86,42 @@ nlohmann::ordered_json suites_json(const Scenario& sc) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const auto& s : list_suites()) out.push_back({{"name", s.name}, {"summary", s.summary}, {"policies", suite_policies(sc, s.name)}});
   return out;
+}
+
+nlohmann::ordered_json parse_spec_json(const std::string& text) {
+  try {
+    const PolicySpec spec = parse_policy_spec(text);
+    // In the order written: the parser's map is sorted, so read the text again for the order.
+    nlohmann::ordered_json options = nlohmann::ordered_json::array();
+    const auto colon = text.find(':');
+    for (std::size_t start = colon == std::string::npos ? text.size() : colon + 1; start < text.size();) {
+      const auto comma = std::min(text.find(',', start), text.size());
+      const std::string item = text.substr(start, comma - start);
+      const std::string key = item.substr(0, item.find('='));
+      options.push_back({{"key", key}, {"value", spec.options.at(key)}});
+      start = comma + 1;
+    }
+    return {{"ok", true}, {"name", spec.name}, {"options", options}, {"text", spec.text}};
+  } catch (const ScenarioError& e) {
+    return error_json(e);
+  }
+}
+
+nlohmann::ordered_json format_spec_json(const std::string& json_text) {
+  try {
+    const nlohmann::json doc = parse_strict_json(json_text, "spec", "spec");
+    if (!doc.is_object() || !doc.contains("name") || !doc["name"].is_string())
+      throw ScenarioError("spec", "must be an object with a \"name\" string and \"options\": [{\"key\", \"value\"}]");
+    std::vector<std::pair<std::string, std::string>> options;
+    for (const auto& o : doc.value("options", nlohmann::json::array())) {
+      if (!o.is_object() || !o.contains("key") || !o.contains("value") || !o["key"].is_string() || !o["value"].is_string())
+        throw ScenarioError("spec.options", "each must be {\"key\": string, \"value\": string}");
+      options.emplace_back(o["key"].get<std::string>(), o["value"].get<std::string>());
+    }
+    return {{"ok", true}, {"text", format_policy_spec(doc["name"].get<std::string>(), options)}};
+  } catch (const ScenarioError& e) {
+    return error_json(e);
+  }
 }
 
 nlohmann::ordered_json series_json(const SeriesLayout* layout) {

@@ -35,6 +35,16 @@ nlohmann::ordered_json policies_json(const Scenario& scenario);
 // [{"name", "summary", "policies"}] of every suite, for `scenario`.
 nlohmann::ordered_json suites_json(const Scenario& scenario);
 
+// A policy specification parsed by the core's grammar (policy/policy_options.h):
+//   {"ok": true, "name", "options": [{"key", "value"}] in the order written, "text"}
+//   {"ok": false, "field", "reason", "message"}
+// Never throws for bad input. Only the grammar is checked: the policy and its
+// options are checked when an episode opens.
+nlohmann::ordered_json parse_spec_json(const std::string& text);
+// The specification of {"name", "options": [{"key", "value"}]} (format_policy_spec),
+// or {"ok": false, ...} as above: {"ok": true, "text"}.
+nlohmann::ordered_json format_spec_json(const std::string& json_text);
+
 // Every per-step series (experiment/series.h), in the table's order:
 // [{"name", "type", "shape", "meaning", "in_trace", "trace_group"}], and with
 // a layout each one's "width" in that model.

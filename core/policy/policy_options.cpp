@@ -34,6 +34,23 @@ PolicySpec parse_policy_spec(const std::string& text) {
   return spec;
 }
 
+std::string format_policy_spec(const std::string& name, const std::vector<std::pair<std::string, std::string>>& options) {
+  if (name.empty() || name.find_first_of(":,=") != std::string::npos)
+    throw ScenarioError("policy", "\"" + name + "\" is not a policy name (empty, or holding ':', ',' or '=')");
+  std::string text = name;
+  char separator = ':';
+  for (const auto& [key, value] : options) {
+    if (value.empty()) continue;
+    if (key.empty() || key.find_first_of(":,=") != std::string::npos || value.find_first_of(",=") != std::string::npos)
+      throw ScenarioError("policy " + name, "option \"" + key + "=" + value + "\" cannot be written: keys and values hold no ',' or '='");
+    text += separator;
+    text += key + "=" + value;
+    separator = ',';
+  }
+  parse_policy_spec(text);  // a key given twice
+  return text;
+}
+
 const char* option_type_name(OptionType type) {
   switch (type) {
     case OptionType::Int: return "int";

@@ -25,9 +25,18 @@ struct PolicySpec {
   std::string text;  // the specification as written; it labels results
 };
 
+// The grammar of a specification, parsed and written here only (front ends
+// in JS ask the core through the module's parseSpec and formatSpec):
+//   spec   = name [ ":" option { "," option } ]
+//   option = key "=" value        (key and value non-empty, neither holding "," or "=";
+//                                  a key given once)
 // Parses "name" or "name:key=value,key=value". Throws ScenarioError (field
 // "policy") on an empty name, a malformed or repeated option.
 PolicySpec parse_policy_spec(const std::string& text);
+// The specification of `name` with `options` in the order given, options
+// with an empty value left out: the inverse of parse_policy_spec. Throws
+// ScenarioError ("policy NAME") for a name or key the grammar cannot hold.
+std::string format_policy_spec(const std::string& name, const std::vector<std::pair<std::string, std::string>>& options);
 
 // What kind of value an option takes (OptionSchema::type).
 enum class OptionType { Int, Double, Bool, Choice, Teacher };

@@ -1,22 +1,23 @@
 #include "registry/policy_registry.h"
 
-#include "ats/ats_policy.h"
-#include "ats/estimate_then_plan.h"
-#include "policy/baselines.h"
-#include "policy/myopic.h"
-#include "policy/naive.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
 
 namespace hublab {
+
+// Each policy's entry, defined in the policy's file.
+#define HUBLAB_POLICY(entry) PolicyEntry entry();
+#include "registry/policy_list.inc"
+#undef HUBLAB_POLICY
+
 namespace {
 
-// The registrations, in menu order: one line per policy.
+// The registrations, in menu order (registry/policy_list.inc).
 const std::vector<PolicyEntry>& entries() {
   static const std::vector<PolicyEntry> all = {
-      random_policy_entry(),  random_arms_policy_entry(), naive_policy_entry(),         oracle_policy_entry(),
-      myopic_policy_entry(),  ats_policy_entry(),         ats_general_policy_entry(),   ats_posterior_policy_entry(),
-      estimate_then_plan_policy_entry(),
+#define HUBLAB_POLICY(entry) entry(),
+#include "registry/policy_list.inc"
+#undef HUBLAB_POLICY
   };
   return all;
 }

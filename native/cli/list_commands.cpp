@@ -27,9 +27,20 @@ ValidationLimits limits_from(double mebibytes) {
 }
 
 void add_list_commands(CLI::App& app, Action& action) {
+  static bool list_json = false;
   auto* list = app.add_subcommand("list", "List the built-in scenarios and policies");
+  list->add_flag("--json", list_json,
+                 "Print the catalog as JSON instead: presets, policies with their option schemas, suites and series (what the wasm module reports)");
   list->callback([&action] {
     action = [] {
+      if (list_json) {
+        const Scenario fruit = load_preset("fruit");  // option schemas and suites are described against it, as list_policies() does
+        std::cout << nlohmann::ordered_json{{"presets", presets_json()}, {"policies", policies_json(fruit)},
+                                            {"suites", suites_json(fruit)}, {"series", series_json()}}
+                         .dump(1)
+                  << "\n";
+        return 0;
+      }
       std::cout << "scenarios (presets):\n";
       for (const auto& p : list_presets()) std::cout << "  " << p.name << "\n      " << p.summary << "\n";
       std::cout << "policies (NAME or NAME:key=value,...):\n";

@@ -2,10 +2,12 @@
 // series agree with the episode they drive, and the catalog's JSON.
 #include "api/episode_session.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "api/catalog.h"
 #include "experiment/trace.h"
+#include "registry/policy_registry.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_error.h"
 #include "scenario/scenario_json.h"
@@ -121,9 +123,11 @@ TEST_CASE("the catalog reports presets, checks scenarios without throwing, and l
   CHECK(check_scenario_text("{", {})["ok"] == false);
   const Scenario sc = load_preset("paper-recommendation");
   const auto policies = policies_json(sc);
-  CHECK(policies.size() == 9);
-  CHECK(policies[2]["options"][0]["key"] == "T");
-  CHECK(policies[2]["options"][0]["max"] == 100'000'000);
+  CHECK(policies.size() == list_policies(sc).size());
+  const auto naive = std::find_if(policies.begin(), policies.end(), [](const auto& p) { return p["name"] == "naive"; });
+  REQUIRE(naive != policies.end());
+  CHECK((*naive)["options"][0]["key"] == "T");
+  CHECK((*naive)["options"][0]["max"] == 100'000'000);
   CHECK(suites_json(sc)[0]["policies"].size() == 10);
 }
 
@@ -156,4 +160,26 @@ TEST_CASE("a long session keeps every series but only the last insights") {
   CHECK(s.insight(12000 - EpisodeSession::kKeptInsights + 1)["kind"] == "fixed");
   CHECK_THROWS_WITH(s.insight(12000 - EpisodeSession::kKeptInsights), Catch::Contains("whose insight is kept"));
   CHECK(s.events(11998, 20000).size() == 3);
+}
+
+TEST_CASE("policy specifications are parsed and written by one grammar, for the front ends too") {
+  const auto parsed = parse_spec_json("naive:teacher=2,T=50");
+  REQUIRE(parsed["ok"] == true);
+  CHECK(parsed["name"] == "naive");
+  CHECK(parsed["options"] == nlohmann::ordered_json::parse(R"([{"key": "teacher", "value": "2"}, {"key": "T", "value": "50"}])"));
+  CHECK(parse_spec_json("ats")["options"].empty());
+  for (const char* bad : {"", ":T=1", "naive:T", "naive:T=", "naive:=3", "naive:T=1,T=2", "naive:T=1,"}) {
+    INFO(bad);
+    CHECK(parse_spec_json(bad)["ok"] == false);
+  }
+  CHECK(parse_spec_json("naive:T=1,T=2")["message"] == "policy naive: option \"T\" given twice");
+  // Written back in the order given, empty values left out; the text parses back to the same.
+  const auto written = format_spec_json(R"({"name": "naive", "options": [{"key": "teacher", "value": "2"}, {"key": "eps", "value": ""}, {"key": "T", "value": "50"}]})");
+  REQUIRE(written["ok"] == true);
+  CHECK(written["text"] == "naive:teacher=2,T=50");
+  CHECK(format_spec_json(R"({"name": "random", "options": []})")["text"] == "random");
+  CHECK(format_spec_json(R"({"name": "naive", "options": [{"key": "T", "value": "1,2"}]})")["ok"] == false);
+  CHECK(format_spec_json(R"({"name": "a:b"})")["ok"] == false);
+  CHECK(format_spec_json(R"({"name": "naive", "options": [{"key": "T", "value": "1"}, {"key": "T", "value": "2"}]})")["ok"] == false);
+  CHECK(format_spec_json("[]")["field"] == "spec");
 }

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <set>
 
 #include "policy/baselines.h"
 #include "scenario/presets.h"
@@ -86,9 +87,16 @@ TEST_CASE("random draws only its own actions and the oracle pulls the true best 
 TEST_CASE("every policy lists its options from the getters that parse them") {
   const Scenario sc = load_preset("paper-recommendation");
   const auto all = list_policies(sc);
-  std::vector<std::string> names;
-  for (const auto& p : all) names.push_back(p.name);
-  CHECK(names == std::vector<std::string>{"random", "random-arms", "naive", "oracle", "myopic", "ats", "ats-general", "ats-posterior", "estimate-then-plan"});
+  // Every registered policy (registry/policy_list.inc), each name once; the checks below hold for each.
+  std::set<std::string> names;
+  for (const auto& p : all) CHECK(names.insert(p.name).second);
+  CHECK(names.size() >= 9);
+  const auto policy = [&](const std::string& name) {
+    for (const auto& p : all)
+      if (p.name == name) return p;
+    FAIL("no policy " << name);
+    return PolicyInfo{};
+  };
   for (const auto& p : all) {
     INFO(p.name);
     CHECK(!p.summary.empty());
@@ -107,14 +115,14 @@ TEST_CASE("every policy lists its options from the getters that parse them") {
           if (error_of(p.name + ":" + o.key + "=" + c) != "(accepted)") CHECK_THAT(error_of(p.name + ":" + o.key + "=" + c), !Catch::Contains(o.key + ": \""));
     }
   }
-  const auto naive = all[2];
+  const auto naive = policy("naive");
   REQUIRE(naive.options.size() == 5);
   CHECK(naive.options[0].key == "T");
   CHECK(naive.options[0].default_text == "50");
   CHECK(naive.options[0].min == 0);
   CHECK(naive.options[1].type == OptionType::Teacher);
   CHECK(naive.options[1].choices == std::vector<std::string>{"Professor 1", "Professor 2", "Professor 3"});
-  const auto posterior = all[7];
+  const auto posterior = policy("ats-posterior");
   auto option = [&](const std::string& key) {
     for (const auto& o : posterior.options)
       if (o.key == key) return o;
@@ -126,7 +134,7 @@ TEST_CASE("every policy lists its options from the getters that parse them") {
   CHECK(option("c").default_text == "5");
   CHECK(option("rollout").default_text == "posterior");
   CHECK(option("time").default_text.empty());
-  CHECK(all[5].options[0].default_text == "1000");
+  CHECK(policy("ats").options[0].default_text == "1000");
   CHECK_THAT(options_help(naive), Catch::Contains("T=50 (int in [0, 100000000]): exploration steps"));
 }
 

@@ -16,7 +16,13 @@ test('presets, policies with option schemas, suites and series names come out as
   assert.equal(paper.items.length, 3);
   assert.equal(paper.tasks.length, 20);
   const policies = hub.policies('paper-recommendation');
-  assert.deepEqual(policies.map((p) => p.name), ['random', 'random-arms', 'naive', 'oracle', 'myopic', 'ats', 'ats-general', 'ats-posterior', 'estimate-then-plan']);
+  // The module's catalog is the native one: every registered policy with its options, every suite and series.
+  const native = JSON.parse(runCli(['list', '--json']).stdout);
+  assert.deepEqual(hub.policies('fruit'), native.policies);
+  assert.deepEqual(hub.suites('fruit'), native.suites);
+  assert.deepEqual(hub.seriesInfo(), native.series);
+  assert.deepEqual(hub.presets(), native.presets);
+  assert.deepEqual(policies.map((p) => p.name), native.policies.map((p) => p.name));
   const naive = policies.find((p) => p.name === 'naive');
   assert.deepEqual(naive.options[0], { key: 'T', type: 'int', default: '50', min: 0, max: 100000000, help: 'exploration steps' });
   assert.deepEqual(naive.options.find((o) => o.key === 'teacher').choices, ['Professor 1', 'Professor 2', 'Professor 3']);
