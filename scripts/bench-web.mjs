@@ -23,7 +23,7 @@ for (let i = 0; i < 3; i++) {
   await page.waitForFunction(() => document.querySelector('[data-role=status]').textContent.startsWith('Done'), null, { timeout: 60000 });
   const seconds = (Date.now() - t0) / 1000;
   await page.waitForTimeout(250);   // the last frame
-  const timings = await page.evaluate(() => window.__hublab.timings);
+  const timings = await page.evaluate(() => window.__hublab.probe.timings);
   const long = await page.evaluate((n) => window.__longTasks.slice(n).map(Math.round), before);
   console.log(`run ${i + 1}: 1000 steps in ${seconds.toFixed(2)} s; paints ${JSON.stringify(paint)}; ready to play at ${ready} ms; ` +
     `longest message handling ${timings.progress.toFixed(1)} ms, drawing task ${timings.draw.toFixed(1)} ms; long tasks while playing ${JSON.stringify(long)} ms`);

@@ -52,7 +52,7 @@ test('playing ATS against naive for 300 steps updates every view and matches the
   const shown = Number(regret.match(/ats-posterior (-?[0-9.]+)/)[1]);
   assert.ok(Math.abs(shown - (board[2].ret - board[0].ret)) < 0.0015, `regret ${shown} = oracle ${board[2].ret} - ats ${board[0].ret}`);
   // Counted, not timed: every drawing task while playing ran at most DRAW_CHUNK figures.
-  const { work, timings } = await page.evaluate(() => ({ work: window.__hublab.work, timings: window.__hublab.timings }));
+  const { work, timings } = await page.evaluate(() => ({ work: window.__hublab.probe.work, timings: window.__hublab.probe.timings }));
   assert.ok(work.tasksWhilePlaying >= 10, `the figures were redrawn while playing (${work.tasksWhilePlaying} tasks)`);
   assert.ok(work.mostStepsPerTask <= work.drawChunk, `at most ${work.drawChunk} drawing steps per task while playing (${work.mostStepsPerTask})`);
   t.diagnostic(`main thread while playing: longest drawing task ${timings.draw.toFixed(1)} ms, progress handler ${timings.progress.toFixed(1)} ms; ` +

@@ -97,3 +97,32 @@ test('the course page at a phone width', async () => {
   assert.deepEqual(errors, []);
   await close();
 });
+
+test('a widget taken off the page leaves nothing behind: no window listeners, no running view', async () => {
+  const { page, errors, close } = await newPage(env.browser);
+  // Every listener added to the window, and whether it is still there (removed, or its signal aborted).
+  await page.addInitScript(() => {
+    const live = new Set();
+    window.__windowListeners = live;
+    const add = window.addEventListener.bind(window), remove = window.removeEventListener.bind(window);
+    window.addEventListener = (type, fn, options) => {
+      const entry = { type, fn };
+      live.add(entry);
+      options?.signal?.addEventListener('abort', () => live.delete(entry));
+      return add(type, fn, options);
+    };
+    window.removeEventListener = (type, fn, options) => {
+      for (const e of live) if (e.type === type && e.fn === fn) live.delete(e);
+      return remove(type, fn, options);
+    };
+  });
+  await page.goto(`${env.base}/examples/course-page.html`);
+  await waitForStatus(page, /Press Play/, { prefix: '#widget-a' });
+  const printListeners = () => page.evaluate(() => [...window.__windowListeners].filter((e) => e.type.endsWith('print')).length);
+  assert.equal(await printListeners(), 2, 'the started widget listens for printing (beforeprint, afterprint)');
+  await page.evaluate(() => document.querySelector('#widget-a').remove());
+  assert.equal(await printListeners(), 0, 'its listeners went with it');
+  assert.equal(await page.evaluate(() => document.querySelector('#widget-a')), null);
+  assert.deepEqual(errors, []);
+  await close();
+});

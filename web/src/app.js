@@ -1,8 +1,9 @@
 // The explorer page: one view over the whole page, its configuration in the
 // URL (history.replaceState: one entry, however many tweaks), its keyboard
 // shortcuts on the whole page.
-import { mountExplorer } from './lib/explorer.js';
+import { DRAW_CHUNK, mountExplorer } from './lib/explorer.js';
 import { readQuery, toQuery } from './lib/params.js';
+import { createWorkProbe } from './lib/probe.js';
 
 const root = document.getElementById('explorer');
 const fallback = document.querySelector('.hx-fallback');
@@ -14,7 +15,8 @@ if (typeof WebAssembly !== 'object') {
   const { config, problems } = readQuery(location.search);
   const writeUrl = (c) => history.replaceState(null, '', `${location.pathname}?${toQuery(c)}`);
   writeUrl(config);
-  const view = await mountExplorer(root, config, { problems, onConfigChange: writeUrl, title: 'hublab explorer' });
+  const probe = createWorkProbe(DRAW_CHUNK);   // what the browser tests and bench-web read of the page's work
+  const view = await mountExplorer(root, config, { problems, onConfigChange: writeUrl, title: 'hublab explorer', probe });
   document.addEventListener('keydown', (e) => { if (e.target === document.body) view.shortcut(e); });
-  window.__hublab = view;   // for the browser tests: timings, the heap
+  window.__hublab = view;   // for the browser tests: view.probe, the heap
 }

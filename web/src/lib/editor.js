@@ -3,7 +3,7 @@
 // short form for the common edits (teachers' beta and cost, the world's item
 // utilities and arm distributions, steps, discount) that rewrites the JSON.
 // Applying a scenario that does not check keeps the last good one running.
-import { escapeHtml } from './plots.js';
+import { escapeHtml } from './format.js';
 
 const CHECK_DELAY_MS = 250;
 
@@ -21,6 +21,9 @@ export class ScenarioEditor {
     });
     parts.apply.addEventListener('click', () => this.applyText());
   }
+
+  // Stops a pending check (the view is going away).
+  destroy() { clearTimeout(this.timer); }
 
   // Shows `scenario` (an object, every field explicit) with `task` the world the form edits.
   show(scenario, task) {

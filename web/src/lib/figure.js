@@ -1,10 +1,10 @@
-// The explorer's figures: uPlot charts with hover readouts (uPlot's live
+// One figure of the explorer: a uPlot chart with hover readouts (uPlot's live
 // legend), a keyboard data cursor (focus a plot, then arrow keys, Home, End),
-// a one-line text summary and a data table for screen readers and print.
+// a one-line text summary and a data table for screen readers and print. What
+// each figure shows is its plot module's (plots/).
 import uPlot from '../vendor/uPlot.esm.js';
+import { fmt, escapeHtml } from './format.js';
 
-export const POLICY_COLORS = ['#2457c5', '#d9480f', '#2b8a3e', '#862e9c', '#6c757d'];   // the oracle last
-export const SERIES_COLORS = ['#0b7285', '#e67700', '#a61e4d', '#5c940d', '#364fc7', '#862e9c', '#c92a2a', '#495057'];
 const TABLE_ROWS = 11;
 
 export class Figure {
@@ -83,6 +83,3 @@ export class Figure {
 
   destroy() { this.resize.disconnect(); this.plot.destroy(); }
 }
-
-export const fmt = (v) => (v === null || v === undefined || Number.isNaN(v) ? '' : Number.isInteger(v) ? String(v) : Math.abs(v) >= 100 ? v.toFixed(1) : v.toFixed(3));
-export const escapeHtml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');

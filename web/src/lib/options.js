@@ -1,24 +1,10 @@
-// A policy's options as a form, generated from the option schemas the core
-// reports (hub.policies(scenario): key, type, default, min, max, choices,
-// help), and the specification string that the form stands for
-// ("naive:T=50,teacher=2"; options at their defaults are left out).
-import { escapeHtml } from './plots.js';
-
-// {name, options: {key: text}} from "name:key=value,key=value".
-export function parseSpec(spec) {
-  const [name, rest = ''] = spec.split(/:(.*)/s);
-  const options = {};
-  for (const pair of rest.split(',').filter(Boolean)) {
-    const [k, v = ''] = pair.split(/=(.*)/s);
-    options[k.trim()] = v.trim();
-  }
-  return { name: name.trim(), options };
-}
-
-export function specOf(name, options) {
-  const pairs = Object.entries(options).filter(([, v]) => v !== '' && v !== undefined).map(([k, v]) => `${k}=${v}`);
-  return pairs.length ? `${name}:${pairs.join(',')}` : name;
-}
+// The policy picker: one checkbox per policy and, for each chosen one, its
+// options as a form generated from the option schemas the core reports
+// (hub.policies(scenario): key, type, default, min, max, choices, help).
+// Specifications are parsed and written by the core (hub.parseSpec,
+// hub.formatSpec, through the worker): here a policy is {name, options:
+// [{key, value}]}, options at their defaults left out.
+import { escapeHtml } from './format.js';
 
 function inputFor(option, value, teachers) {
   const id = `o-${Math.random().toString(36).slice(2)}`;
@@ -43,17 +29,46 @@ function inputFor(option, value, teachers) {
   }
 }
 
-// The options form of one policy inside `el`; onChange(spec) when an option changes.
-export function renderOptions(el, schema, spec, teachers, onChange) {
-  const { name, options } = parseSpec(spec);
+// The options form of one policy inside `el`; onChange({name, options}) when an option changes.
+function renderOptions(el, schema, spec, teachers, onChange) {
+  const given = Object.fromEntries(spec.options.map((o) => [o.key, o.value]));
   if (!schema?.options?.length) { el.replaceChildren(); return; }
-  el.innerHTML = `<details class="hx-options"><summary>${escapeHtml(name)} options</summary><div class="hx-form">${schema.options.map((o) => `<div>${inputFor(o, options[o.key], teachers)}</div>`).join('')}</div></details>`;
+  el.innerHTML = `<details class="hx-options"><summary>${escapeHtml(spec.name)} options</summary><div class="hx-form">${schema.options.map((o) => `<div>${inputFor(o, given[o.key], teachers)}</div>`).join('')}</div></details>`;
   el.querySelector('.hx-form').addEventListener('change', () => {
-    const chosen = {};
+    const options = [];
     for (const input of el.querySelectorAll('[data-key]')) {
       const value = input.type === 'checkbox' ? (input.checked ? '1' : '0') : input.value.trim();
-      if (value !== input.dataset.default) chosen[input.dataset.key] = value;
+      if (value !== input.dataset.default) options.push({ key: input.dataset.key, value });
     }
-    onChange(specOf(name, chosen));
+    onChange({ name: spec.name, options });
   });
+}
+
+// One checkbox per policy of `schemas` but the oracle (which always runs), checked
+// for those of `chosen` (parsed specs, in the user's order), with the options
+// form of each chosen one. onToggle(names): the checked names, in menu order;
+// onOptions({name, options}): a chosen policy's options changed.
+export function renderPolicyPicker(box, { schemas, chosen, teachers, onToggle, onOptions }) {
+  box.replaceChildren();
+  for (const schema of schemas.filter((p) => p.name !== 'oracle')) {
+    const spec = chosen.find((s) => s.name === schema.name);
+    const row = document.createElement('div');
+    row.className = 'hx-policy';
+    const label = document.createElement('label');
+    label.className = 'hx-check-label';
+    label.title = schema.summary;
+    const input = document.createElement('input');
+    input.type = 'checkbox';
+    input.value = schema.name;
+    input.checked = Boolean(spec);
+    label.append(input, ` ${schema.name}`);
+    const options = document.createElement('div');
+    row.append(label, options);
+    box.append(row);
+    if (spec) renderOptions(options, schema, spec, teachers, onOptions);
+    input.addEventListener('change', () => {
+      const names = [...box.querySelectorAll('input[type=checkbox][value]')].filter((i) => i.checked && !i.closest('.hx-options')).map((i) => i.value);
+      if (!onToggle(names)) input.checked = !input.checked;   // refused (too few or too many)
+    });
+  }
 }

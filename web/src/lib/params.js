@@ -5,7 +5,9 @@
 // each such change is reported in words (the view shows them) rather than
 // failing the whole page. docs/EMBEDDING.md documents every parameter.
 
-export const PLOTS = ['reward', 'regret', 'best', 'entropy', 'items', 'teachers', 'rationality'];
+import { PLOT_KEYS } from './plots/index.js';
+
+export const PLOTS = PLOT_KEYS;
 export const PARTS = ['about', 'scenario', 'task', 'editor', 'policies', 'seed', 'steps', 'speed', 'mode', 'export', 'share',
   'scoreboard', 'scrub', 'planner', 'log'];
 export const SPEEDS = ['10', '50', '200', 'max'];

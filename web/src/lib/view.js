@@ -3,19 +3,11 @@
 // (the names `plots=` takes); the code finds everything through them, never
 // by id, so several views live on one page.
 
-const FIGURES = {
-  reward: 'Cumulative discounted expected reward (dashed: the oracle)',
-  regret: 'Regret: the oracle\'s discounted return minus each policy\'s',
-  best: 'Probability that each arm is best',
-  entropy: 'Belief entropy (nats)',
-  items: 'Posterior mean utility of each item, +-1 sd (dashed: the truth)',
-  teachers: 'Queries to each teacher so far',
-  rationality: 'Posterior probability of each teacher\'s true rationality (shown when some teacher\'s &beta; is hidden)',
-};
+import { EPISODE_PLOTS, SEEDS_PLOT } from './plots/index.js';
 
-const figure = (key) => `
-  <figure data-plot="${key}">
-    <figcaption data-role="caption">${FIGURES[key]}</figcaption>
+const figure = ({ key, title }, hidden = false) => `
+  <figure data-plot="${key}"${hidden ? ' hidden' : ''}>
+    <figcaption data-role="caption">${title}</figcaption>
     <div data-role="plot" class="hx-plot"></div>
     <p data-role="summary" class="hx-summary" aria-live="off"></p>
     <details class="hx-table"><summary>Data table</summary><table data-role="table"></table></details>
@@ -90,13 +82,8 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
       </table>
       <label data-part="scrub" class="hx-scrub">Step shown <input data-role="scrub" type="range" min="0" max="0" value="0" step="1">
         <output data-role="scrub-value">live</output> <button type="button" data-role="live" class="hx-secondary">Follow</button></label>
-      ${Object.keys(FIGURES).map(figure).join('')}
-      <figure data-plot="seeds" hidden>
-        <figcaption data-role="caption">Mean cumulative discounted reward over seeds, with 95% confidence bands</figcaption>
-        <div data-role="plot" class="hx-plot"></div>
-        <p data-role="summary" class="hx-summary"></p>
-        <details class="hx-table"><summary>Data table</summary><table data-role="table"></table></details>
-      </figure>
+      ${EPISODE_PLOTS.map((p) => figure(p)).join('')}
+      ${figure(SEEDS_PLOT, true)}
       <section data-part="planner" class="hx-planner" aria-label="Inside the planner">
         <h2 data-role="planner-title">Inside the first policy</h2>
         <p data-role="insight-summary"></p>

@@ -7,7 +7,8 @@
 // new since the last message, as typed arrays (transferred, not copied).
 //
 // Every message carries the session's `id`. In:
-//   {type: 'open', id, config: {scenario, task, seed, steps, policies: [spec]}}
+//   {type: 'open', id, config: {scenario, task, seed, steps, policies: [spec | {name, options}], series?: [name]}}
+//                                      series: the ones to post (default: every series of the core's table)
 //   {type: 'run', id, stepsPerSecond}  (Infinity: as fast as possible)  | {type: 'speed', id, stepsPerSecond}
 //   {type: 'step', id} | {type: 'pause', id} | {type: 'close', id}
 //   {type: 'insight', id, t}           the planners' view at step t (for scrubbing)
@@ -17,17 +18,19 @@
 //   {type: 'check', id, scenario}      a scenario checked (ok, facts) or its error naming the field
 //   {type: 'heap', id}                 the C++ heap in use, in bytes
 //   {type: 'policies', id, scenario}   the policies and their option schemas for a scenario
+//   {type: 'parse', id, specs}         specifications parsed by the core's grammar (hub.parseSpec)
 // Out: {type: 'ready', version, presets, policies} (once, no id), and per id
 //   'opened' {info, labels} | 'progress' {t, done, policies: [{label, from, rows, events, insight}]}
 //   | 'insight' {t, insights} | 'export' {format, files: [{label, text}]} | 'seed' {k, seeds, returns}
-//   | 'scenario' {scenario} | 'checked' {result} | 'heap' {bytes} | 'policies' {policies} | 'error' {message, field}
+//   | 'scenario' {scenario} | 'checked' {result} | 'heap' {bytes} | 'policies' {policies} | 'parsed' {specs}
+//   | 'error' {message, field}
 import { loadHublab } from '../wasm/hublab.mjs';
 
 const SLICE_MS = 30;
 const ORACLE = 'oracle';
 let hub = null;
 let SERIES = [];   // every series of the core's table (hub.seriesNames()), posted as it grows
-const sessions = new Map();   // id -> {episodes: [{label, episode, sent}], running, stepsPerSecond, nextDue, seeds}
+const sessions = new Map();   // id -> {episodes: [{label, episode, sent}], series, running, stepsPerSecond, nextDue, seeds}
 let timer = null;
 
 function post(message, transfer = []) { self.postMessage(message, transfer); }
@@ -42,9 +45,17 @@ function session(id) {
   return sessions.get(id);
 }
 
+// A policy as a specification: a string, or {name, options: [{key, value}]} written by the core's grammar.
+function specText(policy) {
+  if (typeof policy === 'string') return policy;
+  const written = hub.formatSpec(policy);
+  if (!written.ok) throw Object.assign(new Error(written.message), { field: written.field });
+  return written.text;
+}
+
 // The episodes of a configuration, the oracle last; on any error none stays open.
 function openEpisodes(config, seed = config.seed) {
-  const specs = [...config.policies.filter((p) => p !== ORACLE), ORACLE];
+  const specs = [...config.policies.map(specText).filter((p) => p !== ORACLE), ORACLE];
   const opened = [];
   try {
     for (const policy of specs) {
@@ -64,6 +75,7 @@ function open(id, config) {
   const opened = openEpisodes(config);
   freeAll(s.episodes);
   s.episodes = opened;
+  s.series = config.series ?? SERIES;
   s.running = false;
   s.seeds = null;
   post({ type: 'opened', id, info: opened[0].episode.info, labels: opened.map((e) => e.label) });
@@ -86,7 +98,7 @@ function report(id, s) {
   const policies = s.episodes.map((e) => {
     const t = e.episode.t;
     const rows = {};
-    for (const name of SERIES) {
+    for (const name of s.series) {
       rows[name] = e.episode.series(name, e.sent, t + 1);
       transfer.push(rows[name].buffer);
     }
@@ -183,6 +195,7 @@ const handlers = {
   check: (id, m) => post({ type: 'checked', id, result: hub.checkScenario(m.scenario) }),
   heap: (id) => post({ type: 'heap', id, bytes: hub.heapBytesInUse() }),
   policies: (id, m) => post({ type: 'policies', id, policies: hub.policies(m.scenario) }),
+  parse: (id, m) => post({ type: 'parsed', id, specs: m.specs.map((spec) => hub.parseSpec(spec)) }),
 };
 
 self.onmessage = ({ data }) => {
