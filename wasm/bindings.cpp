@@ -1,5 +1,6 @@
-// The Embind bindings: declarations over core/api (the one API every front end
-// uses), nothing else. Two rules make the module safe to call from JS:
+// The Embind bindings: declarations over the core's front-end API (core/api,
+// and scenario/'s presets, scenario source and browser limits), with no logic
+// of their own. Two rules make the module safe to call from JS:
 //   - no C++ exception escapes: every bound call runs inside `guarded`, which
 //     turns any exception into a plain object {hublabError: "field: reason"}
 //     (the CLI's message) that the JS wrapper (hublab.mjs) throws as an Error.

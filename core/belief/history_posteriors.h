@@ -1,7 +1,8 @@
-// Exact posteriors of many histories at once, each in a numbered node and
-// derived from another node's by one Bayes update: the posterior of every
-// node of a search tree (node = tree node id), or of every one-step outcome
-// (the myopic policy). This is what lets ATS value information correctly: a
+// Exact posteriors of many histories at once, each in a numbered slot (a
+// handle) and derived from another slot's by one Bayes update: the posterior
+// of every node of a search tree (each tree node holds its handle in its
+// payload: ats/leaf_values.h), or of every one-step outcome (the myopic
+// policy). "Node" below means such a slot. This is what lets ATS value information correctly: a
 // leaf is judged by what the agent would know after that history, not by a
 // sampled state.
 //
