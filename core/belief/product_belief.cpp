@@ -104,6 +104,7 @@ Eigen::VectorXd ProductBelief::beta_marginal(int teacher) const {
 
 double ProductBelief::mean_beta(int teacher) const {
   const auto& values = model_->grid().beta_values(teacher);
+  if (values.size() == 1) return values[0];  // a known beta: exactly (its marginal sums the weights, about 1)
   return beta_marginal(teacher).dot(Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size())));
 }
 

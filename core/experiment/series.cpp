@@ -59,6 +59,11 @@ const std::vector<SeriesSpec> kSeries = {
      [](const StepView& v, std::vector<double>& out) {
        for (int m = 0; m < v.episode.model().num_teachers(); ++m) put(out, v.episode.true_beta_probability(m));
      }},
+    {"beta_mean", SeriesType::Real, SeriesShape::PerTeacher, "posterior mean of each teacher's beta (its beta when known)", true,
+     TraceWhen::Always, nullptr,
+     [](const StepView& v, std::vector<double>& out) {
+       for (int m = 0; m < v.episode.model().num_teachers(); ++m) put(out, v.episode.belief().mean_beta(m));
+     }},
     {"code", SeriesType::Integer, SeriesShape::Scalar, "the step's code: k for a pull of arm k, K + m for a query answered by teacher m (-1 at t = 0)",
      false, TraceWhen::Always, nullptr,
      [](const StepView& v, std::vector<double>& out) {

@@ -141,6 +141,7 @@ void check_against(const ProductBelief& b, const BruteForce& bf) {
       mean += p * values[c];
     }
     CHECK(b.mean_beta(t) == Approx(mean).margin(1e-12));
+    if (!teacher.beta_unknown()) CHECK(b.mean_beta(t) == teacher.beta);  // exactly
   }
 }
 
