@@ -86,7 +86,7 @@ class Session {
       return val(true);
     });
   }
-  val advance(val n) { return guarded([&] { return val(get().advance(int_arg(n, "steps", 0, 1e9))); }); }
+  val advance(val n) { return guarded([&] { return val(get().advance(int_arg(n, "steps", 0, hublab::ValidationLimits::kMaxSteps))); }); }
   val t() { return guarded([&] { return val(get().t()); }); }
   val steps() { return guarded([&] { return val(get().steps()); }); }
   val done() { return guarded([&] { return val(get().done()); }); }
@@ -122,7 +122,7 @@ val checkScenario(val text, val memory_limit_mib) {
   return guarded([&] {
     hublab::ValidationLimits limits = browser_limits();
     if (!memory_limit_mib.isUndefined())
-      limits.memory_bytes = static_cast<std::uint64_t>(int_arg(memory_limit_mib, "memory_limit_mib", 1, 1 << 20)) << 20;
+      limits.memory_bytes = static_cast<std::uint64_t>(int_arg(memory_limit_mib, "memory_limit_mib", 1, hublab::ValidationLimits::kMaxMemoryMiB)) << 20;
     return val(hublab::check_scenario_text(string_arg(text, "scenario"), limits).dump());
   });
 }

@@ -91,16 +91,8 @@ nlohmann::ordered_json suites_json(const Scenario& sc) {
 nlohmann::ordered_json parse_spec_json(const std::string& text) {
   try {
     const PolicySpec spec = parse_policy_spec(text);
-    // In the order written: the parser's map is sorted, so read the text again for the order.
     nlohmann::ordered_json options = nlohmann::ordered_json::array();
-    const auto colon = text.find(':');
-    for (std::size_t start = colon == std::string::npos ? text.size() : colon + 1; start < text.size();) {
-      const auto comma = std::min(text.find(',', start), text.size());
-      const std::string item = text.substr(start, comma - start);
-      const std::string key = item.substr(0, item.find('='));
-      options.push_back({{"key", key}, {"value", spec.options.at(key)}});
-      start = comma + 1;
-    }
+    for (const auto& key : spec.keys) options.push_back({{"key", key}, {"value", spec.options.at(key)}});
     return {{"ok", true}, {"name", spec.name}, {"options", options}, {"text", spec.text}};
   } catch (const ScenarioError& e) {
     return error_json(e);

@@ -48,8 +48,8 @@ EpisodeRequest parse_session_config(const std::string& text) {
   r.limits.memory_bytes = ValidationLimits::kBrowserMemoryBytes;
   if (doc.contains("memory_limit_mib")) {
     const json& v = doc.at("memory_limit_mib");
-    if (!v.is_number() || !(v.get<double>() > 0.0) || !(v.get<double>() <= 1024.0 * 1024.0))
-      throw ScenarioError("config.memory_limit_mib", "must be a number in (0, 1048576]");
+    if (!v.is_number() || !(v.get<double>() > 0.0) || !(v.get<double>() <= ValidationLimits::kMaxMemoryMiB))
+      throw ScenarioError("config.memory_limit_mib", "must be a number in (0, " + format_number(ValidationLimits::kMaxMemoryMiB) + "]");
     r.limits.memory_bytes = static_cast<std::uint64_t>(v.get<double>() * 1024.0 * 1024.0);
   }
   if (!doc.contains("scenario")) throw ScenarioError("config.scenario", "missing: a preset name or a scenario object");
@@ -58,7 +58,7 @@ EpisodeRequest parse_session_config(const std::string& text) {
   r.task_field = "config.task";
   r.policy = text_field(doc, "policy", "random");
   r.seed = static_cast<std::uint64_t>(integer_field(doc, "seed", 1, 0, static_cast<double>(kMaxPortableSeed)));
-  r.run = static_cast<int>(integer_field(doc, "run", 0, 0, 1e9));
+  r.run = static_cast<int>(integer_field(doc, "run", 0, 0, kMaxRunIndex));
   r.steps = static_cast<int>(integer_field(doc, "steps", r.scenario.steps, 1, r.limits.max_steps));
   return r;
 }

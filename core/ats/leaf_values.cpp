@@ -55,8 +55,12 @@ void HubLeafEstimator::compacted(std::span<HubNodeData> kept) {
   // order they were derived in, so handles only move down), the new root's 0.
   scratch_ids_.assign(static_cast<std::size_t>(next_posterior_), -1);
   std::int32_t next = 0;
+  std::int32_t last = -1;
   for (HubNodeData& node : kept)
     if (node.posterior >= 0) {
+      // Each node's posterior is derived when the node is made (estimate() follows add_child), so handles rise with node ids.
+      if (node.posterior <= last) throw std::logic_error("HubLeafEstimator: posterior handles out of the nodes' order");
+      last = node.posterior;
       scratch_ids_[static_cast<std::size_t>(node.posterior)] = next;
       node.posterior = next++;
     }

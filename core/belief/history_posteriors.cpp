@@ -185,14 +185,14 @@ double HistoryPosteriors::weigh(const double* src, double* dst, int action, cons
   const auto& q = model_.scenario().query_profile[static_cast<std::size_t>(o.pair)];
   const int winner = o.label == 1 ? q.second : q.first;
   const int loser = o.label == 1 ? q.first : q.second;
-  const double* table = model_.answers().teacher_table(o.teacher);
-  const std::size_t g = model_.answers().num_values();
-  const std::uint16_t* vw = value_[static_cast<std::size_t>(winner)].data();
-  const std::uint16_t* vl = value_[static_cast<std::size_t>(loser)].data();
+  const AnswerTable& answers = model_.answers();
+  const double* table = answers.teacher_table(o.teacher);
+  const HypothesisGrid::ValueIndex* vw = value_[static_cast<std::size_t>(winner)].data();
+  const HypothesisGrid::ValueIndex* vl = value_[static_cast<std::size_t>(loser)].data();
   const std::uint16_t* bl = beta_level_[static_cast<std::size_t>(o.teacher)].data();
   if (beta_level_[static_cast<std::size_t>(o.teacher)].empty())  // a known beta
-    return weigh_pass(src, dst, nu_, [=](std::size_t v) { return table[vw[v] * g + vl[v]]; });
-  return weigh_pass(src, dst, nu_, [=](std::size_t v) { return table[(bl[v] * g + vw[v]) * g + vl[v]]; });
+    return weigh_pass(src, dst, nu_, [&answers, table, vw, vl](std::size_t v) { return table[answers.entry(0, vw[v], vl[v])]; });
+  return weigh_pass(src, dst, nu_, [&answers, table, bl, vw, vl](std::size_t v) { return table[answers.entry(bl[v], vw[v], vl[v])]; });
 }
 
 const double* HistoryPosteriors::factor(int node, int f) {

@@ -95,7 +95,7 @@ class HistoryPosteriors {
   std::size_t nu_, nd_;
   int items_, arms_;
   std::size_t mean_d_offset_ = 0, values_offset_ = 0;
-  std::vector<std::vector<std::uint16_t>> value_;  // [item][v]: the value index (AnswerTable) of item's utility in hypothesis v
+  std::vector<std::vector<HypothesisGrid::ValueIndex>> value_;  // [item][v]: the value index of item's utility in hypothesis v
   std::vector<double> item_likelihood_;            // [item][d] = d(item)
   std::vector<std::vector<std::uint16_t>> beta_level_;  // [teacher][v]: candidate index of its beta (empty: beta known)
   std::vector<Node> nodes_;

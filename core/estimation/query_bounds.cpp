@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "model/answer_table.h"
 #include "scenario/scenario_error.h"
 
 namespace hublab {
@@ -23,7 +24,7 @@ double worst_accuracy(const Scenario& sc, int teacher) {
         if (a != b) gap = std::min(gap, std::abs(a - b));
   }
   if (!std::isfinite(gap)) return 0.5;  // no posed pair can differ: every answer is a coin flip
-  return 1.0 / (1.0 + std::exp(-sc.teachers[static_cast<std::size_t>(teacher)].beta * gap));
+  return preference_likelihood(sc.teachers[static_cast<std::size_t>(teacher)].beta, gap, 0.0);  // the better item named
 }
 
 namespace {

@@ -16,6 +16,9 @@
 
 namespace hublab {
 
+// The largest run index an episode may have (the session's, the CLI's --run, a record's).
+inline constexpr int kMaxRunIndex = 1'000'000'000;
+
 struct EpisodeRequest {
   Scenario scenario;  // validated (scenario/scenario_source.h resolves one)
   // A task name or a 1-based state index; empty: the scenario's first task

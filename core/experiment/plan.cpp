@@ -73,8 +73,8 @@ ExperimentConfig config_from_json(const nlohmann::json& doc) {
   const nlohmann::json& policies = member(doc, "config", "policies");
   if (!policies.is_array()) throw ScenarioError("config.policies", "must be an array");
   for (std::size_t i = 0; i < policies.size(); ++i) c.policies.push_back(text(policies[i], "config.policies[" + std::to_string(i) + "]"));
-  c.runs = static_cast<int>(integer_in(member(doc, "config", "runs"), "config.runs", 1, 1'000'000));
-  c.steps = static_cast<int>(integer_in(member(doc, "config", "steps"), "config.steps", 1, 10'000'000));
+  c.runs = static_cast<int>(integer_in(member(doc, "config", "runs"), "config.runs", 1, kMaxRuns));
+  c.steps = static_cast<int>(integer_in(member(doc, "config", "steps"), "config.steps", 1, ValidationLimits::kMaxSteps));
   const nlohmann::json& seed = member(doc, "config", "seed");
   if (!seed.is_number_integer() || (!seed.is_number_unsigned() && seed.get<std::int64_t>() < 0))
     throw ScenarioError("config.seed", "must be an integer >= 0");

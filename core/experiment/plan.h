@@ -14,6 +14,9 @@
 
 namespace hublab {
 
+// The most runs per task an experiment may have; a run index is below it.
+inline constexpr int kMaxRuns = 1'000'000;
+
 struct ExperimentConfig {
   Scenario scenario;
   std::vector<Task> tasks;

@@ -1,6 +1,7 @@
 #include "experiment/record_json.h"
 
 #include "experiment/checked_json.h"
+#include "experiment/open_episode.h"
 #include "scenario/scenario_error.h"
 
 namespace hublab {
@@ -50,7 +51,7 @@ const RecordField kFields[] = {
     {"policy", always, [](const EpisodeRecord& r) { return json(r.policy); }, nullptr,
      [](const json& d, EpisodeRecord& r) { r.policy = checked::text(at(d, "policy"), field("policy")); }, false},
     {"run", always, [](const EpisodeRecord& r) { return json(r.run); }, nullptr,
-     [](const json& d, EpisodeRecord& r) { r.run = static_cast<int>(checked::integer_in(at(d, "run"), field("run"), 0, 1'000'000)); }, false},
+     [](const json& d, EpisodeRecord& r) { r.run = static_cast<int>(checked::integer_in(at(d, "run"), field("run"), 0, kMaxRunIndex)); }, false},
     {"sampled_discounted", always, [](const EpisodeRecord& r) { return json(r.sampled_discounted); }, nullptr,
      [](const json& d, EpisodeRecord& r) { r.sampled_discounted = checked::finite_number(at(d, "sampled_discounted"), field("sampled_discounted")); },
      false},

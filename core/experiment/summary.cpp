@@ -231,11 +231,12 @@ nlohmann::json summary_to_json(const ExperimentSummary& s, const Scenario& sc) {
   for (const auto& a : sc.arms) doc["step_codes"].push_back("pull " + a);
   for (const auto& t : sc.teachers) doc["step_codes"].push_back("ask " + t.name);
   doc["conventions"] = {
-      {"discounted_return", "sum over t = 1..T of gamma^t r_t, r_t the expected reward of step t"},
+      {"discounted_return", metric_table()[metric_index("discounted_return")].meaning},
       {"se_task", "sd of the per-task means / sqrt(number of tasks)"},
       {"curves", "per-step means over all episodes, unsmoothed (the paper smooths with a trailing 10-step mean); past " +
                      std::to_string(kMaxCurvePoints) + " steps, one point per bin of curve_bin steps (the mean over the bin; "
                      "discounted_cumulative at its last step), curve_t the last step of each point"}};
+  for (const auto& m : metric_table()) doc["conventions"]["metrics"][m.name] = m.meaning;  // what each metric of policies.*.metrics is
   doc["curve_bin"] = curve_bin_width(s.steps);
   if (s.unknown_betas) {
     doc["unknown_betas"] = true;

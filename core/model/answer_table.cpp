@@ -23,10 +23,8 @@ AnswerTable::AnswerTable(const HypothesisGrid& grid) : grid_(grid), values_(grid
 }
 
 double AnswerTable::winner_over_loser(std::size_t v, int teacher, int winner, int loser) const {
-  const auto g = values_;
   const auto candidate = static_cast<std::size_t>(grid_.beta_level_of(v, teacher));
-  const std::size_t w = grid_.value_index(winner, grid_.level_of(v, winner)), l = grid_.value_index(loser, grid_.level_of(v, loser));
-  return teacher_table(teacher)[(candidate * g + w) * g + l];
+  return teacher_table(teacher)[entry(candidate, grid_.value_index(winner, grid_.level_of(v, winner)), grid_.value_index(loser, grid_.level_of(v, loser)))];
 }
 
 double AnswerTable::probability(std::size_t v, int teacher, int first, int second, int label) const {

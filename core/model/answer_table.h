@@ -41,9 +41,12 @@ class AnswerTable {
   // betas. Keeps a reference to `grid`, which must outlive the table.
   explicit AnswerTable(const HypothesisGrid& grid);
 
-  // Teacher m's table: entry (candidate * G + winner's value index) * G +
-  // loser's value index (HypothesisGrid::value_index), for G = num_values().
+  // Teacher m's table, whose entry entry(candidate, winner's value index,
+  // loser's value index) (HypothesisGrid::value_index) is the likelihood.
   const double* teacher_table(int teacher) const { return table_.data() + offset_[static_cast<std::size_t>(teacher)]; }
+  std::size_t entry(std::size_t candidate, std::size_t winner_value, std::size_t loser_value) const {
+    return (candidate * values_ + winner_value) * values_ + loser_value;
+  }
   std::size_t num_values() const { return values_; }
 
   // P(label | utility hypothesis v, teacher, pair (first, second)), label 1

@@ -23,8 +23,9 @@ struct NoPayload {};
 // `depth_left` steps of the planning horizon left below it, and the node's
 // payload and its parent's. With estimate_at_depth_limit, an existing node
 // reached with no depth left is also valued: then parent = action = -1,
-// parent_data = nullptr and depth_left = 0; with ExpectedBackup the root is
-// valued once per search in the same way. Node ids are valid during one search.
+// parent_data = nullptr and depth_left = 0; with ExpectedBackup a fresh root
+// (a search that does not continue a reused tree) is valued in the same way.
+// Node ids are valid during one search.
 template <class Observation, class Payload = NoPayload>
 struct Leaf {
   int node = 0;

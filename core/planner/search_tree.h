@@ -201,7 +201,8 @@ class SearchTree {
       node.next_sibling = remap(new_obs, node.next_sibling);
       obs_[t] = node;
       if constexpr (kNodeValue) node_values_[t] = node_values_[o];
-      if constexpr (kPayload) payloads_[t] = std::move(payloads_[o]);
+      if constexpr (kPayload)
+        if (t != o) payloads_[t] = std::move(payloads_[o]);  // a payload may own memory: never moved onto itself
     }
     if (keep_particles_) compact_particles(new_obs);
     dropped_ += obs_.size() - static_cast<std::size_t>(n_obs);

@@ -17,6 +17,7 @@ PolicySpec parse_policy_spec(const std::string& text) {
   const auto colon = text.find(':');
   spec.name = text.substr(0, colon);
   if (spec.name.empty()) throw ScenarioError("policy", "empty policy name in \"" + text + "\"");
+  if (spec.name.find_first_of(",=") != std::string::npos) throw ScenarioError("policy", "\"" + spec.name + "\" is not a policy name (it holds ',' or '=')");
   if (colon == std::string::npos) return spec;
   std::string rest = text.substr(colon + 1);
   std::size_t start = 0;
@@ -24,10 +25,11 @@ PolicySpec parse_policy_spec(const std::string& text) {
     const auto comma = rest.find(',', start);
     const std::string item = rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size() || item.find('=', eq + 1) != std::string::npos)
       throw ScenarioError("policy " + spec.name, "option \"" + item + "\" is not of the form key=value");
     if (!spec.options.emplace(item.substr(0, eq), item.substr(eq + 1)).second)
       throw ScenarioError("policy " + spec.name, "option \"" + item.substr(0, eq) + "\" given twice");
+    spec.keys.push_back(item.substr(0, eq));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }

@@ -22,7 +22,8 @@ namespace hublab {
 struct PolicySpec {
   std::string name;
   std::map<std::string, std::string> options;
-  std::string text;  // the specification as written; it labels results
+  std::vector<std::string> keys;  // the options' keys in the order written
+  std::string text;               // the specification as written; it labels results
 };
 
 // The grammar of a specification, parsed and written here only (front ends

@@ -33,7 +33,7 @@ const PolicyEntry* find_entry(const std::string& name) {
 std::vector<PolicyInfo> list_policies(const Scenario& scenario) {
   std::vector<PolicyInfo> out;
   for (const auto& e : entries()) {
-    const PolicySpec none{e.name, {}, e.name};
+    const PolicySpec none{e.name, {}, {}, e.name};
     PolicyOptions opts(none);
     const PolicyRecipe recipe = e.configure(opts, scenario);
     out.push_back({e.name, e.summary, recipe.reads_truth, opts.schema()});

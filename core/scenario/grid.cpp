@@ -20,7 +20,7 @@ HypothesisGrid::HypothesisGrid(const Scenario& scenario)
       values_(distinct_utility_values(levels_)) {
   for (const auto& lv : levels_) {  // validation keeps the values below 2^16
     auto& index = value_index_.emplace_back();
-    for (double x : lv) index.push_back(static_cast<std::uint16_t>(std::lower_bound(values_.begin(), values_.end(), x) - values_.begin()));
+    for (double x : lv) index.push_back(static_cast<ValueIndex>(std::lower_bound(values_.begin(), values_.end(), x) - values_.begin()));
   }
   std::size_t count = 1;
   for (const auto& lv : levels_) {

@@ -38,6 +38,10 @@ struct HubState {
 
 class HypothesisGrid {
  public:
+  // The index of a distinct utility value (utility_values); validation keeps their count within it.
+  using ValueIndex = std::uint16_t;
+  static constexpr std::size_t kMaxUtilityValues = 65535;
+
   // Builds the tables; the scenario must have passed validate_scenario().
   explicit HypothesisGrid(const Scenario& scenario);
 
@@ -71,7 +75,7 @@ class HypothesisGrid {
   // The distinct values among all items' levels, ascending (distinct_utility_values),
   // and the index among them of item i's level l.
   const std::vector<double>& utility_values() const { return values_; }
-  std::uint16_t value_index(int item, int level) const {
+  ValueIndex value_index(int item, int level) const {
     return value_index_[static_cast<std::size_t>(item)][static_cast<std::size_t>(level)];
   }
 
@@ -103,7 +107,7 @@ class HypothesisGrid {
   int num_arms_ = 0;
   std::vector<std::vector<double>> levels_;
   std::vector<double> values_;                            // distinct level values, ascending
-  std::vector<std::vector<std::uint16_t>> value_index_;  // [item][level]: its index in values_
+  std::vector<std::vector<ValueIndex>> value_index_;  // [item][level]: its index in values_
   std::vector<std::size_t> strides_;
   std::size_t plain_utility_vectors_ = 1;         // utility vectors, without beta profiles
   std::vector<std::vector<double>> beta_values_;  // [teacher]: candidates, or {beta} when known

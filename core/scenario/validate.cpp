@@ -84,8 +84,8 @@ void validate_grid(const Scenario& sc, const ValidationLimits& limits) {
     std::set<std::vector<double>> seen(sc.arm_distributions.begin(), sc.arm_distributions.end());
     if (seen.size() != sc.arm_distributions.size()) throw ScenarioError("grid.arm_distributions", "contains a distribution twice");
   }
-  if (grid_counts(sc).utility_values > 65535.0)
-    throw ScenarioError("grid.utility_levels", "more than 65,535 distinct utility values among the items' levels");
+  if (grid_counts(sc).utility_values > static_cast<double>(HypothesisGrid::kMaxUtilityValues))
+    throw ScenarioError("grid.utility_levels", "more than " + std::to_string(HypothesisGrid::kMaxUtilityValues) + " distinct utility values among the items' levels");
   check_belief_memory(belief_memory_bytes(sc), limits);
   if (grid_counts(sc).utility_vectors > 4.0e9)
     throw ScenarioError("grid.utility_levels", "more than 2^32 utility hypotheses (utility vectors times the unknown teachers' beta candidates)");

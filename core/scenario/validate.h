@@ -15,11 +15,16 @@ struct ValidationLimits {
   // hold much more.
   static constexpr std::uint64_t kNativeMemoryBytes = std::uint64_t(4) << 30;
   static constexpr std::uint64_t kBrowserMemoryBytes = std::uint64_t(1) << 30;
+  // The largest limit a user may ask for (1 TiB), in bytes and in MiB as options take it.
+  static constexpr std::uint64_t kMaxMemoryBytes = std::uint64_t(1) << 40;
+  static constexpr double kMaxMemoryMiB = static_cast<double>(kMaxMemoryBytes >> 20);
+  // The longest episode (every front end's step options).
+  static constexpr int kMaxSteps = 10'000'000;
   // Upper bound on the memory a run may take: the exact belief and its tables
   // when a scenario is loaded, the whole run's estimate when it starts.
   std::uint64_t memory_bytes = kNativeMemoryBytes;
   // Upper bound on the episode length.
-  int max_steps = 10'000'000;
+  int max_steps = kMaxSteps;
 };
 
 // Bytes held by what any run of `scenario` needs: the scenario's own tables as

@@ -8,7 +8,6 @@
 
 #include "api/episode_session.h"
 #include "cli/commands.h"
-#include "cli/validators.h"
 #include "cli/episode_request.h"
 #include "runner/parallel_episodes.h"
 
@@ -44,13 +43,8 @@ int bench(const BenchArgs& a) {
 void add_bench_command(CLI::App& app, Action& action) {
   static BenchArgs a;
   auto* cmd = app.add_subcommand("bench", "Time the decisions of one episode (tree queries/s); the wasm benchmark runs the same");
-  cmd->add_option("scenario", a.episode.scenario, "Preset name or scenario file")->capture_default_str();
-  cmd->add_option("-p,--policy", a.episode.policy, "Policy specification")->capture_default_str();
-  cmd->add_option("-t,--task", a.episode.task, "Task")->capture_default_str();
-  cmd->add_option("-s,--seed", a.episode.seed, "Master seed")->capture_default_str()->check(seed_up_to());
+  add_episode_options(*cmd, a.episode, false, false, "Timed steps");
   cmd->add_option("--warmup", a.warmup, "Untimed steps first")->capture_default_str()->check(CLI::Range(0, 1'000'000));
-  cmd->add_option("-n,--steps", a.episode.steps, "Timed steps")->capture_default_str()->check(CLI::Range(1, 1'000'000));
-  add_memory_limit_option(*cmd, a.episode.memory_limit);
   cmd->callback([&action] { action = [] { return bench(a); }; });
 }
 

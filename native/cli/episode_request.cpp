@@ -1,6 +1,7 @@
 #include "cli/episode_request.h"
 
 #include "cli/scenario_source.h"
+#include "cli/validators.h"
 
 namespace hublab::cli {
 
@@ -15,6 +16,20 @@ EpisodeRequest episode_request(const EpisodeArgs& a) {
   r.run = a.run;
   r.steps = a.steps;
   return r;
+}
+
+void add_episode_options(CLI::App& cmd, EpisodeArgs& a, bool scenario_required, bool with_run, const std::string& steps_help) {
+  auto* scenario = cmd.add_option("scenario", a.scenario, "Preset name or scenario file");
+  if (scenario_required) scenario->required();
+  else scenario->capture_default_str();
+  cmd.add_option("-p,--policy", a.policy, "Policy specification, e.g. naive:T=50,teacher=2")->capture_default_str();
+  cmd.add_option("-t,--task", a.task, "Task name or 1-based state index (default: the scenario's first task)")->capture_default_str();
+  cmd.add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->check(seed_up_to());
+  if (with_run)
+    cmd.add_option("--run", a.run, "Run index (with the seed and task it fixes the episode)")->capture_default_str()->check(integer_in(0, kMaxRunIndex));
+  auto* steps = cmd.add_option("-n,--steps", a.steps, steps_help)->check(CLI::Range(1, ValidationLimits::kMaxSteps));
+  if (a.steps > 0) steps->capture_default_str();
+  add_memory_limit_option(cmd, a.memory_limit);
 }
 
 }  // namespace hublab::cli

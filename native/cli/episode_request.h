@@ -23,4 +23,9 @@ struct EpisodeArgs {
 
 EpisodeRequest episode_request(const EpisodeArgs& args);
 
+// The options that fill `args` on `command`: the scenario (a positional
+// argument, required or not), -p, -t, -s, --run (with `with_run`), -n (its
+// help `steps_help`) and --memory-limit.
+void add_episode_options(CLI::App& command, EpisodeArgs& args, bool scenario_required, bool with_run, const std::string& steps_help);
+
 }  // namespace hublab::cli

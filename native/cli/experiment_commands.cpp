@@ -170,6 +170,9 @@ int merge(const MergeArgs& a) {
 // hublab cost-sweep (Appendix C): one experiment per multiplier of the
 // teachers' costs, each in its own folder (resumable like any experiment),
 // then the sweep's table, sweep.json and report.html.
+// The sweep's policies unless told otherwise.
+const std::vector<std::string> kCostSweepPolicies = {"ats", "ats-posterior", "myopic", "naive"};
+
 struct CostSweepArgs {
   ExperimentArgs base;
   std::vector<double> multipliers{0.0, 0.25, 0.5, 1.0, 2.0, 4.0};
@@ -183,7 +186,7 @@ int cost_sweep(CostSweepArgs a) {
   const Scenario sc = load_scenario(a.base.scenario, limits_from(a.base.memory_limit));
   if (a.base.costs.empty())  // Appendix C: teacher m costs m (1, 2, 3 for the three professors)
     for (int m = 0; m < sc.num_teachers(); ++m) a.base.costs.push_back(m + 1.0);
-  if (a.base.policies.empty()) a.base.policies = {"ats", "ats-posterior", "myopic", "naive"};
+  if (a.base.policies.empty()) a.base.policies = kCostSweepPolicies;
   std::vector<ExperimentConfig> configs;
   for (double m : a.multipliers) {  // every setting is checked before the first runs
     ExperimentArgs e = a.base;
@@ -212,60 +215,59 @@ int cost_sweep(CostSweepArgs a) {
   return 0;
 }
 
+// The options experiment and cost-sweep share, and the check between two of them.
+void add_run_options(CLI::App& cmd, ExperimentArgs& a, const std::string& out_help) {
+  cmd.add_option("scenario", a.scenario, "Preset name or scenario file")->required();
+  cmd.add_option("-t,--tasks", a.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
+  cmd.add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, kMaxRuns));
+  cmd.add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, ValidationLimits::kMaxSteps));
+  cmd.add_option("-s,--seed", a.seed, "Master seed: with the task and run it fixes each episode")->capture_default_str()->check(seed_up_to());
+  cmd.add_option("-j,--jobs", a.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  cmd.add_option("-o,--out", a.out, out_help);
+  cmd.add_flag("--resume", a.resume, "Continue an interrupted run from its results files");
+  cmd.add_flag("--force", a.force, "Start over, replacing existing results files");
+  cmd.add_flag("-q,--quiet", a.quiet, "No progress output");
+  add_memory_limit_option(cmd, a.memory_limit);
+}
+
+void check_resume_force(const ExperimentArgs& a) {
+  if (a.resume && a.force) throw CLI::ValidationError("--resume and --force exclude each other");
+}
+
 }  // namespace
 
 void add_experiment_commands(CLI::App& app, Action& action) {
   static ExperimentArgs a;
   auto* cmd = app.add_subcommand("experiment", "Run tasks x runs x policies on all cores, resumably, and summarise");
-  cmd->add_option("scenario", a.scenario, "Preset name or scenario file")->required();
+  add_run_options(*cmd, a, "Results folder (default: results/<scenario name>)");
   cmd->add_option("-p,--policies", a.policies, "Policy specifications (default: those of --suite)");
-  cmd->add_option("--suite", a.suite,
-                  "Named policy list: main (every algorithm of the paper, ats-posterior, myopic, oracle), baselines "
-                  "(with the original code's naive), selection (specific vs general, section 5.2), rollouts (Appendix B)")
-      ->capture_default_str()
-      ->check(CLI::IsMember([] {
-        std::vector<std::string> names;
-        for (const auto& suite : list_suites()) names.push_back(suite.name);
-        return names;
-      }()));
-  cmd->add_option("-t,--tasks", a.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
-  cmd->add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, 1'000'000));
-  cmd->add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, 10'000'000));
+  std::string suites = "Named policy list:";
+  std::vector<std::string> names;
+  for (const auto& suite : list_suites()) {
+    suites += (names.empty() ? " " : ", ") + suite.name + " (" + suite.summary + ")";
+    names.push_back(suite.name);
+  }
+  cmd->add_option("--suite", a.suite, suites)->capture_default_str()->check(CLI::IsMember(names));
   cmd->add_option("--hide-betas", a.hidden_betas,
                   "Hide every teacher's beta among these candidates (uniform prior; each true beta must be one): the agents "
                   "learn who is an expert. Results go to results/<scenario>-hidden-betas")
       ->expected(2, 64);
-  cmd->add_option("-s,--seed", a.seed, "Master seed: with the task and run it fixes each episode")->capture_default_str()->check(seed_up_to());
-  cmd->add_option("-j,--jobs", a.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
-  cmd->add_option("-o,--out", a.out, "Results folder (default: results/<scenario name>)");
   cmd->add_option("--shard", a.shard, "Run only part i of n (1-based) of the episodes")->capture_default_str();
-  cmd->add_flag("--resume", a.resume, "Continue an interrupted run from its results file");
-  cmd->add_flag("--force", a.force, "Start over, replacing an existing results file");
-  cmd->add_flag("-q,--quiet", a.quiet, "No progress output");
-  add_memory_limit_option(*cmd, a.memory_limit);
   cmd->callback([&action] {
-    if (a.resume && a.force) throw CLI::ValidationError("--resume and --force exclude each other");
+    check_resume_force(a);
     action = [] { return experiment(a); };
   });
 
   static CostSweepArgs c;
   auto* cs = app.add_subcommand("cost-sweep", "Appendix C: the experiment at each multiple of the teachers' costs, one folder each, and their sweep");
-  cs->add_option("scenario", c.base.scenario, "Preset name or scenario file")->required();
+  add_run_options(*cs, c.base, "Results folder (default: results/<scenario name>-cost-sweep)");
   cs->add_option("--multipliers", c.multipliers, "Cost multipliers")->capture_default_str()->expected(1, 64);
   cs->add_option("--costs", c.base.costs, "The teachers' costs before the multiplier (default: 1, 2, ..: teacher m costs m)")->expected(1, 64);
-  cs->add_option("-p,--policies", c.base.policies, "Policy specifications (default: ats ats-posterior myopic naive)");
-  cs->add_option("-t,--tasks", c.base.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
-  cs->add_option("-r,--runs", c.base.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, 1'000'000));
-  cs->add_option("-n,--steps", c.base.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, 10'000'000));
-  cs->add_option("-s,--seed", c.base.seed, "Master seed")->capture_default_str()->check(seed_up_to());
-  cs->add_option("-j,--jobs", c.base.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
-  cs->add_option("-o,--out", c.base.out, "Results folder (default: results/<scenario name>-cost-sweep)");
-  cs->add_flag("--resume", c.base.resume, "Continue an interrupted sweep");
-  cs->add_flag("--force", c.base.force, "Start over");
-  cs->add_flag("-q,--quiet", c.base.quiet, "No progress output");
-  add_memory_limit_option(*cs, c.base.memory_limit);
+  std::string policies;
+  for (const auto& p : kCostSweepPolicies) policies += (policies.empty() ? "" : " ") + p;
+  cs->add_option("-p,--policies", c.base.policies, "Policy specifications (default: " + policies + ")");
   cs->callback([&action] {
-    if (c.base.resume && c.base.force) throw CLI::ValidationError("--resume and --force exclude each other");
+    check_resume_force(c.base);
     action = [] { return cost_sweep(c); };
   });
 

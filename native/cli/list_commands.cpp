@@ -17,7 +17,7 @@ namespace hublab::cli {
 void add_memory_limit_option(CLI::App& command, double& mebibytes) {
   command.add_option("--memory-limit", mebibytes, "Largest memory a run may take (its estimate: hublab validate -p), in MiB")
       ->capture_default_str()
-      ->check(positive_up_to(kMaxMemoryLimitMiB, "MiB"));
+      ->check(positive_up_to(ValidationLimits::kMaxMemoryMiB, "MiB"));
 }
 
 ValidationLimits limits_from(double mebibytes) {
@@ -77,7 +77,7 @@ void add_list_commands(CLI::App& app, Action& action) {
   validate->add_option("files", files, "Scenario files or preset names")->required();
   add_memory_limit_option(*validate, validate_limit);
   validate->add_option("-p,--policy", validate_policies, "Also check these policies and print the memory a run of them needs");
-  validate->add_option("-n,--steps", validate_steps, "Steps of that run (default: the scenario's)")->check(CLI::Range(1, 10'000'000));
+  validate->add_option("-n,--steps", validate_steps, "Steps of that run (default: the scenario's)")->check(CLI::Range(1, ValidationLimits::kMaxSteps));
   validate->add_option("-j,--jobs", validate_jobs, "Episodes at once in that run")->capture_default_str()->check(CLI::Range(1, 4096));
   validate->callback([&action] {
     action = [] {

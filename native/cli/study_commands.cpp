@@ -12,13 +12,14 @@
 
 #include "api/version.h"
 #include "cli/commands.h"
-#include "runner/output_file.h"
 #include "cli/scenario_source.h"
 #include "cli/validators.h"
+#include "experiment/plan.h"
 #include "experiment/rationality_study.h"
 #include "report/report_html.h"
 #include "report/study_tables.h"
 #include "report/table.h"
+#include "runner/output_file.h"
 
 namespace hublab::cli {
 namespace {
@@ -103,8 +104,8 @@ void add_study_commands(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("rationality", "The paper's teacher-rationality estimation (section 4.2) against the rationality posterior");
   cmd->add_option("--betas", a.betas, "The teachers' true betas (the largest must be above 0)")->capture_default_str()->expected(1, 16)
       ->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("-n,--steps", a.steps, "Steps per run")->capture_default_str()->check(CLI::Range(1, 10'000'000));
-  cmd->add_option("-r,--runs", a.runs, "Runs (episodes) per setting")->capture_default_str()->check(CLI::Range(1, 1'000'000));
+  cmd->add_option("-n,--steps", a.steps, "Steps per run")->capture_default_str()->check(CLI::Range(1, ValidationLimits::kMaxSteps));
+  cmd->add_option("-r,--runs", a.runs, "Runs (episodes) per setting")->capture_default_str()->check(CLI::Range(1, kMaxRuns));
   cmd->add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->check(seed_up_to(~std::uint64_t(0)));
   cmd->add_flag("--sweep", a.sweep, "Also run beta pairs 0.01/1, 0.1/1, 0.5/2, 1/5 and 0/0.5/2 at 100, 300 and 1000 steps");
   cmd->add_option("-o,--out", a.out, "Results folder")->capture_default_str();

@@ -18,7 +18,5 @@ CLI::Validator integer_in(long long lo, long long hi);
 // A seed: digits only (strtoull would accept and wrap "-1"), at most `max`.
 CLI::Validator seed_up_to(std::uint64_t max = UINT64_MAX);
 
-// The largest --memory-limit, in MiB (1 TiB): beyond it the byte count would not be a sane request.
-inline constexpr double kMaxMemoryLimitMiB = 1024.0 * 1024.0;
 
 }  // namespace hublab::cli

@@ -168,7 +168,7 @@ TEST_CASE("policy specifications are parsed and written by one grammar, for the 
   CHECK(parsed["name"] == "naive");
   CHECK(parsed["options"] == nlohmann::ordered_json::parse(R"([{"key": "teacher", "value": "2"}, {"key": "T", "value": "50"}])"));
   CHECK(parse_spec_json("ats")["options"].empty());
-  for (const char* bad : {"", ":T=1", "naive:T", "naive:T=", "naive:=3", "naive:T=1,T=2", "naive:T=1,"}) {
+  for (const char* bad : {"", ":T=1", "naive:T", "naive:T=", "naive:=3", "naive:T=1,T=2", "naive:T=1,", "naive:T=1=2", "na=ive", "a,b:T=1"}) {
     INFO(bad);
     CHECK(parse_spec_json(bad)["ok"] == false);
   }

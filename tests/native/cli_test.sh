@@ -143,7 +143,7 @@ expect_error 2 "not 18446744073709551616" -- "$hublab" run fruit -s 184467440737
 "$hublab" run fruit -s 18446744073709551615 -n 2 >/dev/null && ok || fail "the largest seed is a seed"
 expect_error 2 "memory-limit: must be a number in (0, 1048576\] MiB, not nan" -- "$hublab" validate fruit.json --memory-limit nan
 expect_error 2 "not 1e30" -- "$hublab" experiment fruit --memory-limit 1e30 -o never
-expect_error 2 "run: must be an integer in \[0, 2147483647\], not -1" -- "$hublab" run fruit --run -1
+expect_error 2 "run: must be an integer in \[0, 1000000000\], not -1" -- "$hublab" run fruit --run -1
 # a rejected value's message is short (CLI11's own checks printed bounds of 300 digits)
 "$hublab" run fruit --memory-limit -5 -n 1 >/dev/null 2>err.txt
 grep -q "memory-limit: must be a number in (0, 1048576\] MiB, not -5" err.txt && [ "$(wc -c <err.txt)" -lt 200 ] && ok || fail "a short, readable range error"

@@ -44,7 +44,9 @@ for (const c of cases) {
         ep.advance(c.steps);
         // Every series the trace holds, from the series table: integers exactly, reals to 1e-12.
         const traced = ep.info.series.filter((d) => d.in_trace);
-        assert.ok(traced.length >= 13, 'the trace holds the step and the belief summary');
+        // And the trace holds nothing else: every key past the step's head is a traced series (or its group).
+        const declared = new Set(traced.map((d) => d.trace_group ?? d.name));
+        for (const n of native) for (const key of Object.keys(n)) if (!['t', 'action', 'action_name', 'observation'].includes(key)) assert.ok(declared.has(key), `trace key ${key}`);
         const data = Object.fromEntries(traced.map((d) => [d.name, ep.series(d.name)]));
         const [action, reward, expected] = ['action', 'reward', 'expected_reward'].map((name) => ep.series(name));
         native.forEach((n, i) => {

@@ -25,6 +25,7 @@ class HubExplorerElement extends HTMLElement {
   #observer = null;
   #view = null;
   #started = false;
+  #mount = null;   // the mount under way or done; a new one (or none) once the element leaves the page
 
   connectedCallback() {
     if (this.#started) return;
@@ -45,6 +46,7 @@ class HubExplorerElement extends HTMLElement {
     this.#view?.destroy();
     this.#view = null;
     this.#started = false;
+    this.#mount = null;   // a view still mounting sees this and destroys itself (#start)
   }
 
   // The view, once started (for scripts and tests).
@@ -53,6 +55,7 @@ class HubExplorerElement extends HTMLElement {
   async #start() {
     if (this.#started) return;
     this.#started = true;
+    const mount = (this.#mount = {});
     this.#observer.disconnect();
     addStyles();
     const [{ mountExplorer }, { readAttributes }] = await Promise.all([import('./lib/explorer.js'), import('./lib/params.js')]);
@@ -62,7 +65,12 @@ class HubExplorerElement extends HTMLElement {
     root.setAttribute('role', 'region');
     root.setAttribute('aria-label', this.getAttribute('label') ?? 'hublab explorer');
     this.replaceChildren(root);
-    this.#view = await mountExplorer(root, config, { problems, title: this.getAttribute('label') ?? 'hublab explorer', baseUrl: here.href });
+    const view = await mountExplorer(root, config, { problems, title: this.getAttribute('label') ?? 'hublab explorer', baseUrl: here.href });
+    if (this.#mount !== mount) {   // taken off the page while it was mounting
+      view.destroy();
+      return;
+    }
+    this.#view = view;
     const wanted = this.getAttribute('version');
     if (wanted && wanted !== this.#view.version) this.#view.notice(`This widget was made for hublab ${wanted}; the page loaded ${this.#view.version}.`);
     this.dispatchEvent(new CustomEvent('hub-explorer-ready', { bubbles: true }));

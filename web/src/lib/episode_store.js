@@ -12,12 +12,15 @@
 //   store.append(progress.policies);   // the worker's 'progress' message
 //   store.policy(0).column('mean_utility', 2)   // item 2's posterior mean, t = 0..t
 
+// The series a store keeps given the ones asked for: those and its own (the step codes, for the query counts).
+export const storedSeries = (keep) => [...new Set([...keep, 'code'])];
+
 // The teachers whose beta the agent does not know (it weighs candidates), in order.
 export const hiddenTeachers = (info) => (info?.beta_candidates ?? []).flatMap((c, m) => (c.length > 0 ? [m] : []));
 
 export function createEpisodeStore(info, labels, keep = []) {
   const widths = new Map(info.series.map((s) => [s.name, s.width]));
-  const kept = [...new Set([...keep, 'code'])];
+  const kept = storedSeries(keep);
   for (const name of kept) if (!widths.has(name)) throw new Error(`episode store: no series "${name}" (known: ${[...widths.keys()].join(', ')})`);
   const arms = info.arms.length;
   const teachers = info.teachers.length;

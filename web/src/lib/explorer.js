@@ -18,7 +18,7 @@ import { viewHtml } from './view.js';
 import { Figure } from './figure.js';
 import { MAX_POLICIES, MAX_SEED, PLOTS, toQuery, toAttributes } from './params.js';
 import { EPISODE_PLOTS, PLOT_NEEDS, SEEDS_PLOT } from './plots/index.js';
-import { createEpisodeStore } from './episode_store.js';
+import { createEpisodeStore, storedSeries } from './episode_store.js';
 import { meanBands } from './stats.js';
 import { ScenarioEditor } from './editor.js';
 import { renderPolicyPicker } from './options.js';
@@ -31,7 +31,7 @@ import { NO_PROBE } from './probe.js';
 
 export const DRAW_CHUNK = 2;   // figures drawn per task while playing (redraw's chunked mode)
 const DRAW_MS = 100;           // at most one frame per DRAW_MS: nobody sees 60 redraws a second of five plots
-const KEPT_SERIES = [...new Set([...PLOT_NEEDS, 'discounted_return', 'code'])];   // the plots', the scoreboard's, the query counts'
+const KEPT_SERIES = storedSeries([...PLOT_NEEDS, 'discounted_return']);   // the plots', the scoreboard's and the store's own
 
 export async function mountExplorer(root, config, options = {}) {
   const view = new Explorer(root, config, options);
@@ -53,14 +53,17 @@ export class Explorer {
     this.info = null;            // the open episodes' facts (the core's info)
     this.labels = [];            // the policies running, the oracle last
     this.specs = [];             // config.policies parsed by the core: [{name, options, text}]
-    this.pendingSpecs = null;    // the same with a policy's options changed, until the episodes open
+    this.pendingSpecs = null;    // the same with a policy's options changed, until the episodes of open #pendingSeq open
+    this.pendingSeq = 0;
+    this.openSeq = 0;            // the number of the last open sent (the worker's answers echo it)
     this.store = null;           // the episodes' series (episode_store.js)
     this.figures = {};           // plot key -> Figure
     this.playing = false;
     this.cursor = null;          // the step shown (null: the newest)
     this.seedRuns = null;        // many-seeds mode: per policy, the return curves of the seeds done
     this.pending = {};           // reply type -> [resolve], answered in order
-    this.draw = { pending: false, last: 0, tablesDue: false };
+    this.draw = { pending: false, last: 0, tablesDue: false, timer: 0, frame: 0 };   // the next frame's timer and animation frame
+    this.destroyed = false;
     root.classList.add('hx');
     root.innerHTML = viewHtml({ title });
     this.controls = new Controls(root, this, this.lifetime.signal);
@@ -203,8 +206,9 @@ export class Explorer {
           this.status(`Pick 1 to ${MAX_POLICIES} policies.`, true);
           return false;
         }
-        this.specs = names.map((n) => this.specs.find((s) => s.name === n) ?? { ok: true, name: n, options: [], text: n });
-        this.config.policies = this.specs.map((s) => s.text);
+        const chosen = names.map((n) => this.currentSpecs().find((s) => s.name === n) ?? { ok: true, name: n, options: [], text: n });
+        if (this.pendingSpecs) this.pendingSpecs = chosen;
+        else { this.specs = chosen; this.config.policies = chosen.map((s) => s.text); }
         this.renderPolicies();
         this.restart();
         return true;
@@ -212,11 +216,14 @@ export class Explorer {
       // The worker writes the specification with the core as it opens the episodes (worker.js);
       // the configuration and the URL take it when they open.
       onOptions: (spec) => {
-        this.pendingSpecs = this.specs.map((s) => (s.name === spec.name ? { ok: true, ...spec, text: null } : s));
+        this.pendingSpecs = this.currentSpecs().map((s) => (s.name === spec.name ? { ok: true, ...spec, text: null } : s));
         this.restart();
       },
     });
   }
+
+  // The policies as chosen: with an options change that has not opened yet, that one.
+  currentSpecs() { return this.pendingSpecs ?? this.specs; }
 
   // What becomes of a key pressed in the view (or, for the page's one view, on the page).
   shortcut(e) { this.controls.shortcut(e); }
@@ -262,8 +269,10 @@ export class Explorer {
     this.mark('open');
     this.status('Opening the episodes...');
     // A policy whose options changed goes as {name, options}: the worker writes its specification.
-    const policies = (this.pendingSpecs ?? this.specs).map((s) => s.text ?? { name: s.name, options: s.options });
-    this.channel.send({ type: 'open', config: { ...this.episodeConfig(), policies, series: KEPT_SERIES } });
+    const policies = this.currentSpecs().map((s) => s.text ?? { name: s.name, options: s.options });
+    this.openSeq += 1;
+    if (this.pendingSpecs) this.pendingSeq = this.openSeq;
+    this.channel.send({ type: 'open', seq: this.openSeq, config: { ...this.episodeConfig(), policies, series: KEPT_SERIES } });
   }
 
   restart() {
@@ -362,7 +371,7 @@ export class Explorer {
       case 'error':
         this.unmark();
         this.setPlaying(false);
-        this.pendingSpecs = null;   // the last good configuration stays
+        if (m.seq !== undefined && m.seq === this.pendingSeq) this.pendingSpecs = null;   // that change failed: the last good configuration stays
         this.status(m.message, true);
         break;
       default: break;
@@ -377,7 +386,7 @@ export class Explorer {
     const first = !this.info;
     this.info = m.info;
     this.labels = m.labels;
-    if (this.pendingSpecs) {   // the specifications the core wrote are the labels, in order, the oracle last
+    if (this.pendingSpecs && m.seq === this.pendingSeq) {   // the specifications the core wrote are the labels, in order, the oracle last
       this.specs = this.pendingSpecs.map((s, i) => ({ ...s, text: m.labels[i] }));
       this.config.policies = this.specs.map((s) => s.text);
       this.pendingSpecs = null;
@@ -451,7 +460,7 @@ export class Explorer {
     if (this.draw.pending) return;
     this.draw.pending = true;
     const wait = Math.max(0, DRAW_MS - (performance.now() - this.draw.last));
-    setTimeout(() => requestAnimationFrame(() => this.redraw(false, { chunked: this.playing })), wait);
+    this.draw.timer = setTimeout(() => { this.draw.frame = requestAnimationFrame(() => this.redraw(false, { chunked: this.playing })); }, wait);
   }
 
   // Draws every figure, the scoreboard and the planner view. With `chunked`
@@ -461,6 +470,7 @@ export class Explorer {
   // to 40 ms waiting for the compositor (Chromium's trace: "Commit"), a long
   // task that delays input.
   redraw(withTables = false, { chunked = false, then = null } = {}) {
+    if (this.destroyed) return;
     this.draw.last = performance.now();
     this.draw.pending = false;
     const steps = this.drawSteps();
@@ -479,7 +489,7 @@ export class Explorer {
     const run = (k) => {
       const end = Math.min(k + DRAW_CHUNK, steps.length);
       task(k, end);
-      if (end < steps.length) requestAnimationFrame(() => run(end));   // the next frame: each frame paints and commits only a few canvases
+      if (end < steps.length) this.draw.frame = requestAnimationFrame(() => { if (!this.destroyed) run(end); });   // the next frame: each frame paints and commits only a few canvases
     };
     run(0);
   }
@@ -586,6 +596,9 @@ export class Explorer {
   heapBytes() { return this.request('heap', 'heap').then((m) => m.bytes); }
 
   destroy() {
+    this.destroyed = true;
+    clearTimeout(this.draw.timer);
+    cancelAnimationFrame(this.draw.frame);
     this.lifetime.abort();
     this.editor?.destroy();
     for (const f of Object.values(this.figures)) f.destroy();

@@ -7,7 +7,7 @@
 // new since the last message, as typed arrays (transferred, not copied).
 //
 // Every message carries the session's `id`. In:
-//   {type: 'open', id, config: {scenario, task, seed, steps, policies: [spec | {name, options}], series?: [name]}}
+//   {type: 'open', id, seq, config: {scenario, task, seed, steps, policies: [spec | {name, options}], series?: [name]}}
 //                                      series: the ones to post (default: every series of the core's table)
 //   {type: 'run', id, stepsPerSecond}  (Infinity: as fast as possible)  | {type: 'speed', id, stepsPerSecond}
 //   {type: 'step', id} | {type: 'pause', id} | {type: 'close', id}
@@ -20,10 +20,10 @@
 //   {type: 'policies', id, scenario}   the policies and their option schemas for a scenario
 //   {type: 'parse', id, specs}         specifications parsed by the core's grammar (hub.parseSpec)
 // Out: {type: 'ready', version, presets, policies} (once, no id), and per id
-//   'opened' {info, labels} | 'progress' {t, done, policies: [{label, from, rows, events, insight}]}
+//   'opened' {seq, info, labels} | 'progress' {t, done, policies: [{label, from, rows, events, insight}]}
 //   | 'insight' {t, insights} | 'export' {format, files: [{label, text}]} | 'seed' {k, seeds, returns}
 //   | 'scenario' {scenario} | 'checked' {result} | 'heap' {bytes} | 'policies' {policies} | 'parsed' {specs}
-//   | 'error' {message, field}
+//   | 'error' {message, field, seq (an open's)}
 import { loadHublab } from '../wasm/hublab.mjs';
 
 const SLICE_MS = 30;
@@ -34,10 +34,10 @@ const sessions = new Map();   // id -> {episodes: [{label, episode, sent}], seri
 let timer = null;
 
 function post(message, transfer = []) { self.postMessage(message, transfer); }
-function fail(id, error) {
+function fail(id, error, seq = undefined) {
   const s = sessions.get(id);
   if (s) { s.running = false; s.seeds = null; }
-  post({ type: 'error', id, message: String(error?.message ?? error), field: error?.field ?? '' });
+  post({ type: 'error', id, seq, message: String(error?.message ?? error), field: error?.field ?? '' });
 }
 function freeAll(episodes) { for (const e of episodes) e.episode.free(); }
 function session(id) {
@@ -55,7 +55,7 @@ function specText(policy) {
 
 // The episodes of a configuration, the oracle last; on any error none stays open.
 function openEpisodes(config, seed = config.seed) {
-  const specs = [...config.policies.map(specText).filter((p) => p !== ORACLE), ORACLE];
+  const specs = labelsOf(config);
   const opened = [];
   try {
     for (const policy of specs) {
@@ -70,7 +70,7 @@ function openEpisodes(config, seed = config.seed) {
 
 // A new configuration replaces a session's episodes only once all of them
 // opened: on an error the page keeps its last good state.
-function open(id, config) {
+function open(id, config, seq) {
   const s = session(id);
   const opened = openEpisodes(config);
   freeAll(s.episodes);
@@ -78,7 +78,7 @@ function open(id, config) {
   s.series = config.series ?? SERIES;
   s.running = false;
   s.seeds = null;
-  post({ type: 'opened', id, info: opened[0].episode.info, labels: opened.map((e) => e.label) });
+  post({ type: 'opened', id, seq, info: opened[0].episode.info, labels: opened.map((e) => e.label) });
   report(id, s);
 }
 
@@ -91,6 +91,7 @@ function close(id) {
 }
 
 const allDone = (episodes) => episodes.every((e) => e.episode.done);
+const labelsOf = (config) => [...config.policies.map(specText).filter((p) => p !== ORACLE), ORACLE];
 
 // Everything new since the last report, per episode.
 function report(id, s) {
@@ -173,7 +174,14 @@ function exportFiles(s, format) {
 }
 
 const handlers = {
-  open: (id, m) => open(id, m.config),
+  // An open's answer (opened or error) carries its `seq`, so a view can tell which configuration it answers.
+  open: (id, m) => {
+    try {
+      open(id, m.config, m.seq);
+    } catch (error) {
+      fail(id, error, m.seq);
+    }
+  },
   run: (id, m) => { const s = session(id); s.stepsPerSecond = m.stepsPerSecond ?? Infinity; s.running = !allDone(s.episodes); s.nextDue = 0; },
   speed: (id, m) => { session(id).stepsPerSecond = m.stepsPerSecond; },
   pause: (id) => { session(id).running = false; },
@@ -188,7 +196,7 @@ const handlers = {
     const s = session(id);
     s.running = false;
     if (s.seeds?.episodes) freeAll(s.seeds.episodes);
-    const labels = [...m.config.policies.filter((p) => p !== ORACLE), ORACLE];
+    const labels = labelsOf(m.config);
     s.seeds = { config: m.config, seeds: m.seeds, k: 0, episodes: null, labels };
   },
   scenario: (id, m) => post({ type: 'scenario', id, scenario: hub.presetScenario(m.preset) }),
