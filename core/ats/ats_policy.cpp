@@ -129,11 +129,13 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
 // The most memory an AtsPolicy with options `o` takes over `steps` steps:
 // the tree at its largest (planner::tree_size_bound), its particle pool, and
 // one exact posterior per observation node when the leaves or rewards use them.
-double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discount, Selection selection, int steps) {
+double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discount, Selection selection, bool chooses_pairs, int steps) {
   const double gamma = o.planning_discount < 0 ? discount : o.planning_discount;
-  const int actions = static_cast<int>(g.arms + (selection == Selection::Specific ? g.teachers : 1.0));
-  // Expanding a pull creates one node per item; a query one per (pair, label), and per teacher under general selection.
-  const double query_outcomes = 2.0 * g.pairs * (selection == Selection::General ? g.teachers : 1.0);
+  const double pairs_per_query = chooses_pairs ? g.pairs : 1.0;  // HubModel's actions: a group of queries per teacher (or one), a query per pair
+  const int actions = static_cast<int>(g.arms + (selection == Selection::Specific ? g.teachers : 1.0) * pairs_per_query);
+  // Expanding a pull creates one node per item; a query one per (pair, label) (one pair when the agent chose it),
+  // and per teacher under general selection.
+  const double query_outcomes = 2.0 * (chooses_pairs ? 1.0 : g.pairs) * (selection == Selection::General ? g.teachers : 1.0);
   const planner::TreeSize t = planner::tree_size_bound(o.search, gamma, static_cast<int>(std::min(g.items, query_outcomes)),
                                                        static_cast<int>(std::min(std::max(g.items, query_outcomes), 1e9)), steps);
   const double tree = o.expected_backup ? search_bytes<planner::ExpectedBackup>(t, actions, o.search.reuse_tree)
@@ -158,8 +160,8 @@ PolicyEntry ats_entry(const char* name, const char* summary, const FamilyDefault
                              return std::make_unique<AtsPolicy>(ctx, with_clock);
                            },
                            selection, false};
-            r.memory_bytes = [o, g = grid_counts(sc), discount = sc.discount, selection](int steps) {
-              return ats_memory_bytes(o, g, discount, selection, steps);
+            r.memory_bytes = [o, g = grid_counts(sc), discount = sc.discount, selection, pairs = sc.query_choice == QueryChoice::Agent](int steps) {
+              return ats_memory_bytes(o, g, discount, selection, pairs, steps);
             };
             return r;
           }};

@@ -69,7 +69,7 @@ int EstimateThenPlanPolicy::act(const ProductBelief&) {
     const bool pull = rng_.below(2) == 0;
     if (pull) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(model_.num_arms())));
     const auto teacher = static_cast<int>(rng_.below(static_cast<std::uint64_t>(model_.num_teachers())));
-    return model_.query_action(teacher);
+    return model_.profile_query_action(teacher, rng_);
   }
   if (!planner_) estimate_and_plan();
   return planner_->act(*belief_);
@@ -134,7 +134,7 @@ PolicyEntry estimate_then_plan_policy_entry() {
             o.exploration_steps = opts.get_int("T", 50, 0, 100'000'000, "exploration steps before the betas are estimated");
             o.planner_name = opts.get_choice("plan", "myopic", {"myopic", "ats-posterior"}, "the planner of stage 3, at its defaults");
             const PolicyEntry inner = o.planner_name == "myopic" ? myopic_policy_entry() : ats_posterior_policy_entry();
-            const PolicySpec none{inner.name, {}, inner.name};
+            const PolicySpec none{inner.name, {}, {}, inner.name};
             PolicyOptions inner_options(none);
             o.planner = inner.configure(inner_options, sc);  // the estimated HUB has the same shape as `sc`
             PolicyRecipe r{[o](const PolicyContext& ctx) { return std::make_unique<EstimateThenPlanPolicy>(ctx, o); }};

@@ -9,7 +9,8 @@ namespace hublab {
 HubPlanningModel::HubPlanningModel(const HubModel& model, double planning_discount, double table_limit)
     : model_(model), discount_(planning_discount), arms_(model.num_arms()), items_(model.grid().num_items()),
       pairs_(static_cast<int>(model.scenario().query_profile.size())), teachers_(model.num_teachers()),
-      num_actions_(model.num_actions()), distributions_(model.grid().num_distributions()), general_(model.selection() == Selection::General) {
+      num_actions_(model.num_actions()), distributions_(model.grid().num_distributions()), general_(model.selection() == Selection::General),
+      chooses_pairs_(model.chooses_pairs()) {
   for (const auto& t : model.scenario().teachers) query_reward_.push_back(0.0 - t.cost);
   double c = 0.0;
   for (int q = 0; q < pairs_; ++q) pair_cdf_.push_back(c += model.query_pair_probability(q));

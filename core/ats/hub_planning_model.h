@@ -78,6 +78,7 @@ class HubPlanningModel {
   int arms_, items_, pairs_, teachers_, num_actions_;
   std::size_t distributions_;  // candidate distributions per arm
   bool general_;  // Selection::General: the query action's teacher is drawn
+  bool chooses_pairs_;  // QueryChoice::Agent: the query action names its pair
   std::vector<double> query_reward_;      // per teacher: minus its cost
   std::vector<double> item_probability_;  // [distribution][item]
   std::vector<double> pair_cdf_;
@@ -110,8 +111,10 @@ inline planner::Transition<HubPlanningModel::State, HubPlanningModel::Observatio
     const auto item = sample_cdf(dist_cdf_, dist * static_cast<std::size_t>(items_), static_cast<std::size_t>(items_), rng);
     return {s, static_cast<Observation>(item), arm_value(s, action)};
   }
-  const int teacher = general_ ? static_cast<int>(rng.below(static_cast<std::uint64_t>(teachers_))) : action - arms_;
-  const auto pair = static_cast<int>(sample_cdf(pair_cdf_, 0, pair_cdf_.size(), rng));
+  // Under query_choice "agent" the action names the pair (and, specific, the teacher) as HubModel lays them out.
+  const int query = action - arms_;
+  const int teacher = general_ ? static_cast<int>(rng.below(static_cast<std::uint64_t>(teachers_))) : chooses_pairs_ ? query / pairs_ : query;
+  const auto pair = chooses_pairs_ ? query % pairs_ : static_cast<int>(sample_cdf(pair_cdf_, 0, pair_cdf_.size(), rng));
   const Observation prefer_second = (teacher * pairs_ + pair) * 2 + 1;
   const int label = rng.bernoulli(answer_likelihood(utility_[s], prefer_second)) ? 1 : 0;
   return {s, prefer_second - 1 + label, query_reward_[static_cast<std::size_t>(teacher)]};

@@ -1,6 +1,7 @@
 #include "model/hub_model.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "scenario/scenario_error.h"
 
@@ -28,14 +29,28 @@ std::string HubModel::observation_text(const Observation& obs) const {
          sc.items[static_cast<std::size_t>(loser)];
 }
 
-int HubModel::query_action(int teacher) const {
-  return num_arms() + (selection_ == Selection::Specific ? teacher : 0);
+int HubModel::query_action(int teacher, int pair) const {
+  if ((pair >= 0) != chooses_pairs())
+    throw std::invalid_argument(chooses_pairs() ? "HubModel::query_action: the agent chooses the pair: name one"
+                                                : "HubModel::query_action: the query profile draws the pair");
+  const int group = selection_ == Selection::Specific ? teacher : 0;
+  return num_arms() + group * pairs_per_query() + (pair >= 0 ? pair : 0);
+}
+
+int HubModel::profile_query_action(int teacher, Rng& rng) const {
+  if (!chooses_pairs()) return query_action(teacher);
+  const auto pair = static_cast<int>(rng.categorical(pair_probabilities_));
+  return query_action(teacher, pair);
 }
 
 std::string HubModel::action_name(int action) const {
   if (is_arm(action)) return "pull " + scenario_->arms[static_cast<std::size_t>(action)];
-  if (selection_ == Selection::General) return "query";
-  return "ask " + scenario_->teachers[static_cast<std::size_t>(teacher_of(action))].name;
+  std::string name = selection_ == Selection::General ? "query" : "ask " + scenario_->teachers[static_cast<std::size_t>(teacher_of(action))].name;
+  if (const int q = pair_of(action); q >= 0) {
+    const auto& pair = scenario_->query_profile[static_cast<std::size_t>(q)];
+    name += ": " + scenario_->items[static_cast<std::size_t>(pair.first)] + " or " + scenario_->items[static_cast<std::size_t>(pair.second)] + "?";
+  }
+  return name;
 }
 
 void HubModel::check_action(int action, const std::string& field) const {
@@ -68,7 +83,7 @@ Observation HubModel::sample_observation(const HubState& s, int action, Rng& rng
   }
   obs.teacher = selection_ == Selection::General ? static_cast<int>(rng.below(static_cast<std::uint64_t>(num_teachers())))
                                                  : teacher_of(action);
-  obs.pair = static_cast<int>(rng.categorical(pair_probabilities_));
+  obs.pair = chooses_pairs() ? pair_of(action) : static_cast<int>(rng.categorical(pair_probabilities_));
   obs.label = rng.bernoulli(answer_probability(s.utility, obs.teacher, obs.pair, 1)) ? 1 : 0;
   return obs;
 }
@@ -82,6 +97,7 @@ double HubModel::observation_probability(const HubState& s, int action, const Ob
       obs.teacher >= num_teachers() || (obs.label != 0 && obs.label != 1))
     return 0.0;
   if (selection_ == Selection::Specific && obs.teacher != teacher_of(action)) return 0.0;
+  if (chooses_pairs() && obs.pair != pair_of(action)) return 0.0;
   return observation_prior(action, obs) * answer_probability(s.utility, obs.teacher, obs.pair, obs.label);
 }
 
@@ -93,6 +109,7 @@ double HubModel::answer_probability(std::size_t utility, int teacher, int pair, 
 double HubModel::observation_prior(int action, const Observation& obs) const {
   if (is_arm(action)) return 1.0;
   const double p_teacher = selection_ == Selection::General ? 1.0 / num_teachers() : 1.0;
+  if (chooses_pairs()) return obs.pair == pair_of(action) ? p_teacher : 0.0;  // the agent's pair, for sure
   return p_teacher * pair_probabilities_[static_cast<std::size_t>(obs.pair)];
 }
 
@@ -103,8 +120,10 @@ void HubModel::observations(int action, std::vector<Observation>& out) const {
   }
   const int first = selection_ == Selection::Specific ? teacher_of(action) : 0;
   const int last = selection_ == Selection::Specific ? first + 1 : num_teachers();
+  const int first_pair = chooses_pairs() ? pair_of(action) : 0;
+  const int last_pair = chooses_pairs() ? first_pair + 1 : static_cast<int>(pair_probabilities_.size());
   for (int t = first; t < last; ++t)
-    for (int q = 0; q < static_cast<int>(pair_probabilities_.size()); ++q)
+    for (int q = first_pair; q < last_pair; ++q)
       for (int label = 0; label < 2; ++label) out.push_back({-1, q, label, t});
 }
 

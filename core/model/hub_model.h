@@ -2,10 +2,13 @@
 // observation likelihoods.
 //
 // State: a grid state (HubState); it never changes (T(s, a) = s).
-// Actions: 0..K-1 pull arm k. Then, under specific selection, K + m queries
-// teacher m (one action per teacher); under general selection, action K is the
-// single query action and the answering teacher is drawn uniformly at random,
-// the observation saying who answered.
+// Actions: 0..K-1 pull arm k. Then the queries: under specific selection one
+// group per teacher m (it answers), under general selection one group whose
+// answering teacher is drawn uniformly at random, the observation saying who
+// answered. A group is one action when the query profile draws the pair
+// (query_choice "profile", the paper's HUB), or one action per profile pair
+// when the agent chooses it ("agent"): action K + g |Q| + q asks group g
+// about pair q.
 // Reward R(s, a): the arm's expected utility dot(u, d_k), or minus the query
 // cost of the teacher who answered.
 // Observation of an arm pull: an item i ~ d_k. Of a query: an ordered pair q
@@ -54,14 +57,23 @@ class HubModel {
 
   int num_arms() const { return scenario_->num_arms(); }
   int num_teachers() const { return scenario_->num_teachers(); }
-  int num_actions() const { return num_arms() + (selection_ == Selection::Specific ? num_teachers() : 1); }
+  int num_actions() const { return num_arms() + query_groups() * pairs_per_query(); }
   bool is_arm(int action) const { return action < num_arms(); }
+  // Whether the agent chooses the pair a query compares (QueryChoice::Agent).
+  bool chooses_pairs() const { return scenario_->query_choice == QueryChoice::Agent; }
   // The teacher a query action asks; -1 for arms and for the general query.
   int teacher_of(int action) const {
-    return is_arm(action) || selection_ == Selection::General ? -1 : action - num_arms();
+    return is_arm(action) || selection_ == Selection::General ? -1 : (action - num_arms()) / pairs_per_query();
   }
-  // The action that asks teacher m (specific selection) or the general query.
-  int query_action(int teacher) const;
+  // The pair a query action asks about; -1 for arms and when the profile draws it.
+  int pair_of(int action) const { return is_arm(action) || !chooses_pairs() ? -1 : (action - num_arms()) % pairs_per_query(); }
+  // The action that asks teacher m (specific selection; any m under general)
+  // about `pair` (needed, and only allowed, when the agent chooses pairs).
+  int query_action(int teacher, int pair = -1) const;
+  // A query of teacher m as the paper's HUB poses it: the profile's pair
+  // drawn by its weights when the agent chooses pairs (one draw from `rng`),
+  // no draw otherwise. The rule of the policies that do not choose pairs.
+  int profile_query_action(int teacher, Rng& rng) const;
   std::string action_name(int action) const;
   // An observation in words: the item drawn ("Theory"), or the answer
   // ("Professor 3: Theory > Benchmark", winner first).
@@ -83,10 +95,12 @@ class HubModel {
   // O(obs | s, a), including the query profile's and teacher choice's probability.
   double observation_probability(const HubState& s, int action, const Observation& obs) const;
   // The state-independent factor of O(obs | s, a): 1 for a pull; for a query,
-  // the pair's probability times the teacher's (1, or 1/M under general selection).
+  // the pair's probability (the profile's weight, or 1 for the pair the agent
+  // chose) times the teacher's (1, or 1/M under general selection).
   double observation_prior(int action, const Observation& obs) const;
   // Appends every observation `action` can produce: each item for a pull; each
-  // (teacher, pair, label) for a query, in that nesting order.
+  // (teacher, pair, label) for a query, in that nesting order (the agent's
+  // pair only, when it chooses).
   void observations(int action, std::vector<Observation>& out) const;
 
   // P(label | utility hypothesis, teacher, pair): the answer's likelihood alone, without the
@@ -102,6 +116,8 @@ class HubModel {
   std::shared_ptr<const HypothesisGrid> grid_;
   std::shared_ptr<const AnswerTable> answers_;  // refers to *grid_
   Selection selection_;
+  int query_groups() const { return selection_ == Selection::Specific ? num_teachers() : 1; }
+  int pairs_per_query() const { return chooses_pairs() ? static_cast<int>(pair_probabilities_.size()) : 1; }
   std::vector<double> pair_probabilities_;
 };
 

@@ -98,7 +98,7 @@ int NaivePolicy::act(const ProductBelief&) {
   if (steps_taken_ < options_.exploration_steps) {
     const bool pull = rng_.below(2) == 0;
     if (pull) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(model_.num_arms())));
-    return model_.query_action(options_.teacher);
+    return model_.profile_query_action(options_.teacher, rng_);
   }
   if (!estimated_) estimate();
   return exploit_arm_;
@@ -116,7 +116,7 @@ void NaivePolicy::estimate() {
     for (long s = 0; s < extra; ++s) {
       const bool pull = rng_.below(2) == 0;
       const int action = pull ? static_cast<int>(rng_.below(static_cast<std::uint64_t>(model_.num_arms())))
-                              : model_.query_action(options_.teacher);
+                              : model_.profile_query_action(options_.teacher, rng_);
       const Observation obs = model_.sample_observation(*truth_, action, rng_);
       data_.add(model_, action, obs, options_.teacher);
     }

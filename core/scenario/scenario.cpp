@@ -49,6 +49,7 @@ Scenario copy_without_generated_list(const Scenario& sc) {
   c.discount = sc.discount;
   c.steps = sc.steps;
   c.query_profile = sc.query_profile;
+  c.query_choice = sc.query_choice;
   c.utility_levels = sc.utility_levels;
   c.arm_resolution = sc.arm_resolution;
   if (sc.arm_resolution == 0) c.arm_distributions = sc.arm_distributions;

@@ -51,6 +51,13 @@ struct Prior {
   std::vector<std::vector<double>> arms;     // [arm][grid distribution]
 };
 
+// Who chooses the pair a query compares: drawn from the query profile (the
+// paper's HUB: a query action names a teacher only), or the agent's (a query
+// action names the teacher and one of the profile's pairs, in its order; the
+// profile's weights then play no part). The likelihood of an answer is the
+// same either way: only the actions, and the probability of the pair, differ.
+enum class QueryChoice { Profile, Agent };
+
 struct Scenario {
   std::string name;
   std::string description;
@@ -62,6 +69,7 @@ struct Scenario {
   // Ordered pairs with weights. Empty in a file means the default: uniform over
   // all ordered pairs of distinct items; parsing fills it in.
   std::vector<QueryPair> query_profile;
+  QueryChoice query_choice = QueryChoice::Profile;
   // Hypothesis grid: the utility levels of each item (strictly increasing), and
   // the candidate distributions shared by every arm (all points of the simplex
   // whose entries are multiples of 1 / arm_resolution, in lexicographic order,

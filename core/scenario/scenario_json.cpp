@@ -157,7 +157,7 @@ void read_query_profile(const json& q, Scenario& sc) {
 
 Scenario scenario_from_json(const json& doc, const ValidationLimits& limits) {
   require_keys(doc, "", {"name", "description", "items", "arms", "teachers", "discount", "steps", "query_profile",
-                         "grid", "prior", "truth", "tasks"});
+                         "query_choice", "grid", "prior", "truth", "tasks"});
   Scenario sc;
   if (doc.contains("name")) sc.name = string(doc["name"], "name");
   if (doc.contains("description")) sc.description = string(doc["description"], "description");
@@ -186,6 +186,11 @@ Scenario scenario_from_json(const json& doc, const ValidationLimits& limits) {
   if (doc.contains("steps")) sc.steps = integer(doc["steps"], "steps");
   if (sc.items.size() < 2) throw ScenarioError("items", "needs at least 2 entries");
   read_query_profile(doc.contains("query_profile") ? doc["query_profile"] : json("uniform"), sc);
+  if (doc.contains("query_choice")) {
+    const std::string choice = string(doc["query_choice"], "query_choice");
+    if (choice != "profile" && choice != "agent") throw ScenarioError("query_choice", "\"" + choice + "\" is not one of: profile, agent");
+    sc.query_choice = choice == "agent" ? QueryChoice::Agent : QueryChoice::Profile;
+  }
   read_grid(doc["grid"], sc, limits);
   if (doc.contains("prior")) read_prior(doc["prior"], sc);
   if (doc.contains("truth") && doc.contains("tasks")) throw ScenarioError("truth", "give either truth or tasks, not both");
@@ -231,6 +236,8 @@ json scenario_to_json(const Scenario& sc) {
   doc["query_profile"] = json::array();
   for (const auto& q : sc.query_profile)
     doc["query_profile"].push_back({{"pair", {sc.items[static_cast<std::size_t>(q.first)], sc.items[static_cast<std::size_t>(q.second)]}}, {"weight", q.weight}});
+  // Written only when not the default, so that results files of earlier builds still resume.
+  if (sc.query_choice == QueryChoice::Agent) doc["query_choice"] = "agent";
   json grid;
   grid["utility_levels"] = sc.utility_levels;
   if (sc.arm_resolution > 0) grid["arm_resolution"] = sc.arm_resolution;

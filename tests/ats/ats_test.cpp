@@ -93,9 +93,10 @@ double exact_q(const HubModel& m, const ProductBelief& b, int a, int d, int dept
   return q;
 }
 
-// Runs `check` on each small test HUB (irregular levels; hidden betas) under both selection modes.
+// Runs `check` on each small test HUB (irregular levels; hidden betas; the pairs the agent's to choose)
+// under both selection modes.
 void for_each_small_hub(const std::function<void(const HubModel&)>& check) {
-  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()})
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario(), testing::with_agent_choice(testing::hidden_beta_scenario())})
     for (Selection sel : {Selection::Specific, Selection::General}) {
       INFO(sc.name << (sel == Selection::General ? ", general selection" : ", specific selection"));
       const HubModel m(sc, sel);
@@ -183,7 +184,7 @@ TEST_CASE("history posteriors equal the product belief and give exact predictive
 }
 
 TEST_CASE("ats-posterior's root values equal the exact expectimax on a tiny HUB") {
-  for (const Scenario& sc : {tiny(), tiny_hidden_beta()})
+  for (const Scenario& sc : {tiny(), tiny_hidden_beta(), testing::with_agent_choice(tiny_hidden_beta())})
   for (int depth : {1, 2}) {
     const HubModel m(sc, Selection::Specific);
     INFO(sc.name << " depth " << depth);
@@ -200,7 +201,7 @@ TEST_CASE("ats-posterior's root values equal the exact expectimax on a tiny HUB"
       CHECK(r.visits > 0);
       if (exact_q(m, b, r.action, 0, depth, sc.steps) > exact_q(m, b, best, 0, depth, sc.steps)) best = r.action;
     }
-    CHECK(tree.actions.size() == 3);
+    CHECK(tree.actions.size() == static_cast<std::size_t>(m.num_actions()));
     CHECK(tree.tree_queries == 30000);
     CHECK(!tree.best_path.empty());
     CHECK(tree.best_path.size() <= static_cast<std::size_t>(depth));
@@ -209,7 +210,7 @@ TEST_CASE("ats-posterior's root values equal the exact expectimax on a tiny HUB"
 }
 
 TEST_CASE("myopic takes the action of the best exact one-step lookahead") {
-  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario()}) {
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::hidden_beta_scenario(), testing::with_agent_choice(testing::hidden_beta_scenario())}) {
   INFO(sc.name);
   const HubModel m(sc, Selection::Specific);
   MyopicPolicy myopic(PolicyContext{m, 1, 0, 20, nullptr, {}});

@@ -51,11 +51,13 @@ TEST_CASE("a teacher of unknown rationality answers with the state's beta: the t
   CHECK(m.observation_probability(other, m.query_action(0), {-1, 0, 1, 0}) == Approx(m.query_pair_probability(0) / (1.0 + std::exp(-3.0 * gap))));
 }
 
-TEST_CASE("observation probabilities sum to one for every state and action - both selection modes") {
-  const Scenario sc = testing::irregular_scenario();
+TEST_CASE("observation probabilities sum to one for every state and action - both selection modes, either query choice") {
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::with_agent_choice(testing::irregular_scenario())})
   for (Selection sel : {Selection::Specific, Selection::General}) {
+    INFO(sc.name);
     const HubModel m(sc, sel);
-    CHECK(m.num_actions() == (sel == Selection::Specific ? 5 : 3));
+    const int pairs = sc.query_choice == QueryChoice::Agent ? static_cast<int>(sc.query_profile.size()) : 1;
+    CHECK(m.num_actions() == 2 + (sel == Selection::Specific ? 3 : 1) * pairs);
     for (std::uint32_t u = 0; u < m.grid().num_utility_vectors(); ++u)
       for (std::uint32_t d = 0; d < m.grid().num_distributions(); ++d) {
         const HubState s{u, {d, 5 - d}};
@@ -69,8 +71,9 @@ TEST_CASE("observation probabilities sum to one for every state and action - bot
 }
 
 TEST_CASE("sampled observations follow observation_probability (5 standard errors)") {
-  const Scenario sc = testing::irregular_scenario();
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::with_agent_choice(testing::irregular_scenario())})
   for (Selection sel : {Selection::Specific, Selection::General}) {
+    INFO(sc.name);
     const HubModel m(sc, sel);
     const HubState s = m.grid().state_of(sc.tasks[0]);
     Rng rng(99);
@@ -103,6 +106,44 @@ TEST_CASE("rewards: expected arm utility - minus the answering teacher's cost") 
   CHECK(gen.step_reward(s, 2, Observation{-1, 0, 1, 1}) == -0.5);
   CHECK(spec.query_action(2) == 4);
   CHECK(gen.query_action(2) == 2);
+}
+
+TEST_CASE("when the agent chooses the pair, a query action names the teacher and the pair") {
+  const Scenario sc = testing::with_agent_choice(testing::irregular_scenario());
+  const HubModel spec(sc, Selection::Specific);
+  const HubModel gen(sc, Selection::General);
+  const int pairs = static_cast<int>(sc.query_profile.size());
+  // Action K + m |Q| + q asks teacher m about pair q; under general selection K + q.
+  for (int m = 0; m < 3; ++m)
+    for (int q = 0; q < pairs; ++q) {
+      const int a = spec.query_action(m, q);
+      CHECK(a == 2 + m * pairs + q);
+      CHECK(spec.teacher_of(a) == m);
+      CHECK(spec.pair_of(a) == q);
+      CHECK(gen.query_action(m, q) == 2 + q);
+      CHECK(gen.pair_of(2 + q) == q);
+      std::vector<Observation> out;
+      spec.observations(a, out);
+      REQUIRE(out.size() == 2);  // the two answers about the one pair
+      CHECK(out[0] == Observation{-1, q, 0, m});
+      CHECK(spec.observation_prior(a, out[1]) == 1.0);
+      CHECK(spec.observation_prior(a, Observation{-1, (q + 1) % pairs, 1, m}) == 0.0);
+    }
+  const auto& first = sc.query_profile[0];
+  CHECK(spec.action_name(spec.query_action(1, 0)) ==
+        "ask t2: " + sc.items[static_cast<std::size_t>(first.first)] + " or " + sc.items[static_cast<std::size_t>(first.second)] + "?");
+  CHECK(spec.pair_of(0) == -1);
+  CHECK_THROWS(spec.query_action(1));  // the pair must be named
+  CHECK_THROWS(HubModel(testing::irregular_scenario(), Selection::Specific).query_action(1, 0));  // and may not be, with the profile
+  // profile_query_action: the profile's rule, drawing the pair by its weights.
+  Rng rng(3);
+  std::vector<int> asked(static_cast<std::size_t>(pairs), 0);
+  const int n = 30000;
+  for (int k = 0; k < n; ++k) ++asked[static_cast<std::size_t>(spec.pair_of(spec.profile_query_action(2, rng)))];
+  for (int q = 0; q < pairs; ++q) {
+    const double p = spec.query_pair_probability(q);
+    CHECK(std::abs(asked[static_cast<std::size_t>(q)] - n * p) <= 5 * std::sqrt(n * p * (1 - p)));
+  }
 }
 
 TEST_CASE("the environment reports the drawn item's utility and the arm's expectation") {

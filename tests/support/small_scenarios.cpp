@@ -41,4 +41,10 @@ Scenario uniform_scenario() {
   })");
 }
 
+Scenario with_agent_choice(Scenario sc) {
+  sc.name += "-chosen-pairs";
+  sc.query_choice = QueryChoice::Agent;
+  return parse_scenario(scenario_to_json(sc).dump());  // through the file format, validated
+}
+
 }  // namespace hublab::testing

@@ -15,6 +15,9 @@ Scenario irregular_scenario();
 // The same grid with a uniform prior and profile.
 Scenario uniform_scenario();
 
+// `scenario` with the agent choosing each query's pair (query_choice "agent").
+Scenario with_agent_choice(Scenario scenario);
+
 // irregular_scenario() with two teachers of unknown rationality: t1's beta is
 // one of {0, 0.7, 3} (prior 1:2:1, truly 0.7), t0's one of {0, 5} (uniform,
 // truly 0); t2's stays known (2). 12 x 3 x 2 = 72 utility hypotheses, 2,592
