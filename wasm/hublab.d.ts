@@ -42,7 +42,7 @@ export interface EpisodeConfig {
 }
 
 export interface Insight {
-  kind: 'planner' | 'lookahead' | 'phase' | 'fixed';
+  kind: 'planner' | 'lookahead' | 'sampling' | 'phase' | 'fixed';
   summary: string;
   actions: { action: number; action_name: string; value: number; visits?: number }[];
   best_path?: { action: number; action_name: string }[];

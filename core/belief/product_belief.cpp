@@ -154,20 +154,34 @@ double ProductBelief::arm_value_sd(int arm) const {
   return std::sqrt(std::max(0.0, second - mean * mean));
 }
 
-Eigen::VectorXd ProductBelief::best_arm_probabilities() const {
-  const auto& grid = model_->grid();
-  const int k_arms = grid.num_arms();
+namespace {
+
+// For each utility hypothesis u of positive weight: visit(u, values, order)
+// with the candidate distributions' values under u and their order,
+// ascending. Under one u the arms' values are independent draws from these
+// values (each arm by its own weights): the sweeps below rest on that.
+template <class Visit>
+void for_each_sorted_values(const HypothesisGrid& grid, const Eigen::VectorXd& utility, Visit&& visit) {
   const auto nd = static_cast<Eigen::Index>(grid.num_distributions());
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(k_arms);
   std::vector<Eigen::Index> order(static_cast<std::size_t>(nd));
   Eigen::VectorXd values(nd);
-  std::vector<double> below(static_cast<std::size_t>(k_arms)), equal(static_cast<std::size_t>(k_arms));
-  std::vector<double> poly(static_cast<std::size_t>(k_arms) + 1), quotient(static_cast<std::size_t>(k_arms));
-  for (Eigen::Index u = 0; u < utility_.size(); ++u) {
-    if (utility_[u] == 0.0) continue;
+  for (Eigen::Index u = 0; u < utility.size(); ++u) {
+    if (utility[u] == 0.0) continue;
     values.noalias() = grid.distributions() * grid.utilities().row(u).transpose();
     for (Eigen::Index d = 0; d < nd; ++d) order[static_cast<std::size_t>(d)] = d;
     std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return values[a] < values[b]; });
+    visit(u, values, order);
+  }
+}
+
+}  // namespace
+
+Eigen::VectorXd ProductBelief::best_arm_probabilities() const {
+  const int k_arms = model_->grid().num_arms();
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(k_arms);
+  std::vector<double> below(static_cast<std::size_t>(k_arms)), equal(static_cast<std::size_t>(k_arms));
+  std::vector<double> poly(static_cast<std::size_t>(k_arms) + 1), quotient(static_cast<std::size_t>(k_arms));
+  for_each_sorted_values(model_->grid(), utility_, [&](Eigen::Index u, const Eigen::VectorXd& values, const std::vector<Eigen::Index>& order) {
     std::fill(below.begin(), below.end(), 0.0);
     for (std::size_t g = 0; g < order.size();) {
       // One group of tied values: [g, end).
@@ -213,8 +227,26 @@ Eigen::VectorXd ProductBelief::best_arm_probabilities() const {
       for (int k = 0; k < k_arms; ++k) below[static_cast<std::size_t>(k)] += equal[static_cast<std::size_t>(k)];
       g = end;
     }
-  }
+  });
   return out;
+}
+
+double ProductBelief::expected_best_value() const {
+  std::vector<double> below(static_cast<std::size_t>(model_->grid().num_arms()));
+  double total = 0.0;
+  for_each_sorted_values(model_->grid(), utility_, [&](Eigen::Index u, const Eigen::VectorXd& values, const std::vector<Eigen::Index>& order) {
+    std::fill(below.begin(), below.end(), 0.0);
+    double cdf_before = 0.0, mean = 0.0;  // P(max <= the last value passed), and E[max] so far
+    for (Eigen::Index d : order) {
+      for (std::size_t k = 0; k < below.size(); ++k) below[k] += arms_[k][d];
+      double cdf = 1.0;
+      for (double b : below) cdf *= b;
+      mean += values[d] * (cdf - cdf_before);
+      cdf_before = cdf;
+    }
+    total += utility_[u] * mean;
+  });
+  return total;
 }
 
 double ProductBelief::probability(const HubState& s) const {

@@ -70,6 +70,11 @@ class ProductBelief {
   // one linear factor per arm. Time |U| * D * (log D + K^2).
   Eigen::VectorXd best_arm_probabilities() const;
   static constexpr double kValueTieTolerance = 1e-9;
+  // E[max_k v_k]: the posterior mean of the best arm's value (what an agent
+  // that knew the state would earn per step). Exact: for each utility vector
+  // the arms' values are independent, so P(max <= x) = prod_k P(v_k <= x).
+  // Time |U| * D * (log D + K).
+  double expected_best_value() const;
 
   // Joint probability of one grid state.
   double probability(const HubState& s) const;

@@ -47,8 +47,10 @@ struct ActionInsight {
 
 // What a policy thought when it chose its last action.
 struct PolicyInsight {
-  // "planner" (a search tree), "lookahead" (myopic), "phase" (naive's explore
-  // then exploit), "fixed" (random and oracle: nothing to show).
+  // "planner" (a search tree), "lookahead" (myopic, kg: each action's value),
+  // "sampling" (ids: the probability of each action in the distribution it
+  // drew from), "phase" (naive's explore then exploit), "fixed" (random,
+  // thompson and oracle: nothing to show).
   std::string kind = "fixed";
   std::string summary;                 // one sentence in words, for people
   std::vector<ActionInsight> actions;  // the actions it valued (empty for "fixed")

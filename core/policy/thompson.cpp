@@ -10,13 +10,11 @@
 // here can learn the arms' distributions but never the items' utilities.
 #include <cmath>
 #include <memory>
-#include <span>
 #include <string>
 #include <vector>
 
 #include "policy/policy.h"
 #include "policy/policy_entry.h"
-#include "random/cumulative_draw.h"
 #include "random/rng.h"
 
 namespace hublab {
@@ -27,18 +25,9 @@ class ThompsonPolicy : public Policy {
   explicit ThompsonPolicy(const PolicyContext& ctx) : model_(ctx.model), rng_(ctx.seed) {}
 
   int act(const ProductBelief& belief) override {
-    const auto& grid = model_.grid();
-    const auto span_of = [](const Eigen::VectorXd& w) { return std::span<const double>(w.data(), static_cast<std::size_t>(w.size())); };
-    cdf_.clear();
-    append_running_sum(span_of(belief.utility_weights()), cdf_);
-    const std::size_t u = draw_cumulative(cdf_.data(), cdf_.size(), rng_);
+    const HubState drawn = belief.sample(rng_);
     values_.assign(static_cast<std::size_t>(model_.num_arms()), 0.0);
-    for (int k = 0; k < model_.num_arms(); ++k) {
-      cdf_.clear();
-      append_running_sum(span_of(belief.arm_weights(k)), cdf_);
-      const std::size_t d = draw_cumulative(cdf_.data(), cdf_.size(), rng_);
-      values_[static_cast<std::size_t>(k)] = grid.utilities().row(static_cast<Eigen::Index>(u)).dot(grid.distributions().row(static_cast<Eigen::Index>(d)));
-    }
+    for (int k = 0; k < model_.num_arms(); ++k) values_[static_cast<std::size_t>(k)] = model_.grid().arm_value(drawn, k);
     // The drawn state's best arms, within the belief's tie tolerance, and one of them uniformly.
     double best = values_[0];
     for (double v : values_) best = std::max(best, v);
@@ -62,7 +51,7 @@ class ThompsonPolicy : public Policy {
  private:
   const HubModel& model_;
   Rng rng_;
-  std::vector<double> cdf_, values_;
+  std::vector<double> values_;
   int last_arm_ = -1;
 };
 

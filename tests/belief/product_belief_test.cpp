@@ -118,6 +118,12 @@ void check_against(const ProductBelief& b, const BruteForce& bf) {
     CHECK(b.arm_value_mean(k) == Approx(mean).margin(tol));
     CHECK(b.arm_value_sd(k) == Approx(std::sqrt(std::max(0.0, second - mean * mean))).margin(1e-9));
   }
+  // The best arm's value in expectation (what knowing the state would earn).
+  CHECK(b.expected_best_value() == Approx(bf.expect([&](const HubState& s) {
+                                     double v = g.arm_value(s, 0);
+                                     for (int k = 1; k < g.num_arms(); ++k) v = std::max(v, g.arm_value(s, k));
+                                     return v;
+                                   })).margin(1e-12));
   // MAP state and entropy.
   std::size_t best = 0;
   double h = 0;

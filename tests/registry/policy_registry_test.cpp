@@ -170,6 +170,12 @@ TEST_CASE("every policy shows what it thinks through inspect()") {
         double best = -1e300;
         for (const auto& r : in.actions) best = std::max(best, r.value);
         CHECK(in.actions[static_cast<std::size_t>(a)].value >= best - 1e-9);
+      } else if (in.kind == "sampling") {
+        CHECK(in.actions.size() == static_cast<std::size_t>(m.num_actions()));
+        double total = 0.0;
+        for (const auto& r : in.actions) total += r.value;
+        CHECK(total == Approx(1.0));
+        CHECK(in.actions[static_cast<std::size_t>(a)].value > 0.0);  // drawn from it
       } else if (in.kind == "phase") {
         CHECK_THAT(in.summary, Catch::Contains(t < 3 ? "exploring" : "exploiting"));
       } else {
