@@ -26,7 +26,7 @@ AtsPolicy::AtsPolicy(const PolicyContext& ctx, AtsOptions options)
       estimator_(planning_, posteriors_.get(), options_.leaf),
       search_(options_.expected_backup ? make_search<planner::ExpectedBackup>(planning_, seeded(options_.search, ctx.seed))
                                        : make_search<planner::SampledBackup>(planning_, seeded(options_.search, ctx.seed))),
-      steps_(ctx.steps) {
+      repeated_(ctx.model), steps_(ctx.steps) {
   estimator_.set_exact_rewards(options_.exact_rewards);
   // The filter's own stream, so that the planner's draws do not depend on it.
   if (options_.filter_particles > 0) filter_ = std::make_unique<ParticleBelief>(ctx.model, options_.filter_particles, derive_seed(ctx.seed, {0xf1173e5ULL}));
@@ -38,6 +38,17 @@ int AtsPolicy::act(const ProductBelief& belief) {
   last_action_ = search_->plan(AtsRoots{planning_, filter_.get()}, estimator_);
   estimator_.end_search();
   last_search_ = search_->summary();
+  took_plan_ = false;
+  if (options_.repeats >= 2) {
+    const double gamma = options_.planning_discount < 0 ? model_.discount() : options_.planning_discount;
+    last_plan_ = repeated_.best_plan(belief, steps_ - step_, gamma, options_.repeats);
+    double best_q = -std::numeric_limits<double>::infinity();
+    for (const auto& r : last_search_.root) best_q = std::max(best_q, r.q);
+    if (last_plan_.action >= 0 && last_plan_.value > best_q) {
+      last_action_ = last_plan_.action;
+      took_plan_ = true;
+    }
+  }
   return last_action_;
 }
 
@@ -59,8 +70,16 @@ PolicyInsight AtsPolicy::inspect() const {
   in.tree_queries = last_search_.queries;
   in.observation_nodes = last_search_.observation_nodes;
   in.action_nodes = last_search_.action_nodes;
-  in.summary = "chose " + model_.action_name(last_action_) + " after " + std::to_string(last_search_.queries) + " simulations (" +
-               (options_.search.final_criterion == planner::FinalCriterion::MaxQ ? "highest Q" : "most visits") + ")";
+  if (took_plan_)
+    in.summary = "chose " + model_.action_name(last_action_) + ", the first of " + std::to_string(last_plan_.repeats) +
+                 " repeated questions then exploiting, worth " + std::to_string(last_plan_.value) + ": more than any root action's Q after " +
+                 std::to_string(last_search_.queries) + " simulations";
+  else
+    in.summary = "chose " + model_.action_name(last_action_) + " after " + std::to_string(last_search_.queries) + " simulations (" +
+                 (options_.search.final_criterion == planner::FinalCriterion::MaxQ ? "highest Q" : "most visits") + ")";
+  if (!took_plan_ && last_plan_.action >= 0)
+    in.summary += "; the best repeated plan (" + std::to_string(last_plan_.repeats) + " x " + model_.action_name(last_plan_.action) + ") was worth " +
+                  std::to_string(last_plan_.value);
   if (filter_)
     in.summary += "; root particles from a " + std::to_string(filter_->size()) + "-particle filter holding " +
                   std::to_string(filter_->distinct_states()) + " distinct states";
@@ -123,6 +142,11 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
                                          "root particles from the exact belief, or from the original code's bootstrap particle filter") == "particles";
   const int filter_size = opts.get_int("particles", 10'000, 1, 10'000'000, "belief=particles: the filter's size (the original's: 10,000)");
   o.filter_particles = particles ? filter_size : 0;
+  o.repeats = opts.get_int("repeats", 0, 0, 1024,
+                           "after each search, also value asking one question 2, 4, ... up to this many times then exploiting, and take "
+                           "its first question when worth more (0: off; docs/ATS.md)");
+  if (o.repeats >= 2 && !(o.leaf == LeafKind::Posterior && o.expected_backup))
+    throw ScenarioError(opts.field("repeats"), "needs rollout=posterior and backup=expected: the values compared must both be of the whole remaining episode");
   return o;
 }
 
@@ -145,6 +169,7 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discoun
     bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes, std::min(t.observation_nodes, t.action_nodes)) + 16.0 * steps;
   // The filter: each particle's state twice (resampling) and its cumulative weight.
   bytes += o.filter_particles * (2.0 * 4.0 * (1.0 + g.arms) + 8.0);
+  if (o.repeats >= 2) bytes += RepeatedQueries::memory_bytes(g, o.repeats);
   return bytes;
 }
 

@@ -12,6 +12,7 @@
 #include "ats/ats_search.h"
 #include "policy/policy.h"
 #include "policy/policy_entry.h"
+#include "policy/repeated_queries.h"
 
 namespace hublab {
 
@@ -30,6 +31,14 @@ struct AtsOptions {
   // particles (belief/particle_belief.h) instead of the exact belief; 0: the
   // exact belief. Leaf values that use posteriors still use exact ones.
   int filter_particles = 0;
+  // Repeated questions (docs/ATS.md, "Teachers of unknown rationality"):
+  // after each search, the best plan "ask one query action m times, m in {2,
+  // 4, ..., <= repeats}, then exploit" (policy/repeated_queries.h, valued
+  // exactly: counts beyond its work budget are left out) is compared with the
+  // search, and its first query taken when it is worth more than every root
+  // action's Q. Both are values of policies the agent can follow (with
+  // expected backups and posterior leaves), so the better is taken. 0 or 1: off.
+  int repeats = 0;
 };
 
 class AtsPolicy : public Policy {
@@ -49,6 +58,9 @@ class AtsPolicy : public Policy {
   std::unique_ptr<ParticleBelief> filter_;  // belief=particles only
   HubLeafEstimator estimator_;
   std::unique_ptr<AtsSearch> search_;  // POMCPOW under the chosen backup rule
+  RepeatedQueries repeated_;  // draws nothing: the plans are valued exactly
+  RepeatedQueries::Plan last_plan_;  // the last step's best repeated plan (action -1: none, or off)
+  bool took_plan_ = false;           // whether the last step took that plan's first query
   int steps_ = 0;
   int step_ = 0;
   int last_action_ = -1;

@@ -17,15 +17,18 @@
 // whose rationality is unknown says little, several say much: whether the
 // teacher is consistent), so nu is replaced by the best value per observation
 // of m observations of a, nu*(a) = max over m in {1, 2, 4, ..., <= R} of
-// nu_m(a) / m; nu_m for m > 1 is estimated from `samples` sequences of m
-// outcomes drawn from the posterior predictive (one state drawn per sequence,
-// then its outcomes; the policy's own random stream).
+// nu_m(a) / m; nu_m for m > 1 is exact for a query when the agent chooses the
+// pairs (the answers' count is binomial), and otherwise estimated from
+// `samples` sequences of m outcomes drawn from the posterior predictive (one
+// state drawn per sequence, then its outcomes; the policy's own random
+// stream): policy/repeated_queries.h.
 //
 // With repeat = 1, Q(a) differs from myopic's value by the same constant for
 // every action (myopic values the next belief at max_k mu_k times W): kg
 // decides as myopic does, which tests/policy/knowledge_gradient_test.cpp checks.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -34,6 +37,7 @@
 #include "belief/history_posteriors.h"
 #include "policy/policy.h"
 #include "policy/policy_entry.h"
+#include "policy/repeated_queries.h"
 #include "random/rng.h"
 
 namespace hublab {
@@ -47,7 +51,7 @@ struct KgOptions {
 class KnowledgeGradientPolicy : public Policy {
  public:
   KnowledgeGradientPolicy(const PolicyContext& ctx, KgOptions options)
-      : model_(ctx.model), options_(options), posteriors_(ctx.model), rng_(ctx.seed), steps_(ctx.steps) {}
+      : model_(ctx.model), options_(options), posteriors_(ctx.model), repeated_(ctx.model), rng_(ctx.seed), steps_(ctx.steps) {}
 
   int act(const ProductBelief& belief) override {
     posteriors_.reset(0, belief);
@@ -105,32 +109,21 @@ class KnowledgeGradientPolicy : public Policy {
   }
 
  private:
-  // max over m in {2, 4, ..., <= R} of nu_m(a) / m, nu_m from sampled sequences of m outcomes.
+  // max over m in {2, 4, ..., <= R} of nu_m(a) / m (nu_m exact or from sampled sequences: policy/repeated_queries.h).
   double best_value_per_observation(const ProductBelief& belief, int a, double now) {
-    std::vector<double>& after = scratch_after_;  // [m index]: sum over samples of max_k mu_k after m outcomes
-    std::vector<int> ms;
-    for (int m = 2; m <= options_.repeat; m *= 2) ms.push_back(m);
-    after.assign(ms.size(), 0.0);
-    for (int s = 0; s < options_.samples; ++s) {
-      const HubState state = belief.sample(rng_);
-      ProductBelief b = belief;
-      std::size_t next = 0;
-      for (int i = 1; i <= ms.back(); ++i) {
-        const Observation o = model_.sample_observation(state, a, rng_);
-        b.update(a, o);
-        if (i == ms[next]) after[next++] += b.arm_value_means().maxCoeff();
-      }
-    }
+    const std::vector<int> ms = doubling_counts(options_.repeat);
+    const std::vector<double> after = repeated_.expected_best_after(belief, a, ms, options_.samples, rng_);
     double best = -std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < ms.size(); ++j) best = std::max(best, (after[j] / options_.samples - now) / ms[j]);
+    for (std::size_t j = 0; j < ms.size(); ++j) best = std::max(best, (after[j] - now) / ms[j]);
     return best;
   }
 
   const HubModel& model_;
   KgOptions options_;
   HistoryPosteriors posteriors_;  // slot 0 the belief, slot 1 each one-outcome posterior in turn
+  RepeatedQueries repeated_;
   Rng rng_;
-  std::vector<double> q_, nu_, scratch_after_;
+  std::vector<double> q_, nu_;
   std::vector<Observation> outcomes_;
   int steps_ = 0;
   int step_ = 0;
@@ -148,8 +141,10 @@ PolicyEntry kg_policy_entry() {
             o.repeat = opts.get_int("repeat", 1, 1, 1024, "the most observations of one action valued together (1: KG; more: KG(*))");
             o.samples = opts.get_int("samples", 64, 1, 1'000'000, "repeat > 1: sequences of outcomes drawn per action");
             PolicyRecipe r{[o](const PolicyContext& ctx) { return std::make_unique<KnowledgeGradientPolicy>(ctx, o); }};
-            // Two posterior slots, and one belief copied per drawn sequence.
-            r.memory_bytes = [g = grid_counts(sc)](int) { return HistoryPosteriors::memory_bytes(g, 2, 0) + 8.0 * (g.utility_vectors + g.arms * g.distributions); };
+            // Two posterior slots, and the repeated observations' (one per observation of a sequence).
+            r.memory_bytes = [g = grid_counts(sc), repeat = o.repeat](int) {
+              return HistoryPosteriors::memory_bytes(g, 2, 0) + (repeat > 1 ? RepeatedQueries::memory_bytes(g, repeat) : 0.0);
+            };
             return r;
           }};
 }

@@ -1,0 +1,181 @@
+#include "policy/repeated_queries.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace hublab {
+namespace {
+
+// u_h . d_k for every utility hypothesis h (rows) and arm k (columns), d_k arm k's posterior mean distribution.
+Eigen::MatrixXd arm_values_by_hypothesis(const ProductBelief& belief) {
+  const int arms = belief.model().num_arms();
+  Eigen::MatrixXd d(belief.model().grid().num_items(), arms);
+  for (int k = 0; k < arms; ++k) d.col(k) = belief.mean_distribution(k);
+  return belief.model().grid().utilities() * d;
+}
+
+// C(m + t, t): the multisets of size <= m over t types.
+double multisets_up_to(int m, std::size_t t) {
+  double c = 1.0;
+  for (std::size_t i = 1; i <= t; ++i) c = c * (m + static_cast<double>(i)) / static_cast<double>(i);
+  return c;
+}
+
+}  // namespace
+
+RepeatedQueries::RepeatedQueries(const HubModel& model) : model_(model), posteriors_(model) {
+  const auto& grid = model.grid();
+  plain_key_.assign(grid.num_utility_vectors(), 0);
+  std::size_t stride = 1;
+  for (int i = 0; i < grid.num_items(); ++i) {
+    for (std::size_t h = 0; h < plain_key_.size(); ++h) plain_key_[h] += static_cast<std::size_t>(grid.level_of(h, i)) * stride;
+    stride *= grid.levels(i).size();
+  }
+  plain_vectors_ = stride;
+}
+
+double RepeatedQueries::memory_bytes(const GridCounts& grid, int max_repeats) {
+  const double groups = grid.utility_vectors;  // at most one per hypothesis
+  return HistoryPosteriors::memory_bytes(grid, max_repeats + 1.0, max_repeats) + 8.0 * grid.utility_vectors * (grid.arms + 2.0) +
+         8.0 * groups * (grid.arms + 2.0 * grid.pairs + max_repeats + 2.0) + 4.0 * groups * grid.max_beta_candidates;
+}
+
+std::vector<int> doubling_counts(int max_repeats) {
+  std::vector<int> out;
+  for (int m = 2; m <= max_repeats; m *= 2) out.push_back(m);
+  return out;
+}
+
+std::vector<RepeatedQueries::OutcomeType> RepeatedQueries::outcome_types(int action) const {
+  const auto& profile = model_.scenario().query_profile;
+  if (model_.chooses_pairs()) {
+    const auto& q = profile[static_cast<std::size_t>(model_.pair_of(action))];
+    return {{q.first, q.second, 1.0}, {q.second, q.first, 1.0}};
+  }
+  // (i, j) and (j, i) ask the same question: one pair, both weights.
+  std::map<std::pair<int, int>, double> pairs;
+  for (std::size_t q = 0; q < profile.size(); ++q)
+    pairs[std::minmax(profile[q].first, profile[q].second)] += model_.query_pair_probability(static_cast<int>(q));
+  std::vector<OutcomeType> types;
+  for (const auto& [pair, p] : pairs) {
+    types.push_back({pair.first, pair.second, p});
+    types.push_back({pair.second, pair.first, p});
+  }
+  return types;
+}
+
+bool RepeatedQueries::exact(int action, int m) const {
+  const int teacher = model_.teacher_of(action);
+  if (teacher < 0) return false;  // a pull, or a teacher drawn at random
+  const double groups = static_cast<double>(plain_vectors_) * static_cast<double>(model_.grid().beta_values(teacher).size());
+  return multisets_up_to(m, outcome_types(action).size()) * groups <= kExactWork;
+}
+
+std::vector<double> RepeatedQueries::expected_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts, int samples,
+                                                         Rng& rng) const {
+  for (std::size_t j = 0; j < counts.size(); ++j)
+    if (counts[j] < 1 || (j > 0 && counts[j] < counts[j - 1])) throw std::invalid_argument("RepeatedQueries: counts must be >= 1 and ascending");
+  std::vector<int> exact_counts, sampled_counts;
+  for (const int m : counts) (exact(action, m) ? exact_counts : sampled_counts).push_back(m);
+  const std::vector<double> e = exact_best_after(belief, action, exact_counts);
+  const std::vector<double> s = sampled_best_after(belief, action, sampled_counts, samples, rng);
+  std::vector<double> out;
+  std::size_t ie = 0, is = 0;
+  for (const int m : counts) out.push_back(exact(action, m) ? e[ie++] : s[is++]);
+  return out;
+}
+
+void RepeatedQueries::group(const ProductBelief& belief, int teacher, const std::vector<OutcomeType>& types) const {
+  const auto& grid = model_.grid();
+  const AnswerTable& answers = model_.answers();
+  const Eigen::VectorXd& w = belief.utility_weights();
+  const Eigen::MatrixXd values = arm_values_by_hypothesis(belief);
+  const std::size_t candidates = grid.beta_values(teacher).size();
+  group_of_key_.assign(plain_vectors_ * candidates, -1);
+  std::vector<std::size_t> first;  // a hypothesis of each group, for its answer probabilities
+  std::vector<double> sums;        // [group][arm]
+  for (Eigen::Index h = 0; h < w.size(); ++h) {
+    if (w[h] == 0.0) continue;
+    const auto v = static_cast<std::size_t>(h);
+    const std::size_t key = plain_key_[v] * candidates + static_cast<std::size_t>(grid.beta_level_of(v, teacher));
+    if (group_of_key_[key] < 0) {
+      group_of_key_[key] = static_cast<int>(first.size());
+      first.push_back(v);
+      sums.resize(sums.size() + static_cast<std::size_t>(values.cols()), 0.0);
+    }
+    double* row = sums.data() + static_cast<std::size_t>(group_of_key_[key]) * static_cast<std::size_t>(values.cols());
+    for (Eigen::Index k = 0; k < values.cols(); ++k) row[k] += w[h] * values(h, k);
+  }
+  const auto groups = static_cast<Eigen::Index>(first.size());
+  group_values_ = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(sums.data(), groups, values.cols());
+  group_probability_.resize(groups, static_cast<Eigen::Index>(types.size()));
+  for (Eigen::Index g = 0; g < groups; ++g)
+    for (std::size_t t = 0; t < types.size(); ++t)
+      group_probability_(g, static_cast<Eigen::Index>(t)) = answers.probability(first[static_cast<std::size_t>(g)], teacher, types[t].winner, types[t].loser, 0);
+}
+
+std::vector<double> RepeatedQueries::exact_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts) const {
+  std::vector<double> out(counts.size(), 0.0);
+  if (counts.empty()) return out;
+  const std::vector<OutcomeType> types = outcome_types(action);
+  group(belief, model_.teacher_of(action), types);
+  const int deepest = counts.back();
+  // Depth-first over multisets in non-decreasing type order, so that each is
+  // visited once: level n holds prod_t P_g(t)^(n_t) per group, and the
+  // coefficient multinomial(n; n_t) prod_t c_t^(n_t).
+  std::vector<Eigen::VectorXd> weight(static_cast<std::size_t>(deepest) + 1);
+  weight[0] = Eigen::VectorXd::Ones(group_values_.rows());
+  std::vector<int> of_type(types.size(), 0);
+  const auto visit = [&](const auto& self, int n, std::size_t from, double coefficient) -> void {
+    for (std::size_t j = 0; j < counts.size(); ++j)
+      if (counts[j] == n) out[j] += coefficient * (group_values_.transpose() * weight[static_cast<std::size_t>(n)]).maxCoeff();
+    if (n == deepest) return;
+    for (std::size_t t = from; t < types.size(); ++t) {
+      ++of_type[t];
+      weight[static_cast<std::size_t>(n) + 1] = weight[static_cast<std::size_t>(n)].cwiseProduct(group_probability_.col(static_cast<Eigen::Index>(t)));
+      self(self, n + 1, t, coefficient * (n + 1.0) / of_type[t] * types[t].pair_probability);
+      --of_type[t];
+    }
+  };
+  visit(visit, 0, 0, 1.0);
+  return out;
+}
+
+std::vector<double> RepeatedQueries::sampled_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts, int samples,
+                                                        Rng& rng) const {
+  std::vector<double> sum(counts.size(), 0.0);
+  if (counts.empty()) return sum;
+  if (samples < 1) throw std::invalid_argument("RepeatedQueries: samples must be >= 1");
+  for (int s = 0; s < samples; ++s) {
+    const HubState state = belief.sample(rng);
+    posteriors_.reset(0, belief);  // slot i: the posterior after i outcomes (reset frees the last sequence's factors)
+    std::size_t next = 0;
+    for (int i = 1; i <= counts.back(); ++i) {
+      const Observation o = model_.sample_observation(state, action, rng);
+      posteriors_.derive(i, i - 1, action, o);
+      while (next < counts.size() && counts[next] == i) sum[next++] += posteriors_.greedy_value(i);
+    }
+  }
+  for (double& x : sum) x /= samples;
+  return sum;
+}
+
+RepeatedQueries::Plan RepeatedQueries::best_plan(const ProductBelief& belief, int steps_left, double gamma, int max_repeats) const {
+  Plan best;
+  for (int a = model_.num_arms(); a < model_.num_actions(); ++a) {
+    std::vector<int> counts;
+    for (const int m : doubling_counts(max_repeats))
+      if (m < steps_left && exact(a, m)) counts.push_back(m);
+    const std::vector<double> after = exact_best_after(belief, a, counts);
+    for (std::size_t j = 0; j < counts.size(); ++j) {
+      const int m = counts[j];
+      const double v = -model_.query_cost(a) * discounted_steps(gamma, m) + std::pow(gamma, m) * after[j] * discounted_steps(gamma, steps_left - m);
+      if (v > best.value) best = {a, m, v};
+    }
+  }
+  return best;
+}
+
+}  // namespace hublab

@@ -1,0 +1,106 @@
+// The value of asking the same query action several times in a row and then
+// exploiting: what KG(*) values per observation and what ATS's repeats option
+// compares its search with.
+//
+// One answer of a teacher whose rationality is unknown says little; several
+// say much (whether the teacher is consistent), so the value of information of
+// a query is not concave in the number of answers (Frazier and Powell,
+// "Paradoxes in learning and the marginal value of information", Decision
+// Analysis 2010). The quantity here is
+//
+//   B_m(a) = E[ max_k E[u . d_k | belief, m answers of a] ]
+//
+// over the predictive distribution of the m answers, with d_k arm k's
+// posterior mean distribution (u and d are independent under the posterior).
+//
+// Exact enumeration. Given the utility hypothesis h, a query action's answers
+// are independent and identically distributed, and an answer is one of T
+// outcome types "i preferred to j", with probability c_ij P_h(i over j): c_ij
+// the chance that the pair asked is {i, j} (1 for the pair the agent chose,
+// else the profile's weights of (i, j) and (j, i)). The answers' order does
+// not change the posterior, so only the multiset n = (n_t) of outcome types
+// matters, with probability multinomial(m; n) prod_t (c_t P_h(t))^(n_t):
+//
+//   B_m(a) = sum_{|n| = m} max_k sum_h w_h multinomial(m; n) prod_t (c_t P_h(t))^(n_t) (u_h . d_k).
+//
+// Hypotheses that differ only in other teachers' betas answer alike, so they
+// are summed first (groups: the teacher's candidate beta and the utility
+// vector). The multisets of size <= m are C(m + T, T); a count is enumerated
+// when that times the groups is within kExactWork, else (and for arm pulls, or
+// a teacher drawn at random) B_m is estimated from `samples` sequences drawn
+// from the posterior predictive (one state drawn per sequence, then its m
+// outcomes) in the caller's random stream.
+#pragma once
+
+#include <limits>
+#include <vector>
+
+#include "belief/history_posteriors.h"
+#include "belief/product_belief.h"
+#include "model/hub_model.h"
+#include "random/rng.h"
+
+namespace hublab {
+
+class RepeatedQueries {
+ public:
+  explicit RepeatedQueries(const HubModel& model);
+
+  // Multisets times groups enumerated for one action and count at most.
+  static constexpr double kExactWork = 4e6;
+
+  // The bytes one takes for counts up to max_repeats: a posterior per answer of
+  // a sampled sequence, and the enumeration's sums (a row of arm values per
+  // group, at most the grid's |U|; a weight per group and level).
+  static double memory_bytes(const GridCounts& grid, int max_repeats);
+
+  // Whether B_m(action) is computed exactly for m answers.
+  bool exact(int action, int m) const;
+
+  // B_m(action) for each m of `counts` (each >= 1, ascending: sampled ones
+  // share their sequences). `samples` (>= 1) and `rng` serve the sampled
+  // estimates only; exact ones draw nothing.
+  std::vector<double> expected_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts, int samples,
+                                          Rng& rng) const;
+
+  // The best plan "ask query action a, m times, then exploit the posterior for
+  // the rest of the episode" over every query action and m in {2, 4, ..., <=
+  // max_repeats} valued exactly, as
+  //   V = -sum_{i < m} gamma^i c_a + gamma^m B_m(a) sum_{i < H - m} gamma^i
+  // with H = steps_left (m < H only). A plan of no queries at all is worth
+  // max_k E[u . d_k] sum_{i < H} gamma^i; both are values of policies the
+  // agent can follow. Sampled values are left out: their noise, maximised over
+  // actions and counts, overstates the best plan (docs/ATS.md measures it).
+  struct Plan {
+    int action = -1;  // the plan's query action; -1: none (max_repeats < 2, too few steps left, or nothing exact)
+    int repeats = 0;
+    double value = -std::numeric_limits<double>::infinity();
+  };
+  Plan best_plan(const ProductBelief& belief, int steps_left, double gamma, int max_repeats) const;
+
+ private:
+  // A query action's outcome types: the winner and loser and the chance c_t of the pair.
+  struct OutcomeType {
+    int winner, loser;
+    double pair_probability;
+  };
+  std::vector<OutcomeType> outcome_types(int action) const;
+  // Sums w_h (u_h . d_k) into the teacher's groups (group_values_) and their types' probabilities (group_probability_).
+  void group(const ProductBelief& belief, int teacher, const std::vector<OutcomeType>& types) const;
+  std::vector<double> exact_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts) const;
+  std::vector<double> sampled_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts, int samples,
+                                         Rng& rng) const;
+
+  const HubModel& model_;
+  std::vector<std::size_t> plain_key_;  // [h]: the index of its utility vector (the items' levels in mixed radix)
+  std::size_t plain_vectors_ = 1;
+  mutable HistoryPosteriors posteriors_;  // the sampled sequences' posteriors, slot i after i outcomes
+  // The enumeration's scratch: per group, sum_h w_h (u_h . d_k) (rows) and P_h(t) (rows, one column per type).
+  mutable Eigen::MatrixXd group_values_, group_probability_;
+  mutable std::vector<int> group_of_key_;
+};
+
+// 2, 4, 8, ... up to max_repeats (empty when max_repeats < 2).
+std::vector<int> doubling_counts(int max_repeats);
+
+}  // namespace hublab

@@ -1,0 +1,196 @@
+// The value of repeated questions (policy/repeated_queries.h): exact, with the
+// pair chosen or drawn, against every answer sequence enumerated; sampled (for
+// pulls), against the exact two-pull expectation within four standard errors;
+// the best plan against its formula; ATS's repeats option taking the plan
+// exactly when it beats the search.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "model/hub_model.h"
+#include "policy/repeated_queries.h"
+#include "registry/policy_registry.h"
+#include "scenario/scenario_error.h"
+#include "support/small_scenarios.h"
+
+using namespace hublab;
+
+namespace {
+
+// P(label | belief, teacher, pair) the slow way: over every utility hypothesis.
+double predictive(const HubModel& m, const ProductBelief& b, int teacher, int pair, int label) {
+  double p = 0.0;
+  for (Eigen::Index h = 0; h < b.utility_weights().size(); ++h)
+    p += b.utility_weights()[h] * m.answer_probability(static_cast<std::size_t>(h), teacher, pair, label);
+  return p;
+}
+
+// E[max_k mu_k after n answers of (teacher, pair)], every label sequence enumerated (2^n of them).
+double chosen_brute_force(const HubModel& m, const ProductBelief& b, int teacher, int pair, int n) {
+  if (n == 0) return b.arm_value_means().maxCoeff();
+  double mean = 0.0;
+  for (int label = 0; label < 2; ++label) {
+    const double p = predictive(m, b, teacher, pair, label);
+    if (p <= 0.0) continue;
+    ProductBelief next = b;
+    next.update_preference(teacher, pair, label);
+    mean += p * chosen_brute_force(m, next, teacher, pair, n - 1);
+  }
+  return mean;
+}
+
+// E[max_k mu_k after n answers of `teacher`, each pair drawn from the profile], every (pair, label) sequence enumerated.
+double drawn_brute_force(const HubModel& m, const ProductBelief& b, int teacher, int n) {
+  if (n == 0) return b.arm_value_means().maxCoeff();
+  double mean = 0.0;
+  for (int q = 0; q < static_cast<int>(m.scenario().query_profile.size()); ++q)
+    for (int label = 0; label < 2; ++label) {
+      const double p = m.query_pair_probability(q) * predictive(m, b, teacher, q, label);
+      if (p <= 0.0) continue;
+      ProductBelief next = b;
+      next.update_preference(teacher, q, label);
+      mean += p * drawn_brute_force(m, next, teacher, n - 1);
+    }
+  return mean;
+}
+
+ProductBelief some_evidence(const HubModel& m) {
+  ProductBelief b(m);
+  b.update_arm(0, 0);
+  b.update_arm(1, 2);
+  b.update_preference(0, 1, 0);
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("repeated answers are valued exactly, the pair chosen or drawn: only the multiset of answers matters") {
+  for (const bool chosen : {true, false}) {
+    const Scenario sc = chosen ? testing::with_agent_choice(testing::hidden_beta_scenario()) : testing::hidden_beta_scenario();
+    const HubModel m(sc, Selection::Specific);
+    const RepeatedQueries rq(m);
+    const ProductBelief b = some_evidence(m);
+    Rng unused(1);
+    const std::vector<int> counts = chosen ? std::vector<int>{1, 2, 3, 5} : std::vector<int>{1, 2, 3};
+    for (int a = m.num_arms(); a < m.num_actions(); ++a) {
+      INFO(m.action_name(a));
+      for (const int n : counts) REQUIRE(rq.exact(a, n));
+      const std::vector<double> got = rq.expected_best_after(b, a, counts, 1, unused);
+      for (std::size_t j = 0; j < counts.size(); ++j) {
+        const double expected = chosen ? chosen_brute_force(m, b, m.teacher_of(a), m.pair_of(a), counts[j]) : drawn_brute_force(m, b, m.teacher_of(a), counts[j]);
+        CHECK(got[j] == Approx(expected).epsilon(1e-12));
+      }
+    }
+  }
+}
+
+TEST_CASE("repeated pulls are valued by sampling, within four standard errors") {
+  const Scenario sc = testing::hidden_beta_scenario();
+  const HubModel m(sc, Selection::Specific);
+  const RepeatedQueries rq(m);
+  const ProductBelief b = some_evidence(m);
+  const int samples = 4000;
+  Rng rng(11);
+  for (int arm = 0; arm < m.num_arms(); ++arm) {
+    INFO("arm " << arm);
+    REQUIRE(!rq.exact(arm, 2));
+    // Exact: each item drawn from the arm's posterior predictive, twice.
+    double mean = 0.0, second = 0.0;
+    for (int i1 = 0; i1 < m.grid().num_items(); ++i1) {
+      const double p1 = b.mean_distribution(arm)[i1];
+      if (p1 <= 0.0) continue;
+      ProductBelief b1 = b;
+      b1.update_arm(arm, i1);
+      for (int i2 = 0; i2 < m.grid().num_items(); ++i2) {
+        const double p2 = b1.mean_distribution(arm)[i2];
+        if (p2 <= 0.0) continue;
+        ProductBelief b2 = b1;
+        b2.update_arm(arm, i2);
+        const double v = b2.arm_value_means().maxCoeff();
+        mean += p1 * p2 * v;
+        second += p1 * p2 * v * v;
+      }
+    }
+    const double se = std::sqrt(std::max(0.0, second - mean * mean) / samples);
+    const double got = rq.expected_best_after(b, arm, {2}, samples, rng)[0];
+    CHECK(std::abs(got - mean) <= 4.0 * se + 1e-12);
+  }
+}
+
+TEST_CASE("the best repeated plan is the best of its formula over actions and counts") {
+  const Scenario sc = testing::with_agent_choice(testing::hidden_beta_scenario());
+  const HubModel m(sc, Selection::Specific);
+  const RepeatedQueries rq(m);
+  const ProductBelief b = some_evidence(m);
+  Rng rng(3);
+  const double g = m.discount();
+  const int steps_left = 20;
+  const auto plan = rq.best_plan(b, steps_left, g, 5);
+  double best = -INFINITY;
+  int best_action = -1, best_m = 0;
+  for (int a = m.num_arms(); a < m.num_actions(); ++a) {
+    const std::vector<double> after = rq.expected_best_after(b, a, {2, 4}, 1, rng);
+    for (const int k : {2, 4}) {
+      const double v = -m.query_cost(a) * discounted_steps(g, k) + std::pow(g, k) * after[k == 2 ? 0 : 1] * discounted_steps(g, steps_left - k);
+      if (v > best) {
+        best = v;
+        best_action = a;
+        best_m = k;
+      }
+    }
+  }
+  CHECK(plan.action == best_action);
+  CHECK(plan.repeats == best_m);
+  CHECK(plan.value == Approx(best).epsilon(1e-12));
+  CHECK(rq.best_plan(b, steps_left, g, 1).action == -1);  // nothing to repeat
+  CHECK(rq.best_plan(b, 2, g, 8).action == -1);           // no plan of 2 questions fits 2 steps and leaves one to exploit
+  CHECK(rq.best_plan(b, 3, g, 8).repeats == 2);
+}
+
+TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root action") {
+  // Free questions and a long horizon, where two answers can be worth more than one.
+  Scenario sc = testing::with_agent_choice(testing::hidden_beta_scenario());
+  sc.discount = 0.999;
+  for (auto& t : sc.teachers) t.cost = 0.0;
+  const HubModel m(sc, Selection::Specific);
+  const int steps = 200;
+  const PolicyFactory plain(parse_policy_spec("ats-posterior:queries=2"), sc);
+  const PolicyFactory repeats(parse_policy_spec("ats-posterior:queries=2,repeats=4"), sc);
+  const RepeatedQueries rq(m);
+  ProductBelief b(m);
+  const HubState truth = m.grid().state_of(sc.tasks[0]);
+  Rng world(5);
+  auto p = plain.make(PolicyContext{m, 9, 0, steps, nullptr, {}});
+  auto r = repeats.make(PolicyContext{m, 9, 0, steps, nullptr, {}});
+  int took = 0, kept = 0;
+  // Two planner searches of 2 queries each: few enough that the repeated plan sometimes wins.
+  for (int step = 0; step < 12; ++step) {
+    const int a_plain = p->act(b);
+    const int a = r->act(b);
+    double best_q = -INFINITY;
+    for (const auto& x : p->inspect().actions) best_q = std::max(best_q, x.value);
+    const auto plan = rq.best_plan(b, steps - step, m.discount(), 4);
+    const bool take = plan.action >= 0 && plan.value > best_q;
+    CHECK(a == (take ? plan.action : a_plain));
+    (take ? took : kept)++;
+    // Both follow the same history (the plain policy's tree is rebuilt from it when its action differs).
+    const Observation o = m.sample_observation(truth, a, world);
+    b.update(a, o);
+    p->observe(a, o);
+    r->observe(a, o);
+  }
+  CHECK(took > 0);  // both branches are exercised here
+  CHECK(kept > 0);
+}
+
+TEST_CASE("ats repeats needs posterior leaves and expected backups") {
+  const Scenario sc = testing::hidden_beta_scenario();
+  try {
+    PolicyFactory(parse_policy_spec("ats:repeats=4"), sc);
+    FAIL("accepted");
+  } catch (const ScenarioError& e) {
+    CHECK(e.field().find("repeats") != std::string::npos);
+  }
+  CHECK_NOTHROW(PolicyFactory(parse_policy_spec("ats-posterior:repeats=4"), sc));
+}
