@@ -38,6 +38,7 @@ add_library(hublab_native STATIC
   report/summary_table.cpp
   report/sweep_report.cpp
   report/study_tables.cpp
+  report/teacher_study.cpp
   report/report_html.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/report_template.cpp
 )

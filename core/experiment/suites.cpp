@@ -8,7 +8,9 @@ std::vector<SuiteInfo> list_suites() {
   return {{"main", "every algorithm of the paper, ats-posterior, myopic, oracle"},
           {"baselines", "the baselines, with the original code's naive estimator and pooling"},
           {"selection", "specific vs general teacher selection (section 5.2)"},
-          {"rollouts", "the rollout policies of Appendix B"}};
+          {"rollouts", "the rollout policies of Appendix B"},
+          {"unknown-teachers", "a study of four experiments: betas known or hidden, questions drawn or chosen; the agents that weigh "
+                               "what answers say, the bandit baselines, estimate-then-plan, oracle"}};
 }
 
 std::vector<std::string> suite_policies(const Scenario& sc, const std::string& suite) {
@@ -25,6 +27,8 @@ std::vector<std::string> suite_policies(const Scenario& sc, const std::string& s
             "naive:T=50" + t + ",pool=1,estimator=original", "naive:T=100" + t + ",pool=1,estimator=original",
             "naive:T=200" + t + ",pool=1,estimator=original", "myopic", "oracle"};
   if (suite == "selection") return {"ats", "ats-general", "ats:gamma=1", "ats-general:gamma=1"};
+  if (suite == "unknown-teachers")
+    return {"ats-posterior", "myopic", "kg", "kg:repeat=8", "ids", "thompson", "estimate-then-plan", "oracle"};
   if (suite == "rollouts")
     return {"ats:rollout=best-arm", "ats:rollout=best-arm-particle", "ats:rollout=random-arm", "ats:rollout=random-action"};
   throw ScenarioError("--suite", "unknown suite \"" + suite + "\"");

@@ -14,7 +14,8 @@ struct SuiteInfo {
   std::string summary;
 };
 
-// main, baselines, selection, rollouts.
+// main, baselines, selection, rollouts, unknown-teachers (whose experiment
+// runs in four variants: native/cli's experiment command).
 std::vector<SuiteInfo> list_suites();
 
 // The policy specifications of `suite` for `scenario` (on paper-recommendation

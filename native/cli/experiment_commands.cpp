@@ -20,6 +20,7 @@
 #include "report/report_html.h"
 #include "report/summary_table.h"
 #include "report/sweep_report.h"
+#include "report/teacher_study.h"
 #include "runner/experiment_run.h"
 #include "scenario/scenario_error.h"
 #include "scenario/task_select.h"
@@ -51,6 +52,8 @@ struct ExperimentArgs {
   double cost_scale = 1.0;
   // Section 2 of issue 10: every teacher's beta hidden among these candidates (empty: known).
   std::vector<double> hidden_betas;
+  // The agent chooses each query's pair (scenario option query_choice "agent").
+  bool choose_questions = false;
 };
 
 // The default results folder's name for a scenario name: letters, digits,
@@ -83,6 +86,16 @@ void write_summary(const ExperimentConfig& cfg, const ExperimentSummary& summary
             << ", report: " << (dir / "report.html").string() << "\n";
 }
 
+// What a command of several experiments writes beside their folders, and prints: <stem>.json
+// (the data report.html draws), <stem>.md (its table) and report.html.
+void write_collection(const fs::path& dir, const std::string& stem, const nlohmann::ordered_json& doc, const std::string& markdown) {
+  write_file_atomically((dir / (stem + ".json")).string(), doc.dump(1) + "\n");
+  write_file_atomically((dir / (stem + ".md")).string(), markdown);
+  write_file_atomically((dir / "report.html").string(), report_html(nlohmann::json::parse(doc.dump())));
+  std::cout << "\n" << markdown << "\n" << stem << ": " << (dir / (stem + ".json")).string() << ", table: " << (dir / (stem + ".md")).string()
+            << ", report: " << (dir / "report.html").string() << "\n";
+}
+
 // Sets the teachers' costs to `costs` (if given), times `scale`.
 void scale_costs(Scenario& sc, const std::vector<double>& costs, double scale) {
   if (!costs.empty() && costs.size() != sc.teachers.size())
@@ -96,9 +109,9 @@ void scale_costs(Scenario& sc, const std::vector<double>& costs, double scale) {
 }
 
 // The experiment the options describe: the scenario with its costs and hidden betas, the tasks, the policies.
-ExperimentConfig experiment_config(const ExperimentArgs& a) {
+ExperimentConfig experiment_config(const ExperimentArgs& a, Scenario scenario) {
   ExperimentConfig cfg;
-  cfg.scenario = load_scenario(a.scenario, limits_from(a.memory_limit));
+  cfg.scenario = std::move(scenario);
   scale_costs(cfg.scenario, a.costs, a.cost_scale);
   if (!a.hidden_betas.empty()) {
     cfg.scenario = with_hidden_betas(cfg.scenario, a.hidden_betas);
@@ -106,6 +119,14 @@ ExperimentConfig experiment_config(const ExperimentArgs& a) {
       validate_scenario(cfg.scenario, limits_from(a.memory_limit));
     } catch (const ScenarioError& e) {  // said in the option's terms
       throw ScenarioError("--hide-betas", e.field() + ": " + e.reason());
+    }
+  }
+  if (a.choose_questions) {
+    cfg.scenario.query_choice = QueryChoice::Agent;
+    try {  // the larger action space must fit the memory limit too
+      validate_scenario(cfg.scenario, limits_from(a.memory_limit));
+    } catch (const ScenarioError& e) {
+      throw ScenarioError("--choose-questions", e.field() + ": " + e.reason());
     }
   }
   cfg.tasks = select_tasks(cfg.scenario, a.tasks);
@@ -116,9 +137,11 @@ ExperimentConfig experiment_config(const ExperimentArgs& a) {
   return cfg;
 }
 
+ExperimentConfig experiment_config(const ExperimentArgs& a) { return experiment_config(a, load_scenario(a.scenario, limits_from(a.memory_limit))); }
+
 // Runs the experiment the options describe into its folder; its summary once every episode is done
 // (nullopt for a shard, or when interrupted: then `status` is the exit status).
-std::optional<ExperimentSummary> run_into_folder(const ExperimentArgs& a, const ExperimentConfig& cfg, const fs::path& dir, int& status) {
+ExperimentRun experiment_run(const ExperimentArgs& a, const ExperimentConfig& cfg, const fs::path& dir) {
   ExperimentRun run;
   run.config = cfg;
   run.shard = parse_shard(a.shard);
@@ -129,6 +152,11 @@ std::optional<ExperimentSummary> run_into_folder(const ExperimentArgs& a, const 
   run.jobs = a.jobs;
   run.quiet = a.quiet;
   run.limits = limits_from(a.memory_limit);
+  return run;
+}
+
+std::optional<ExperimentSummary> run_into_folder(const ExperimentArgs& a, const ExperimentConfig& cfg, const fs::path& dir, int& status) {
+  const ExperimentRun run = experiment_run(a, cfg, dir);
   ExperimentOutcome out = run_experiment(run);
   status = 0;
   if (out.interrupted) {
@@ -145,7 +173,59 @@ std::optional<ExperimentSummary> run_into_folder(const ExperimentArgs& a, const 
   return summarize_experiment(cfg, std::move(out.records));
 }
 
+// The unknown-teachers study (--suite unknown-teachers): the experiment with
+// the betas known and hidden, the questions drawn and chosen, one folder per
+// variant (each resumable like any experiment) on the same tasks and seeds,
+// then study.json, study.md and report.html.
+int teacher_study(const ExperimentArgs& a) {
+  const Scenario base = load_scenario(a.scenario, limits_from(a.memory_limit));
+  const Scenario known = with_known_betas(base, {});
+  std::vector<double> candidates = a.hidden_betas;
+  if (candidates.empty()) {  // the scenario's own candidates when it hides the betas, else the true betas
+    for (const auto& t : base.teachers) candidates.insert(candidates.end(), t.beta_candidates.begin(), t.beta_candidates.end());
+    if (candidates.empty())
+      for (const auto& t : base.teachers) candidates.push_back(t.beta);
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    if (candidates.size() < 2) throw ScenarioError("--hide-betas", "every teacher has the same beta: give the candidates to hide it among");
+  }
+  const fs::path dir = a.out.empty() ? fs::path("results") / (folder_name(known.name) + "-unknown-teachers") : fs::path(a.out);
+  TeacherStudy study{&known, candidates, {}, a.runs, teacher_study_variants()};
+  std::vector<ExperimentConfig> configs;
+  for (const auto& v : study.variants) {  // every variant is checked before the first runs
+    ExperimentArgs e = a;
+    e.hidden_betas = v.hidden ? candidates : std::vector<double>{};
+    e.choose_questions = v.chosen;
+    try {  // said with the variant's name
+      configs.push_back(experiment_config(e, known));
+      check_experiment(experiment_run(a, configs.back(), dir / v.name));
+    } catch (const ScenarioError& err) {
+      throw ScenarioError(err.field(), "the " + v.name + " variant: " + err.reason());
+    }
+  }
+  study.policies = configs.front().policies;
+  if (std::find(study.policies.begin(), study.policies.end(), study.reference) == study.policies.end()) study.reference = study.policies.front();
+  for (std::size_t i = 0; i < study.variants.size(); ++i) {
+    const fs::path folder = dir / study.variants[i].name;
+    if (!a.quiet) std::cerr << "hublab: " << study.variants[i].name << " -> " << folder.string() << "\n";
+    int status = 0;
+    auto summary = run_into_folder(a, configs[i], folder, status);
+    if (!summary) return status;  // interrupted (--resume continues the study), or a shard
+    write_summary(configs[i], *summary, folder);
+    study.variants[i].summary = std::move(*summary);
+  }
+  std::ostringstream md;
+  print_teacher_study_table(md, study);
+  write_collection(dir, "study", teacher_study_json(study), md.str());
+  return 0;
+}
+
 int experiment(const ExperimentArgs& a) {
+  if (a.suite == "unknown-teachers") {
+    if (a.shard != "1/1") throw ScenarioError("--shard", "the unknown-teachers study runs whole: shard its variants as experiments");
+    if (a.choose_questions) throw ScenarioError("--choose-questions", "the unknown-teachers study runs questions drawn and chosen both");
+    return teacher_study(a);
+  }
   const ExperimentConfig cfg = experiment_config(a);  // everything is checked before anything is written
   const fs::path dir = a.out.empty() ? fs::path("results") / folder_name(cfg.scenario.name) : fs::path(a.out);
   int status = 0;
@@ -187,13 +267,14 @@ int cost_sweep(CostSweepArgs a) {
   if (a.base.costs.empty())  // Appendix C: teacher m costs m (1, 2, 3 for the three professors)
     for (int m = 0; m < sc.num_teachers(); ++m) a.base.costs.push_back(m + 1.0);
   if (a.base.policies.empty()) a.base.policies = kCostSweepPolicies;
+  const fs::path dir = a.base.out.empty() ? fs::path("results") / (folder_name(sc.name) + "-cost-sweep") : fs::path(a.base.out);
   std::vector<ExperimentConfig> configs;
   for (double m : a.multipliers) {  // every setting is checked before the first runs
     ExperimentArgs e = a.base;
     e.cost_scale = m;
     configs.push_back(experiment_config(e));
+    check_experiment(experiment_run(a.base, configs.back(), dir / multiplier_label(m)));
   }
-  const fs::path dir = a.base.out.empty() ? fs::path("results") / (folder_name(sc.name) + "-cost-sweep") : fs::path(a.base.out);
   CostSweep sweep{&sc, a.multipliers, a.base.costs, a.base.policies, a.base.runs, {}};
   for (std::size_t i = 0; i < a.multipliers.size(); ++i) {
     const fs::path folder = dir / multiplier_label(a.multipliers[i]);
@@ -204,14 +285,9 @@ int cost_sweep(CostSweepArgs a) {
     write_summary(configs[i], *summary, folder);
     sweep.summaries.push_back(std::move(*summary));
   }
-  const nlohmann::ordered_json doc = sweep_json(sweep);
   std::ostringstream md;
   print_sweep_table(md, sweep);
-  write_file_atomically((dir / "sweep.json").string(), doc.dump(1) + "\n");
-  write_file_atomically((dir / "sweep.md").string(), md.str());
-  write_file_atomically((dir / "report.html").string(), report_html(nlohmann::json::parse(doc.dump())));
-  std::cout << "\n" << md.str() << "\nsweep: " << (dir / "sweep.json").string() << ", table: " << (dir / "sweep.md").string()
-            << ", report: " << (dir / "report.html").string() << "\n";
+  write_collection(dir, "sweep", sweep_json(sweep), md.str());
   return 0;
 }
 
@@ -252,6 +328,8 @@ void add_experiment_commands(CLI::App& app, Action& action) {
                   "Hide every teacher's beta among these candidates (uniform prior; each true beta must be one): the agents "
                   "learn who is an expert. Results go to results/<scenario>-hidden-betas")
       ->expected(2, 64);
+  cmd->add_flag("--choose-questions", a.choose_questions,
+                "The agent chooses each query's pair among the query profile's (query_choice \"agent\")");
   cmd->add_option("--shard", a.shard, "Run only part i of n (1-based) of the episodes")->capture_default_str();
   cmd->callback([&action] {
     check_resume_force(a);

@@ -31,12 +31,36 @@ std::vector<PolicyFactory> factories_for(const ExperimentConfig& cfg) {
 
 }  // namespace
 
-ExperimentOutcome run_experiment(const ExperimentRun& run) {
-  const ExperimentConfig& cfg = run.config;
+namespace {
+
+int jobs_of(const ExperimentRun& run) { return run.jobs > 0 ? run.jobs : std::max(1u, std::thread::hardware_concurrency()); }
+
+void check_memory(const ExperimentRun& run, const std::vector<PolicyFactory>& factories, std::size_t todo, std::size_t in_shard) {
+  std::vector<const PolicyFactory*> policies;
+  for (const auto& f : factories) policies.push_back(&f);
+  check_run_memory(run.config.scenario, policies, run.config.steps, std::min<int>(jobs_of(run), std::max<std::size_t>(todo, 1)),
+                   static_cast<double>(in_shard), run.limits);
+}
+
+std::vector<PolicyFactory> checked_factories(const ExperimentConfig& cfg) {
   std::vector<std::string> sorted = cfg.policies;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) throw ScenarioError("--policies", "a policy is listed twice");
-  const auto factories = factories_for(cfg);
+  return factories_for(cfg);
+}
+
+}  // namespace
+
+void check_experiment(const ExperimentRun& run) {
+  std::size_t in_shard = 0;
+  const auto plan = plan_episodes(run.config);
+  for (std::size_t i = 0; i < plan.size(); ++i) in_shard += run.shard.contains(i);
+  check_memory(run, checked_factories(run.config), in_shard, in_shard);
+}
+
+ExperimentOutcome run_experiment(const ExperimentRun& run) {
+  const ExperimentConfig& cfg = run.config;
+  const auto factories = checked_factories(cfg);
   const nlohmann::json config_json = nlohmann::json::parse(config_to_json(cfg).dump());
   const fs::path& file = run.results;
 
@@ -66,13 +90,8 @@ ExperimentOutcome run_experiment(const ExperimentRun& run) {
     if (!done.count(key_of(cfg, plan[i]))) todo.push_back(plan[i]);
   }
 
-  const int jobs = run.jobs > 0 ? run.jobs : std::max(1u, std::thread::hardware_concurrency());
-  {
-    std::vector<const PolicyFactory*> policies;
-    for (const auto& f : factories) policies.push_back(&f);
-    check_run_memory(cfg.scenario, policies, cfg.steps, std::min<int>(jobs, std::max<std::size_t>(todo.size(), 1)),
-                     static_cast<double>(out.in_shard), run.limits);
-  }
+  const int jobs = jobs_of(run);
+  check_memory(run, factories, todo.size(), out.in_shard);
 
   const fs::path dir = file.parent_path();
   if (!dir.empty()) fs::create_directories(dir);

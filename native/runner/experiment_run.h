@@ -37,6 +37,12 @@ struct ExperimentOutcome {
   int interrupted = 0;                 // the signal that stopped the run (records hold what finished), or 0
 };
 
+// Throws ScenarioError (exit 2) for what run_experiment would refuse before
+// running an episode: a policy listed twice, a run too large for the memory
+// limit (sized as if none of the shard's episodes were done). For commands
+// that run several experiments, so that each is checked before the first runs.
+void check_experiment(const ExperimentRun& run);
+
 // Throws ScenarioError (exit 2) for bad input, before anything is written.
 ExperimentOutcome run_experiment(const ExperimentRun& run);
 

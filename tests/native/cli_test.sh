@@ -44,6 +44,20 @@ expect_error 2 "unknown policy" -- "$hublab" experiment fruit -p bogus -o exp_ba
 expect_error 2 "^hublab: error: --hide-betas: teachers\[0\].beta: the true beta must be one of beta_candidates" -- \
   "$hublab" experiment fruit --hide-betas 1 5 -o exp_hidden_bad
 [ ! -e exp_hidden_bad ] && ok || fail "a refused --hide-betas wrote its folder"
+# The unknown-teachers study: checked whole before anything is written.
+expect_error 2 "^hublab: error: --shard: the unknown-teachers study runs whole" -- \
+  "$hublab" experiment fruit --suite unknown-teachers --shard 1/2 -o study_bad
+expect_error 2 "^hublab: error: --choose-questions: the unknown-teachers study runs" -- \
+  "$hublab" experiment fruit --suite unknown-teachers --choose-questions -o study_bad
+expect_error 2 "^hublab: error: policy: the known-profile variant: the run needs about" -- \
+  "$hublab" experiment fruit --suite unknown-teachers -p myopic ats-posterior:max_nodes=100000000 --memory-limit 64 -o study_bad
+expect_error 2 "^hublab: error: policy ats.repeats: needs rollout=posterior" -- "$hublab" run fruit -p ats:repeats=4
+[ ! -e study_bad ] && ok || fail "a refused study wrote its folder"
+"$hublab" experiment fruit --suite unknown-teachers -p myopic oracle -r 1 -n 20 -o study -q >/dev/null &&
+  [ -s study/study.json ] && [ -s study/study.md ] && [ -s study/report.html ] && [ -s study/hidden-agent/summary.json ] &&
+  grep -q '"candidates":\[0.2,5\]\|"candidates": \[' study/study.json && ok || fail "the study writes its four variants and study.json"
+# --resume continues a study: every variant's episodes are kept.
+"$hublab" experiment fruit --suite unknown-teachers -p myopic oracle -r 1 -n 20 -o study -q --resume >/dev/null && ok || fail "a finished study resumes"
 "$hublab" experiment fruit --hide-betas 0.2 5 -p myopic -r 1 -n 20 -o exp_hidden -q >/dev/null &&
   grep -q '"true_beta_probability":\[\[' exp_hidden/episodes.jsonl && ok || fail "--hide-betas records the true betas' probabilities"
 [ ! -e exp_bad ] && ok || fail "a rejected experiment created its folder"

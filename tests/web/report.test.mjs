@@ -122,6 +122,41 @@ test('with --hide-betas the report plots the expert\'s share of queries and how 
   await close();
 });
 
+test('the unknown-teachers study runs four variants on the same tasks and reports them side by side', async () => {
+  const dir = path.join(out, 'study');
+  const r = spawnSync(cli, ['experiment', 'fruit', '--suite', 'unknown-teachers', '--hide-betas', '0.2', '1', '5', '-p', 'myopic', 'kg:repeat=4', 'oracle',
+    '-r', '2', '-n', '40', '-o', dir, '-q'], { encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+  const study = JSON.parse(fs.readFileSync(path.join(dir, 'study.json'), 'utf8'));
+  assert.equal(study.kind, 'unknown-teachers');
+  assert.deepEqual(study.variants.map((v) => v.name), ['known-profile', 'hidden-profile', 'known-agent', 'hidden-agent']);
+  assert.deepEqual(study.candidates, [0.2, 1, 5]);
+  // Each variant is its own experiment: its summary holds the study's numbers, and its scenario says what it varied.
+  for (const v of study.variants) {
+    const summary = JSON.parse(fs.readFileSync(path.join(dir, v.name, 'summary.json'), 'utf8'));
+    assert.equal(v.policies.myopic.discounted_return, summary.policies.myopic.metrics.discounted_return.mean, v.name);
+    const header = JSON.parse(fs.readFileSync(path.join(dir, v.name, 'episodes.jsonl'), 'utf8').split('\n')[0]);
+    assert.equal(header.config.scenario.query_choice ?? 'profile', v.chosen ? 'agent' : 'profile', v.name);
+    assert.equal(header.config.scenario.teachers.every((t) => Array.isArray(t.beta_candidates)), v.hidden, v.name);
+  }
+  // The known, drawn variant of the oracle is the reference only when ats-posterior is absent: here the first policy's.
+  assert.equal(study.reference, 'myopic');
+  assert.equal(study.variants[0].policies.myopic.ratio_to_reference, 1);
+  assert.equal(study.paired.length, 4 * 3, 'four comparisons per policy');
+  const { page, errors, close } = await newPage(env.browser);
+  await page.goto(pathToFileURL(path.join(dir, 'report.html')).href);
+  await page.waitForFunction(() => /variants\./.test(document.getElementById('report-status').textContent));
+  assert.equal(await page.locator('#report-title').textContent(), 'Unknown teachers: fruit');
+  const rows = await page.$$eval('#report-tables table:first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
+  assert.deepEqual(rows.map((row) => row[0]), ['myopic', 'kg:repeat=4', 'oracle']);
+  assert.equal(rows[1][2].split(' ')[0], study.variants[1].policies['kg:repeat=4'].discounted_return.toFixed(1));
+  for (const id of ['plot-study-truth-0', 'plot-study-share-0', 'plot-study-truth-1', 'plot-study-share-1'])
+    assert.equal(await page.$$eval(`#${id} canvas`, (c) => c.length), 1, id);
+  await page.screenshot({ path: shot('report-unknown-teachers.png'), fullPage: true });
+  assert.deepEqual(errors, []);
+  await close();
+});
+
 test('hublab rationality writes a report that plots both estimators\' errors', async () => {
   const dir = path.join(out, 'rationality');
   const r = spawnSync(cli, ['rationality', '--sweep', '-r', '6', '-o', dir, '-q'], { encoding: 'utf8' });

@@ -41,6 +41,17 @@
       }
       return;
     }
+    if (s.kind === 'unknown-teachers') {
+      for (const key of ['scenario', 'candidates', 'teachers', 'expert_teacher', 'policy_order', 'variants', 'paired']) if (!(key in s)) throw new Error(`study.${key}: is required`);
+      for (const [i, v] of s.variants.entries()) {
+        for (const key of ['name', 'hidden', 'chosen', 'policies']) if (!(key in v)) throw new Error(`study.variants[${i}].${key}: is required`);
+        for (const p of s.policy_order) {
+          if (!(p in v.policies)) throw new Error(`study.variants[${i}].policies["${p}"]: is required`);
+          for (const key of ['discounted_return', 'se', 'queries_per_episode', 'expert_share']) if (!(key in v.policies[p])) throw new Error(`study.variants[${i}].policies["${p}"].${key}: is required`);
+        }
+      }
+      return;
+    }
     if (s.kind === 'cost-sweep') {
       for (const key of ['scenario', 'multipliers', 'base_costs', 'teachers', 'policies']) if (!(key in s)) throw new Error(`sweep.${key}: is required`);
       for (const [name, p] of Object.entries(s.policies)) {
@@ -130,6 +141,42 @@
     status(`${names.length} policies, ${x.length} multipliers.`);
   }
 
+  // The unknown-teachers study (hublab experiment --suite unknown-teachers): betas known or hidden, questions drawn or chosen.
+  function renderStudy(s, source) {
+    const names = s.policy_order;
+    const variants = s.variants;
+    const pct = (x) => (x === null || x === undefined ? '-' : `${(100 * x).toFixed(0)}%`);
+    $('#report-title').textContent = `Unknown teachers: ${s.scenario}`;
+    $('#report-meta').textContent = `${s.tasks} task${s.tasks === 1 ? '' : 's'} x ${s.runs} runs x ${s.steps} steps per variant, the same tasks and seeds in each; ` +
+      `hidden betas among ${s.candidates.join(', ')}; the expert is ${s.expert_teacher}${s.hublab_version ? `; hublab ${s.hublab_version}` : ''}. From ${source}.`;
+    $('#report-smooth').parentElement.hidden = true;
+    const head = ['policy', ...variants.map((v) => v.name)];
+    table(`Mean discounted return +- SE over task means, and its share of ${s.reference}'s with betas known and questions drawn`, head,
+      names.map((p) => [p, ...variants.map((v) => {
+        const x = v.policies[p];
+        return `${num(x.discounted_return, 1)} +- ${num(x.se, 1)}${x.ratio_to_reference === null ? '' : ` (${num(x.ratio_to_reference)})`}`;
+      })]));
+    table('Queries per episode, and the share of them the expert answered (all; after step 100)', head,
+      names.map((p) => [p, ...variants.map((v) => `${num(v.policies[p].queries_per_episode, 1)}: ${pct(v.policies[p].expert_share)}; ${pct(v.policies[p].expert_share_after_100)}`)]));
+    const hidden = variants.filter((v) => v.hidden);
+    table(`P(the expert's true beta) at the last step`, ['policy', ...hidden.map((v) => v.name)],
+      names.map((p) => [p, ...hidden.map((v) => num(v.policies[p].true_beta_probability_final))]));
+    table('Paired by task: discounted return, a - b (mean +- SE; tasks where a is better)', ['policy', 'a - b', 'difference', 'a better'],
+      s.paired.map((d) => [d.policy, `${d.a} - ${d.b}`, `${d.mean >= 0 ? '+' : ''}${num(d.mean, 1)} +- ${num(d.se, 1)}`, `${d.a_better}/${d.n_tasks}`]), 2);
+    const expert = s.teachers.indexOf(s.expert_teacher);
+    const asks = (p) => variants.some((v) => v.policies[p].queries_per_episode > 0);
+    for (const [k, v] of hidden.entries()) {
+      const drawn = names.filter((p) => v.policies[p].curves && asks(p));
+      if (!drawn.length) continue;
+      const t = v.policies[drawn[0]].curves.t;
+      linePlot(figure(`${v.name}: P(${s.expert_teacher}'s true beta) over the episode`, `plot-study-truth-${k}`), t,
+        drawn.map((p) => ({ label: p, values: v.policies[p].curves.true_beta_probability[expert] })), 'probability');
+      linePlot(figure(`${v.name}: the expert's share of the queries asked so far`, `plot-study-share-${k}`), t,
+        drawn.map((p) => ({ label: p, values: v.policies[p].curves.expert_share_so_far })), 'share');
+    }
+    status(`${names.length} policies, ${variants.length} variants.`);
+  }
+
   // The teacher-rationality study (hublab rationality, section 4.2): the paper's estimator against the posterior.
   function renderRationality(s, source) {
     $('#report-title').textContent = 'Teacher rationality estimation (the paper\'s section 4.2)';
@@ -179,6 +226,7 @@
     $('#report-smooth').parentElement.hidden = false;
     if (s.kind === 'cost-sweep') return renderSweep(s, source);
     if (s.kind === 'rationality') return renderRationality(s, source);
+    if (s.kind === 'unknown-teachers') return renderStudy(s, source);
     // The experiment's own order (its config), not the JSON object's.
     const names = (s.config?.policies ?? []).filter((p) => p in s.policies);
     for (const p of Object.keys(s.policies)) if (!names.includes(p)) names.push(p);
