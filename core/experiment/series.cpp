@@ -55,7 +55,7 @@ const std::vector<SeriesSpec> kSeries = {
        for (const auto& m : v.belief.item_marginals) put(out, m);
      }},
     {"true_beta_probability", SeriesType::Real, SeriesShape::PerTeacher,
-     "posterior probability of each teacher's true beta (1 when its beta is known)", false, TraceWhen::Always, nullptr,
+     "posterior probability of each teacher's true beta (1 when its beta is known)", true, TraceWhen::Always, nullptr,
      [](const StepView& v, std::vector<double>& out) {
        for (int m = 0; m < v.episode.model().num_teachers(); ++m) put(out, v.episode.true_beta_probability(m));
      }},

@@ -9,8 +9,8 @@ std::vector<SuiteInfo> list_suites() {
           {"baselines", "the baselines, with the original code's naive estimator and pooling"},
           {"selection", "specific vs general teacher selection (section 5.2)"},
           {"rollouts", "the rollout policies of Appendix B"},
-          {"unknown-teachers", "a study of four experiments: betas known or hidden, questions drawn or chosen; the agents that weigh "
-                               "what answers say, the bandit baselines, estimate-then-plan, oracle"}};
+          {"unknown-teachers", "a study of four experiments: betas known or hidden, questions drawn or chosen; ats-posterior with and "
+                               "without repeated questions, myopic, the bandit baselines (kg, KG(*), ids, thompson), estimate-then-plan, oracle"}};
 }
 
 std::vector<std::string> suite_policies(const Scenario& sc, const std::string& suite) {
@@ -28,7 +28,7 @@ std::vector<std::string> suite_policies(const Scenario& sc, const std::string& s
             "naive:T=200" + t + ",pool=1,estimator=original", "myopic", "oracle"};
   if (suite == "selection") return {"ats", "ats-general", "ats:gamma=1", "ats-general:gamma=1"};
   if (suite == "unknown-teachers")
-    return {"ats-posterior", "myopic", "kg", "kg:repeat=8", "ids", "thompson", "estimate-then-plan", "oracle"};
+    return {"ats-posterior", "ats-posterior:repeats=8", "myopic", "kg", "kg:repeat=8", "ids", "thompson", "estimate-then-plan", "oracle"};
   if (suite == "rollouts")
     return {"ats:rollout=best-arm", "ats:rollout=best-arm-particle", "ats:rollout=random-arm", "ats:rollout=random-action"};
   throw ScenarioError("--suite", "unknown suite \"" + suite + "\"");

@@ -86,6 +86,14 @@ test('the options form comes from the schemas and writes the policy specificatio
   const native = nativeReturn({ policy: 'naive:T=20,teacher=3', steps: 80 });
   assert.equal(board[0].queries, String(nativeQueries({ policy: 'naive:T=20,teacher=3', steps: 80 })));
   assert.ok(Math.abs(board[0].ret - native) < 0.0005 + 1e-9, `page ${board[0].ret}, native ${native}`);
+  // Typing a value and pressing Play at once: the field's change (on losing focus) reopens the
+  // episodes, and Play runs the new configuration once they are open, not the old one.
+  await T.fill('30');
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  const edited = await scoreboard(page);
+  assert.equal(edited[0].policy, 'naive:T=30,teacher=3');
+  assert.equal(edited[0].queries, String(nativeQueries({ policy: 'naive:T=30,teacher=3', steps: 80 })));
   assert.deepEqual(errors, []);
   await close();
 });
@@ -253,6 +261,15 @@ test('with teachers of hidden rationality, a plot follows each one\'s posterior 
   await scrub.evaluate((el) => { el.value = '0'; el.dispatchEvent(new Event('input', { bubbles: true })); });
   await page.waitForFunction(() => document.querySelector('[data-plot=rationality] [data-role=summary]').textContent.startsWith('At t = 0,'));
   assert.deepEqual(values(await summary()), { survey: 0.333, pcr: 0.5 });
+  // The teachers panel says the same at the step shown, and leaves the known beta's beliefs blank.
+  const panel = async () => page.$$eval('[data-role=teachers] tbody tr', (rows) => rows.map((r) => ({ teacher: r.dataset.teacher,
+    truth: r.querySelector('[data-testid=true-beta]').textContent, mean: r.querySelector('[data-testid=beta-mean]').textContent })));
+  assert.deepEqual(await panel(), [{ teacher: 'survey', truth: '0.333', mean: '3.433' }, { teacher: 'antigen', truth: '', mean: '' },
+    { teacher: 'pcr', truth: '0.500', mean: '4.575' }], 'the prior: means (0.3 + 2 + 8) / 3 and (0.3 + 2 + 2 * 8) / 4');
+  await page.locator('[data-role=live]').click();
+  await page.waitForFunction(() => document.querySelector('[data-role=scrub-value]').textContent === 'live');
+  const now = Object.fromEntries((await panel()).map((r) => [r.teacher, r.truth]));
+  assert.deepEqual({ survey: Number(now.survey), pcr: Number(now.pcr) }, last, 'the panel and the plot agree at the last step');
   assert.ok(last.survey !== 0.333 || last.pcr !== 0.5, 'forty random steps, half of them queries, move the posteriors');
   // At phone width the figure fits the screen.
   const phone = await openExplorer(query, { viewport: { width: 390, height: 844 } });
@@ -270,5 +287,30 @@ test('with teachers of hidden rationality, a plot follows each one\'s posterior 
   assert.deepEqual(errors.concat(known.errors, phone.errors), []);
   await known.close();
   await phone.close();
+  await close();
+});
+
+test('the scenario form lets the agent choose its questions; the log shows the pair asked and the run matches the CLI', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&seed=4&steps=40');
+  await page.locator('[data-part=editor] summary').click();
+  const choice = page.locator('[data-path="query_choice"]');
+  await choice.waitFor();
+  assert.equal(await choice.inputValue(), 'profile');
+  await choice.selectOption('agent');
+  await waitForStatus(page, /Press Play/);
+  const scenario = JSON.parse(new URL(page.url()).searchParams.get('scenario-json'));
+  assert.equal(scenario.query_choice, 'agent');
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  const asked = await page.$$eval('[data-role=log] li', (items) => items.map((li) => li.textContent).filter((t) => t.startsWith('ask')));
+  assert.ok(asked.length > 0, 'myopic asks on fruit');
+  for (const line of asked) assert.match(line, /^ask (noisy|expert): (apple > banana|banana > apple)$/);
+  const board = await scoreboard(page);
+  const file = `${env.tmp ?? '/tmp'}/hublab-web-chosen-${process.pid}.json`;
+  fs.writeFileSync(file, JSON.stringify(scenario));
+  const native = nativeReturn({ scenario: file, task: '', policy: 'myopic', seed: 4, steps: 40 });
+  fs.rmSync(file);
+  assert.ok(Math.abs(board[0].ret - native) < 0.0005 + 1e-9, `chosen questions: page ${board[0].ret}, native ${native}`);
+  assert.deepEqual(errors, []);
   await close();
 });

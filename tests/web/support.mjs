@@ -61,11 +61,18 @@ export async function openExplorer(env, query, options) {
 }
 
 // Waits until the status line of the first view (under `prefix`) matches `pattern`.
+// On a timeout the error says what the status line said instead.
 export async function waitForStatus(page, pattern, { prefix = '', timeout = 60000 } = {}) {
-  await page.waitForFunction(([sel, source]) => {
-    const el = document.querySelector(sel);
-    return el && new RegExp(source).test(el.textContent);
-  }, [`${prefix} [data-role=status]`.trim(), pattern.source], { timeout });
+  const sel = `${prefix} [data-role=status]`.trim();
+  try {
+    await page.waitForFunction(([s, source]) => {
+      const el = document.querySelector(s);
+      return el && new RegExp(source).test(el.textContent);
+    }, [sel, pattern.source], { timeout });
+  } catch (error) {
+    const said = await page.$eval(sel, (el) => el.textContent).catch(() => '(no status line)');
+    throw new Error(`status never matched ${pattern} in ${timeout} ms; it says: ${said}`, { cause: error });
+  }
 }
 
 // The scoreboard rows of a view: [{policy, t, ret}].

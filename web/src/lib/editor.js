@@ -85,7 +85,10 @@ export class ScenarioEditor {
     const num = (path, value, attrs = '') => `<input type="number" step="any" data-path="${path}" value="${escapeHtml(value ?? '')}" ${attrs}>`;
     const task = this.currentTask();
     const levels = (i) => (Array.isArray(s.grid?.utility_levels?.[0]) ? s.grid.utility_levels[i] : s.grid?.utility_levels) ?? [];
-    let html = `<div class="hx-form-row"><label>Steps ${num('steps', s.steps, 'min="1" max="100000"')}</label><label>Discount ${num('discount', s.discount, 'min="0" max="1"')}</label></div>`;
+    let html = `<div class="hx-form-row"><label>Steps ${num('steps', s.steps, 'min="1" max="100000"')}</label><label>Discount ${num('discount', s.discount, 'min="0" max="1"')}</label>` +
+      // Who picks the pair a teacher compares (query_choice): the profile's draw, as in the paper, or the agent.
+      `<label>Questions <select data-path="query_choice" data-type="string" aria-label="Who chooses the questions">${[['profile', 'drawn from the query profile'], ['agent', 'chosen by the agent']]
+        .map(([v, text]) => `<option value="${v}" ${(s.query_choice ?? 'profile') === v ? 'selected' : ''}>${text}</option>`).join('')}</select></label></div>`;
     html += '<table class="hx-form-table"><caption>Teachers</caption><thead><tr><th scope="col">teacher</th><th scope="col">beta</th><th scope="col">cost</th></tr></thead><tbody>';
     s.teachers.forEach((t, i) => {
       // A hidden beta (beta_candidates): the value here is the world's truth, which the agents must learn.
@@ -116,7 +119,7 @@ export class ScenarioEditor {
     if (path[0] === 'task') path.shift();
     const key = path.pop();
     for (const p of path) target = target[p];
-    const value = path.at(-1) === 'arms' ? input.value.split(',').map((v) => Number(v.trim())) : Number(input.value);
+    const value = input.dataset.type === 'string' ? input.value : path.at(-1) === 'arms' ? input.value.split(',').map((v) => Number(v.trim())) : Number(input.value);
     target[key] = value;
     this.parts.json.value = JSON.stringify(s, null, 2);
     this.applyText();

@@ -23,7 +23,7 @@ import { meanBands } from './stats.js';
 import { ScenarioEditor } from './editor.js';
 import { renderPolicyPicker } from './options.js';
 import { Controls } from './controls.js';
-import { appendLog, renderInsight, renderScoreboard } from './panels.js';
+import { appendLog, renderInsight, renderScoreboard, renderTeachers } from './panels.js';
 import { exportText, download, EXPORT_TYPES } from './export.js';
 import { busyMark, clearBusy, readBusy } from './busy.js';
 import { escapeHtml } from './format.js';
@@ -31,7 +31,7 @@ import { NO_PROBE } from './probe.js';
 
 export const DRAW_CHUNK = 2;   // figures drawn per task while playing (redraw's chunked mode)
 const DRAW_MS = 100;           // at most one frame per DRAW_MS: nobody sees 60 redraws a second of five plots
-const KEPT_SERIES = storedSeries([...PLOT_NEEDS, 'discounted_return']);   // the plots', the scoreboard's and the store's own
+const KEPT_SERIES = storedSeries([...PLOT_NEEDS, 'discounted_return', 'beta_mean', 'true_beta_probability']);   // the plots', the panels' and the store's own
 
 export async function mountExplorer(root, config, options = {}) {
   const view = new Explorer(root, config, options);
@@ -56,6 +56,8 @@ export class Explorer {
     this.pendingSpecs = null;    // the same with a policy's options changed, until the episodes of open #pendingSeq open
     this.pendingSeq = 0;
     this.openSeq = 0;            // the number of the last open sent (the worker's answers echo it)
+    this.answeredSeq = 0;        // the number of the last open answered (opened or error)
+    this.playWhenOpen = false;   // Play was pressed while an open was on its way
     this.store = null;           // the episodes' series (episode_store.js)
     this.figures = {};           // plot key -> Figure
     this.playing = false;
@@ -189,7 +191,7 @@ export class Explorer {
     }
     this.part('seeds').closest('label').hidden = !seeds;
     // Many seeds have one plot; the step-by-step parts belong to a single episode.
-    for (const part of ['planner', 'log', 'scrub']) if (seeds) this.root.querySelector(`[data-part=${part}]`).hidden = true;
+    for (const part of ['planner', 'log', 'scrub', 'teachers']) if (seeds) this.root.querySelector(`[data-part=${part}]`).hidden = true;
     this.part('step').disabled = seeds;
     this.root.querySelector(`[data-plot="${SEEDS_PLOT.key}"]`).hidden = !seeds;
     this.root.classList.toggle('hx-no-controls', !this.config.controls);
@@ -275,6 +277,10 @@ export class Explorer {
     this.channel.send({ type: 'open', seq: this.openSeq, config: { ...this.episodeConfig(), policies, series: KEPT_SERIES } });
   }
 
+  // An open is on its way: a reply to an earlier one may have arrived, but a
+  // Play now would run episodes the next reply replaces.
+  opening() { return this.answeredSeq !== this.openSeq; }
+
   restart() {
     this.setPlaying(false);
     if (!this.pendingSpecs) this.changed();   // else once the episodes open, with the specifications written
@@ -318,6 +324,7 @@ export class Explorer {
 
   play() {
     if (!this.info) return;
+    if (this.opening()) { this.playWhenOpen = true; return; }   // Play acts on the newest configuration: once its episodes open
     if (this.playing) {
       this.setPlaying(false);
       this.channel.send({ type: 'pause' });
@@ -338,7 +345,7 @@ export class Explorer {
   }
 
   step() {
-    if (!this.info || this.config.mode === 'seeds') return;
+    if (!this.info || this.opening() || this.config.mode === 'seeds') return;
     this.setPlaying(false);
     this.channel.send({ type: 'step' });
   }
@@ -372,6 +379,8 @@ export class Explorer {
         this.unmark();
         this.setPlaying(false);
         if (m.seq !== undefined && m.seq === this.pendingSeq) this.pendingSpecs = null;   // that change failed: the last good configuration stays
+        if (m.seq !== undefined) this.answeredSeq = m.seq;
+        this.playWhenOpen = false;
         this.status(m.message, true);
         break;
       default: break;
@@ -383,7 +392,7 @@ export class Explorer {
 
   onOpened(m) {
     this.unmark();
-    const first = !this.info;
+    this.answeredSeq = m.seq;
     this.info = m.info;
     this.labels = m.labels;
     if (this.pendingSpecs && m.seq === this.pendingSeq) {   // the specifications the core wrote are the labels, in order, the oracle last
@@ -413,9 +422,10 @@ export class Explorer {
       this.channel.send({ type: 'policies', scenario: this.scenarioValue() });
     }
     const mode = this.config.mode === 'seeds' ? ` Play runs ${this.config.seeds} seeds (${this.config.seed} on).` : '';
+    if (this.opening()) { this.status('Opening the episodes...'); return; }   // a newer configuration follows
     this.status(`${this.info.scenario.name}, task ${this.info.task}: ${this.info.steps} steps.${mode} Press Play (space) or Step (right arrow).`);
     this.root.dispatchEvent(new CustomEvent('hub-opened', { bubbles: true }));
-    if (this.autoplay && first) { this.autoplay = false; this.play(); }
+    if (this.autoplay || this.playWhenOpen) { this.autoplay = this.playWhenOpen = false; this.play(); }   // autoplay: set only as the page starts
   }
 
   onProgress(m) {
@@ -522,6 +532,7 @@ export class Explorer {
   drawScoreboard() {
     const seeds = this.seedRuns?.[0]?.length ? { runs: this.seedRuns[0].length, stats: this.seedStats } : null;
     renderScoreboard(this.part('scoreboard'), this.store, this.labels, this.cursor, seeds);
+    renderTeachers(this.part('teachers'), this.store, this.cursor);
   }
 
   drawSeeds() {

@@ -34,12 +34,18 @@ function renderOptions(el, schema, spec, teachers, onChange) {
   const given = Object.fromEntries(spec.options.map((o) => [o.key, o.value]));
   if (!schema?.options?.length) { el.replaceChildren(); return; }
   el.innerHTML = `<details class="hx-options"><summary>${escapeHtml(spec.name)} options</summary><div class="hx-form">${schema.options.map((o) => `<div>${inputFor(o, given[o.key], teachers)}</div>`).join('')}</div></details>`;
+  // A field's own change event also fires when it loses focus after a
+  // scripted or repeated edit: only a form that says something new is a change.
+  let said = null;
   el.querySelector('.hx-form').addEventListener('change', () => {
     const options = [];
     for (const input of el.querySelectorAll('[data-key]')) {
       const value = input.type === 'checkbox' ? (input.checked ? '1' : '0') : input.value.trim();
       if (value !== input.dataset.default) options.push({ key: input.dataset.key, value });
     }
+    const text = JSON.stringify(options);
+    if (text === said) return;
+    said = text;
     onChange({ name: spec.name, options });
   });
 }

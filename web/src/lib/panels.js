@@ -1,6 +1,7 @@
 // The explorer's text panels, each a small renderer over the episode store:
-// the scoreboard (each policy's return so far), the planner view (what the
-// first policy thought at the step shown) and the log (what happened, in words).
+// the scoreboard (each policy's return so far), the teachers (what the first
+// policy believes about each one), the planner view (what the first policy
+// thought at the step shown) and the log (what happened, in words).
 import { POLICY_COLORS, escapeHtml } from './format.js';
 
 const LOG_LINES = 200;
@@ -22,6 +23,28 @@ export function renderScoreboard(table, store, labels, cursor, seeds = null) {
   }));
 }
 
+// Per teacher at row index `cursor` (null: the newest), for the first policy:
+// its true beta (and the candidates when the agent is not told it), its cost,
+// the policy's posterior mean beta and probability of the true one, and the
+// queries the teacher has answered.
+export function renderTeachers(table, store, cursor) {
+  const { info } = store;
+  const p = store.policy(0);
+  const idx = cursor ?? p.t.length - 1;
+  table.tBodies[0].replaceChildren(...info.teachers.map((name, m) => {
+    const candidates = info.beta_candidates[m] ?? [];
+    const hidden = candidates.length > 0;
+    const row = document.createElement('tr');
+    row.dataset.teacher = name;
+    const mean = p.column('beta_mean', m)[idx];
+    const truth = p.column('true_beta_probability', m)[idx];
+    row.innerHTML = `<th scope="row">${escapeHtml(name)}</th><td>${info.truth.betas[m]}${hidden ? ` <small>hidden among ${escapeHtml(candidates.join(', '))}</small>` : ''}</td>` +
+      `<td class="num">${info.scenario.teachers[m].cost}</td><td class="num" data-testid="beta-mean">${hidden && mean !== undefined ? mean.toFixed(3) : ''}</td>` +
+      `<td class="num" data-testid="true-beta">${hidden && truth !== undefined ? truth.toFixed(3) : ''}</td><td class="num">${p.asked[m][idx] ?? 0}</td>`;
+    return row;
+  }));
+}
+
 // parts: {summary, table, path}; `insight` the core's (null: nothing to show), at step t, of policy `label`.
 export function renderInsight(parts, insight, t, label) {
   parts.summary.textContent = insight ? `At step ${t}, ${label} ${insight.summary}.` : '';
@@ -39,7 +62,8 @@ export function appendLog(log, events) {
     const li = document.createElement('li');
     li.value = e.t;
     li.dataset.t = e.t;
-    li.textContent = e.action_name.startsWith('ask') ? `${e.action_name}: ${e.observation}` : `${e.action_name}: got ${e.observation}`;
+    // An answer names its teacher and the pair compared ("survey: cough > fever"), whoever chose the pair.
+    li.textContent = e.action_name.startsWith('ask') ? `ask ${e.observation}` : `${e.action_name}: got ${e.observation}`;
     return li;
   });
   log.prepend(...items.reverse());

@@ -80,6 +80,10 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
         <caption>Discounted return so far</caption>
         <thead><tr><th scope="col">policy</th><th scope="col" class="num">t</th><th scope="col" class="num">discounted return</th><th scope="col" class="num">queries</th></tr></thead><tbody></tbody>
       </table>
+      <table data-part="teachers" data-role="teachers" class="hx-scoreboard">
+        <caption>The teachers, and what the first policy believes about them</caption>
+        <thead><tr><th scope="col">teacher</th><th scope="col">true &beta;</th><th scope="col" class="num">cost</th><th scope="col" class="num">mean &beta;</th><th scope="col" class="num">P(true &beta;)</th><th scope="col" class="num">queries</th></tr></thead><tbody></tbody>
+      </table>
       <label data-part="scrub" class="hx-scrub">Step shown <input data-role="scrub" type="range" min="0" max="0" value="0" step="1">
         <output data-role="scrub-value">live</output> <button type="button" data-role="live" class="hx-secondary">Follow</button></label>
       ${EPISODE_PLOTS.map((p) => figure(p)).join('')}
