@@ -1,6 +1,6 @@
 // Same seed, same episode, natively and in wasm: for every registered policy
 // on paper-recommendation, fruit, a non-preset scenario with costs and the same
-// with two teachers' betas unknown, the
+// with two teachers' betas unknown (their questions drawn, and chosen by the agent), the
 // native CLI's JSON-lines trace and the module's series must agree: every
 // action, observation and reward exactly, the belief summaries to 1e-12.
 // The module's numbers are read from its typed-array series (not its own
@@ -13,28 +13,31 @@ import { load, runCli, fixture } from './support.mjs';
 const hub = await load();
 const clinic = JSON.parse(fs.readFileSync(fixture('clinic.json'), 'utf8'));
 const hidden = JSON.parse(fs.readFileSync(fixture('clinic-hidden-betas.json'), 'utf8'));
+const chosen = JSON.parse(fs.readFileSync(fixture('clinic-hidden-chosen.json'), 'utf8'));
 
 const cases = [
   { name: 'paper-recommendation', scenario: 'paper-recommendation', cliScenario: 'paper-recommendation', task: '3191', seed: 11, run: 4, steps: 40 },
   { name: 'fruit', scenario: 'fruit', cliScenario: 'fruit', task: 'figure-1', seed: 5, run: 0, steps: 40 },
   { name: 'clinic (non-preset, with costs)', scenario: clinic, cliScenario: fixture('clinic.json'), task: 'severe', seed: 123456789, run: 2, steps: 30 },
   { name: 'clinic with hidden betas', scenario: hidden, cliScenario: fixture('clinic-hidden-betas.json'), task: 'severe', seed: 77, run: 1, steps: 30 },
+  { name: 'clinic, hidden betas, questions chosen', scenario: chosen, cliScenario: fixture('clinic-hidden-chosen.json'), task: 'mild', seed: 78, run: 0,
+    steps: 30, extra: ['ats-posterior:queries=300,repeats=4'] },
 ];
 
 // Every registered policy, at options small enough for CI; ATS at its defaults on one case.
-function specs(scenario, full) {
-  return hub.policies(scenario).map((p) => {
+function specs(scenario, full, extra = []) {
+  return extra.concat(hub.policies(scenario).map((p) => {
     if (p.name === 'naive') return 'naive:T=12';
     if (p.name === 'estimate-then-plan') return 'estimate-then-plan:T=12';   // plans within the short episodes
     if (p.name.startsWith('ats') && !full) return `${p.name}:queries=300`;
     return p.name;
-  });
+  }));
 }
 
 const close = (a, b, what) => assert.ok(Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(b)), `${what}: wasm ${a} vs native ${b}`);
 
 for (const c of cases) {
-  for (const policy of specs(c.scenario, c.name === 'paper-recommendation')) {
+  for (const policy of specs(c.scenario, c.name === 'paper-recommendation', c.extra)) {
     test(`${c.name}, ${policy}: the native and wasm traces agree`, () => {
       const r = runCli(['run', c.cliScenario, '-p', policy, '-t', c.task, '-s', String(c.seed), '--run', String(c.run), '-n', String(c.steps), '-f', 'jsonl']);
       assert.equal(r.status, 0, r.stderr);
