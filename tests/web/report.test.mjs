@@ -23,7 +23,7 @@ after(async () => { await env?.close(); fs.rmSync(out, { recursive: true, force:
 async function checkReport(page, summary) {
   await page.waitForFunction(() => /policies\./.test(document.getElementById('report-status').textContent));
   assert.equal(await page.locator('#report-title').textContent(), `Experiment report: ${summary.scenario}`);
-  const rows = await page.$$eval('#report-tables table:first-child tbody tr', (r) => r.map((tr) => [...tr.children].map((c) => c.textContent)));
+  const rows = await page.$$eval('#report-tables > :first-child tbody tr', (r) => r.map((tr) => [...tr.children].map((c) => c.textContent)));
   assert.deepEqual(rows.map((r) => r[0]), summary.config.policies, 'one row per policy, in the experiment\'s order');
   const myopic = summary.policies.myopic.metrics.discounted_return;
   assert.equal(rows[0][1], myopic.mean.toFixed(1), 'one task: the mean alone, no SE');
@@ -87,7 +87,7 @@ test('hublab cost-sweep writes a report that plots return, queries and teacher s
   await page.goto(pathToFileURL(path.join(dir, 'report.html')).href);
   await page.waitForFunction(() => /multipliers\./.test(document.getElementById('report-status').textContent));
   assert.equal(await page.locator('#report-title').textContent(), 'Cost sweep: fruit');
-  const rows = await page.$$eval('#report-tables table:first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
+  const rows = await page.$$eval('#report-tables > :first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
   assert.deepEqual(rows.map((row) => row[0]), ['myopic', 'naive:T=20']);
   assert.equal(rows[1][3].split(' ')[0], sweep.policies['naive:T=20'].discounted_return[2].toFixed(1));
   assert.equal(await page.$$eval('#report-figures canvas', (c) => c.length), 5, 'return, queries, best arm, and a teacher split per policy');
@@ -147,7 +147,7 @@ test('the unknown-teachers study runs four variants on the same tasks and report
   await page.goto(pathToFileURL(path.join(dir, 'report.html')).href);
   await page.waitForFunction(() => /variants\./.test(document.getElementById('report-status').textContent));
   assert.equal(await page.locator('#report-title').textContent(), 'Unknown teachers: fruit');
-  const rows = await page.$$eval('#report-tables table:first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
+  const rows = await page.$$eval('#report-tables > :first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
   assert.deepEqual(rows.map((row) => row[0]), ['myopic', 'kg:repeat=4', 'oracle']);
   assert.equal(rows[1][2].split(' ')[0], study.variants[1].policies['kg:repeat=4'].discounted_return.toFixed(1));
   for (const id of ['plot-study-truth-0', 'plot-study-share-0', 'plot-study-truth-1', 'plot-study-share-1'])
@@ -165,7 +165,7 @@ test('hublab rationality writes a report that plots both estimators\' errors', a
   const { page, errors, close } = await newPage(env.browser);
   await page.goto(pathToFileURL(path.join(dir, 'report.html')).href);
   await page.waitForFunction(() => /settings\./.test(document.getElementById('report-status').textContent));
-  const rows = await page.$$eval('#report-tables table:first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
+  const rows = await page.$$eval('#report-tables > :first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
   assert.equal(rows.length, summary.settings.length, 'one row per setting');
   assert.equal(rows[0][3].split(' ')[0], summary.settings[0].paper_scaled_mse.mean.toFixed(4));
   // The sweep has five beta settings, each at three step counts: one line plot each.

@@ -9,7 +9,7 @@
 // ?summary=URL, else a file the reader drops or picks.
 (function () {
   'use strict';
-  const COLORS = ['#2457c5', '#d9480f', '#2b8a3e', '#862e9c', '#0b7285', '#e67700', '#a61e4d', '#5c940d', '#364fc7', '#c92a2a', '#495057'];
+  const COLORS = ['#2457c5', '#d9480f', '#2b8a3e', '#862e9c', '#0b7285', '#212529', '#a61e4d', '#5c940d', '#364fc7', '#c92a2a', '#495057'];
   const $ = (s) => document.querySelector(s);
   const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
   const num = (v, d = 3) => (v === undefined || v === null || !Number.isFinite(v) ? '' : Math.abs(v) >= 100 ? v.toFixed(1) : v.toFixed(d));
@@ -97,11 +97,18 @@
   }
 
   // The first `labels` columns are names (left-aligned), the rest numbers.
+  let tableCount = 0;   // for each table's caption id
   function table(caption, head, rows, labels = 1) {
     const t = document.createElement('table');
-    t.innerHTML = `<caption>${esc(caption)}</caption><thead><tr>${head.map((h, i) => `<th scope="col"${i >= labels ? ' class="num"' : ''}>${esc(h)}</th>`).join('')}</tr></thead>` +
+    tableCount += 1;
+    t.setAttribute('aria-labelledby', `report-table-${tableCount}`);
+    t.innerHTML = `<thead><tr>${head.map((h, i) => `<th scope="col"${i >= labels ? ' class="num"' : ''}>${esc(h)}</th>`).join('')}</tr></thead>` +
       `<tbody>${rows.map((r) => `<tr>${r.map((c, i) => (i === 0 ? `<th scope="row">${esc(c)}</th>` : i < labels ? `<td>${esc(c)}</td>` : `<td class="num">${esc(c)}</td>`)).join('')}</tr>`).join('')}</tbody>`;
-    $('#report-tables').append(t);
+    // The caption above, in the page's width; a wide table scrolls under it (phones).
+    const block = document.createElement('div');
+    block.innerHTML = `<p class="hx-table-caption" id="report-table-${tableCount}">${esc(caption)}</p><div class="hx-table-scroll"></div>`;
+    block.lastChild.append(t);
+    $('#report-tables').append(block);
   }
 
   // The per-step rates as the paper drew them (a trailing 10-step mean), when asked.

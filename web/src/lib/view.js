@@ -80,7 +80,7 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
         <caption>Discounted return so far</caption>
         <thead><tr><th scope="col">policy</th><th scope="col" class="num">t</th><th scope="col" class="num">discounted return</th><th scope="col" class="num">queries</th></tr></thead><tbody></tbody>
       </table>
-      <table data-part="teachers" data-role="teachers" class="hx-scoreboard">
+      <table data-part="teachers" data-role="teachers" class="hx-scoreboard hx-teachers">
         <caption>The teachers, and what the first policy believes about them</caption>
         <thead><tr><th scope="col">teacher</th><th scope="col">true &beta;</th><th scope="col" class="num">cost</th><th scope="col" class="num">mean &beta;</th><th scope="col" class="num">P(true &beta;)</th><th scope="col" class="num">queries</th></tr></thead><tbody></tbody>
       </table>
