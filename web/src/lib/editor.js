@@ -85,9 +85,10 @@ export class ScenarioEditor {
     const num = (path, value, attrs = '') => `<input type="number" step="any" data-path="${path}" value="${escapeHtml(value ?? '')}" ${attrs}>`;
     const task = this.currentTask();
     const levels = (i) => (Array.isArray(s.grid?.utility_levels?.[0]) ? s.grid.utility_levels[i] : s.grid?.utility_levels) ?? [];
-    let html = `<div class="hx-form-row"><label>Steps ${num('steps', s.steps, 'min="1" max="100000"')}</label><label>Discount ${num('discount', s.discount, 'min="0" max="1"')}</label>` +
-      // Who picks the pair a teacher compares (query_choice): the profile's draw, as in the paper, or the agent.
-      `<label>Questions <select data-path="query_choice" data-type="string" aria-label="Who chooses the questions">${[['profile', 'drawn from the query profile'], ['agent', 'chosen by the agent']]
+    let html = `<div class="hx-form-row"><label>Steps ${num('steps', s.steps, 'min="1" max="100000"')}</label><label>Discount ${num('discount', s.discount, 'min="0" max="1"')}</label></div>` +
+      // Who picks the pair a teacher compares (query_choice): the profile's draw, as in the paper, or the
+      // agent. A row of its own: beside two number fields its option texts were cut off.
+      `<div class="hx-form-row"><label>Questions <select data-path="query_choice" data-type="string" aria-label="Who chooses the questions">${[['profile', 'drawn from the query profile'], ['agent', 'chosen by the agent']]
         .map(([v, text]) => `<option value="${v}" ${(s.query_choice ?? 'profile') === v ? 'selected' : ''}>${text}</option>`).join('')}</select></label></div>`;
     html += '<table class="hx-form-table"><caption>Teachers</caption><thead><tr><th scope="col">teacher</th><th scope="col">beta</th><th scope="col">cost</th></tr></thead><tbody>';
     s.teachers.forEach((t, i) => {
