@@ -13,7 +13,7 @@ Task task_of(const EpisodeRequest& r) {
     return r.scenario.tasks.front();
   }
   try {
-    return select_tasks(r.scenario, {r.task}).front();
+    return select_tasks(r.scenario, {r.task}, r.seed).front();
   } catch (const ScenarioError& e) {
     throw ScenarioError(r.task_field, e.reason());
   }

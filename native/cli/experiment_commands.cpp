@@ -129,7 +129,7 @@ ExperimentConfig experiment_config(const ExperimentArgs& a, Scenario scenario) {
       throw ScenarioError("--choose-questions", e.field() + ": " + e.reason());
     }
   }
-  cfg.tasks = select_tasks(cfg.scenario, a.tasks);
+  cfg.tasks = select_tasks(cfg.scenario, a.tasks, a.seed);
   cfg.policies = a.policies.empty() ? suite_policies(cfg.scenario, a.suite) : a.policies;
   cfg.runs = a.runs;
   cfg.steps = a.steps > 0 ? a.steps : cfg.scenario.steps;
@@ -294,7 +294,7 @@ int cost_sweep(CostSweepArgs a) {
 // The options experiment and cost-sweep share, and the check between two of them.
 void add_run_options(CLI::App& cmd, ExperimentArgs& a, const std::string& out_help) {
   cmd.add_option("scenario", a.scenario, "Preset name or scenario file")->required();
-  cmd.add_option("-t,--tasks", a.tasks, "Tasks: all, task names or 1-based state indices")->capture_default_str();
+  cmd.add_option("-t,--tasks", a.tasks, "Tasks: all, task names, 1-based state indices, or prior:N (N distinct states drawn from the scenario's prior with the master seed, named by index)")->capture_default_str();
   cmd.add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, kMaxRuns));
   cmd.add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, ValidationLimits::kMaxSteps));
   cmd.add_option("-s,--seed", a.seed, "Master seed: with the task and run it fixes each episode")->capture_default_str()->check(seed_up_to());
