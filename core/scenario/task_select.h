@@ -20,7 +20,8 @@ namespace hublab {
 //                draws use `seed` (an experiment passes its master seed). A state
 //                drawn again is drawn anew, so on a grid much larger than N this is
 //                N independent draws from the prior; N may not exceed the states
-//                of positive prior probability.
+//                of positive prior probability. prior:M for M < N draws the first
+//                M of prior:N's tasks (same seed), so a larger sample extends a smaller.
 // Throws ScenarioError (field "tasks") for anything else or for duplicates.
 std::vector<Task> select_tasks(const Scenario& scenario, const std::vector<std::string>& specs, std::uint64_t seed = 1);
 

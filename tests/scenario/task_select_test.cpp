@@ -55,6 +55,9 @@ TEST_CASE("prior:N draws N distinct tasks, named by the state index that reprodu
   std::set<std::string> other;
   for (const auto& t : select_tasks(sc, {"prior:40"}, 8)) other.insert(t.name);
   CHECK(other != names);
+  // A shorter draw is the start of a longer one: prior:10 then prior:40 only adds tasks.
+  const auto ten = select_tasks(sc, {"prior:10"}, 7);
+  for (std::size_t i = 0; i < ten.size(); ++i) CHECK(ten[i].name == tasks[i].name);
   // Mixed with named tasks; a state named twice is refused as any duplicate is.
   CHECK(select_tasks(sc, {"all", "prior:3"}, 7).size() == 23);
   CHECK_THROWS_WITH(select_tasks(sc, {tasks.front().name, "prior:40"}, 7), Catch::Contains("twice"));
