@@ -261,10 +261,10 @@ test('with teachers of hidden rationality, a plot follows each one\'s posterior 
   await scrub.evaluate((el) => { el.value = '0'; el.dispatchEvent(new Event('input', { bubbles: true })); });
   await page.waitForFunction(() => document.querySelector('[data-plot=rationality] [data-role=summary]').textContent.startsWith('At t = 0,'));
   assert.deepEqual(values(await summary()), { survey: 0.333, pcr: 0.5 });
-  // The teachers panel says the same at the step shown, and leaves the known beta's beliefs blank.
+  // The teachers panel says the same at the step shown, and says "known" for the beta the agent is told.
   const panel = async () => page.$$eval('[data-role=teachers] tbody tr', (rows) => rows.map((r) => ({ teacher: r.dataset.teacher,
     truth: r.querySelector('[data-testid=true-beta]').textContent, mean: r.querySelector('[data-testid=beta-mean]').textContent })));
-  assert.deepEqual(await panel(), [{ teacher: 'survey', truth: '0.333', mean: '3.433' }, { teacher: 'antigen', truth: '', mean: '' },
+  assert.deepEqual(await panel(), [{ teacher: 'survey', truth: '0.333', mean: '3.433' }, { teacher: 'antigen', truth: 'known', mean: 'known' },
     { teacher: 'pcr', truth: '0.500', mean: '4.575' }], 'the prior: means (0.3 + 2 + 8) / 3 and (0.3 + 2 + 2 * 8) / 4');
   await page.locator('[data-role=live]').click();
   await page.waitForFunction(() => document.querySelector('[data-role=scrub-value]').textContent === 'live');

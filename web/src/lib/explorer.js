@@ -391,8 +391,9 @@ export class Explorer {
   viewFacts() { return { info: this.info, labels: this.labels }; }
 
   onOpened(m) {
-    this.unmark();
     this.answeredSeq = m.seq;
+    const stale = this.opening();   // a newer configuration is on its way: its busy mark stays
+    if (!stale) this.unmark();
     this.info = m.info;
     this.labels = m.labels;
     if (this.pendingSpecs && m.seq === this.pendingSeq) {   // the specifications the core wrote are the labels, in order, the oracle last
@@ -421,8 +422,8 @@ export class Explorer {
       this.policiesFor = source;
       this.channel.send({ type: 'policies', scenario: this.scenarioValue() });
     }
+    if (stale) { this.status('Opening the episodes...'); return; }
     const mode = this.config.mode === 'seeds' ? ` Play runs ${this.config.seeds} seeds (${this.config.seed} on).` : '';
-    if (this.opening()) { this.status('Opening the episodes...'); return; }   // a newer configuration follows
     this.status(`${this.info.scenario.name}, task ${this.info.task}: ${this.info.steps} steps.${mode} Press Play (space) or Step (right arrow).`);
     this.root.dispatchEvent(new CustomEvent('hub-opened', { bubbles: true }));
     if (this.autoplay || this.playWhenOpen) { this.autoplay = this.playWhenOpen = false; this.play(); }   // autoplay: set only as the page starts

@@ -25,7 +25,8 @@ export function renderScoreboard(table, store, labels, cursor, seeds = null) {
 
 // Per teacher at row index `cursor` (null: the newest), for the first policy:
 // its true beta (and the candidates when the agent is not told it), its cost,
-// the policy's posterior mean beta and probability of the true one, and the
+// the policy's posterior mean beta and probability of the true one ("known"
+// when the agent is told the beta), and the
 // queries the teacher has answered.
 export function renderTeachers(table, store, cursor) {
   const { info } = store;
@@ -38,9 +39,11 @@ export function renderTeachers(table, store, cursor) {
     row.dataset.teacher = name;
     const mean = p.column('beta_mean', m)[idx];
     const truth = p.column('true_beta_probability', m)[idx];
+    // A beta the agent is told has no belief to show: say so rather than leave a blank.
+    const belief = (value) => (hidden ? (value !== undefined ? value.toFixed(3) : '') : '<small>known</small>');
     row.innerHTML = `<th scope="row">${escapeHtml(name)}</th><td>${info.truth.betas[m]}${hidden ? ` <small>hidden among ${escapeHtml(candidates.join(', '))}</small>` : ''}</td>` +
-      `<td class="num">${info.scenario.teachers[m].cost}</td><td class="num" data-testid="beta-mean">${hidden && mean !== undefined ? mean.toFixed(3) : ''}</td>` +
-      `<td class="num" data-testid="true-beta">${hidden && truth !== undefined ? truth.toFixed(3) : ''}</td><td class="num">${p.asked[m][idx] ?? 0}</td>`;
+      `<td class="num">${info.scenario.teachers[m].cost}</td><td class="num" data-testid="beta-mean">${belief(mean)}</td>` +
+      `<td class="num" data-testid="true-beta">${belief(truth)}</td><td class="num">${p.asked[m][idx] ?? 0}</td>`;
     return row;
   }));
 }
