@@ -66,12 +66,12 @@ expect_error 2 "grid: the exact belief needs" -- "$hublab" validate --memory-lim
 expect_error 2 "tasks" -- "$hublab" experiment paper-recommendation -t nope -o exp_bad
 expect_error 2 "expected prior:N" -- "$hublab" experiment paper-recommendation -t prior:0 -o exp_bad
 # tasks drawn from the prior: named by index, fixed by the seed, each reproducible alone
-"$hublab" experiment paper-recommendation -t prior:3 -p random -r 1 -n 5 -s 4 -o prior_a -q >/dev/null &&
-  "$hublab" experiment paper-recommendation -t prior:3 -p random -r 1 -n 5 -s 4 -o prior_b -q >/dev/null &&
+"$hublab" experiment paper-recommendation -t prior:3 -p random -r 1 -n 5 -s 4 -j 1 -o prior_a -q >/dev/null &&
+  "$hublab" experiment paper-recommendation -t prior:3 -p random -r 1 -n 5 -s 4 -j 1 -o prior_b -q >/dev/null &&
   [ "$(grep -c '"task"' prior_a/episodes.jsonl)" -eq 3 ] && ok || fail "experiment -t prior:3 runs three tasks"
 expect_same prior_a/episodes.jsonl prior_b/episodes.jsonl "the seed fixes the tasks prior:N draws"
 first=$(sed -n 2p prior_a/episodes.jsonl | sed 's/.*"task":"\([0-9]*\)".*/\1/')
-"$hublab" run paper-recommendation -t prior:1 -s 4 -n 5 2>&1 >/dev/null | grep -q "^task [0-9]*, 5 steps" && ok || fail "run -t prior:1 names the index it drew"
+"$hublab" run paper-recommendation -t prior:1 -s 4 -n 5 2>&1 >/dev/null | grep -q "^task $first, 5 steps" && ok || fail "run -t prior:1 draws the first task of prior:3 with the same seed ($first)"
 "$hublab" run paper-recommendation -t "$first" -n 5 -o one.csv 2>/dev/null && [ -s one.csv ] && ok || fail "a drawn task's index runs it alone ($first)"
 expect_error 2 "\-\-shard" -- "$hublab" experiment fruit --shard 3/2 -o exp_bad
 expect_error 2 "error" -- "$hublab" frobnicate

@@ -87,6 +87,30 @@ TEST_CASE("prior:N follows the prior's weights") {
   CHECK_THROWS_WITH(select_tasks(sc, {"prior:37"}, 1), Catch::Contains("36 states"));
 }
 
+TEST_CASE("prior:N draws the same tasks whether or not the betas are hidden") {
+  // A hidden beta multiplies the utility hypotheses but is no digit of a state
+  // index: the draws, their names and their worlds are the known-beta ones.
+  const Scenario known = weighted_scenario();
+  Scenario hidden = known;
+  hidden.teachers[0].beta_candidates = {0.5, 1.0, 4.0};
+  REQUIRE_NOTHROW(validate_scenario(hidden));
+  REQUIRE(HypothesisGrid(hidden).num_beta_profiles() == 3);
+  const auto a = select_tasks(known, {"prior:20"}, 3);
+  const auto b = select_tasks(hidden, {"prior:20"}, 3);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    CHECK(a[i].name == b[i].name);
+    CHECK(a[i].utility == b[i].utility);
+    CHECK(a[i].arms == b[i].arms);
+  }
+  // The last index names the largest state: every utility digit and arm digit at its top.
+  const HypothesisGrid grid(hidden);
+  const Task top = select_tasks(hidden, {"54"}).front();
+  CHECK(top.utility == std::vector<double>{1.0, 2.0});
+  CHECK(top.arms == std::vector<std::vector<double>>{{1.0, 0.0}, {1.0, 0.0}});
+  CHECK(grid.teacher_beta(grid.state_of(top).utility, 0) == 1.0);  // the world's beta is the teacher's true one
+}
+
 TEST_CASE("prior:N refuses counts that are not from 1 to a million") {
   const Scenario sc = load_preset("paper-recommendation");
   for (const std::string bad : {"prior:", "prior:0", "prior:-1", "prior:1e3", "prior:1000001", "prior:x"}) {

@@ -375,14 +375,18 @@ export class Explorer {
         this.open();
         this.notice('Cancelled: the computation was stopped (the worker restarted) and the configuration reopened.');
         break;
-      case 'error':
-        this.unmark();
-        this.setPlaying(false);
+      case 'error': {
         if (m.seq !== undefined && m.seq === this.pendingSeq) this.pendingSpecs = null;   // that change failed: the last good configuration stays
         if (m.seq !== undefined) this.answeredSeq = m.seq;
+        // The error of an older open, with a newer one on its way: the newer one's busy mark, its pending
+        // Play and the status line are the newer one's to settle.
+        if (m.seq !== undefined && m.seq !== this.openSeq) break;
+        this.unmark();
+        this.setPlaying(false);
         this.playWhenOpen = false;
         this.status(m.message, true);
         break;
+      }
       default: break;
     }
   }
