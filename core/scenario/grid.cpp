@@ -132,6 +132,16 @@ HubState HypothesisGrid::state_from_index(std::uint64_t one_based_index) const {
   return state;
 }
 
+std::uint64_t HypothesisGrid::state_index(const HubState& state) const {
+  std::uint64_t index = state.utility % plain_utility_vectors_;
+  std::uint64_t radix = plain_utility_vectors_;
+  for (const std::uint32_t d : state.arms) {
+    index += d * radix;
+    radix *= num_distributions();
+  }
+  return index + 1;
+}
+
 double HypothesisGrid::arm_value(const HubState& state, int arm) const {
   return utilities_.row(state.utility).dot(distributions_.row(state.arms[static_cast<std::size_t>(arm)]));
 }

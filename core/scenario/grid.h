@@ -96,6 +96,10 @@ class HypothesisGrid {
   // quotient is the arm indices in mixed radix, first arm fastest. Here |U|
   // counts utility vectors alone; the betas are the teachers' true ones.
   HubState state_from_index(std::uint64_t one_based_index) const;
+  // Its inverse: the 1-based index of a state's utility vector and arms, the
+  // least one that decodes to them (an index holds no betas: they decode as
+  // the true ones). Needs joint_size() / num_beta_profiles() below 2^63.
+  std::uint64_t state_index(const HubState& state) const;
 
   // Expected utility dot(u, d_k) of pulling arm k in `state`.
   double arm_value(const HubState& state, int arm) const;

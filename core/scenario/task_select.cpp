@@ -44,9 +44,8 @@ double positive_count(const std::vector<double>& weights, std::size_t count) {
   return weights.empty() ? static_cast<double>(count) : static_cast<double>(std::count_if(weights.begin(), weights.end(), [](double w) { return w > 0.0; }));
 }
 
-// N distinct 1-based state indices drawn from the prior, in the order drawn.
-// The index is the paper's mixed radix (HypothesisGrid::state_from_index):
-// utility vector first (first item fastest), then one digit per arm.
+// N distinct 1-based state indices (HypothesisGrid::state_index) drawn from
+// the prior, in the order drawn.
 std::vector<std::uint64_t> prior_state_indices(const Scenario& sc, const HypothesisGrid& grid, std::uint64_t n, std::uint64_t seed) {
   const std::size_t items = sc.utility_levels.size();
   const std::size_t arms = sc.arms.size();
@@ -67,18 +66,19 @@ std::vector<std::uint64_t> prior_state_indices(const Scenario& sc, const Hypothe
     if (draws == max_draws)
       throw ScenarioError("tasks", "prior:" + std::to_string(n) + ": " + std::to_string(max_draws) + " draws from the prior gave only " + std::to_string(out.size()) +
                                        " distinct states (it is too concentrated for that many tasks)");
-    std::uint64_t index = 0, radix = 1;
+    std::vector<double> utility;
     for (std::size_t i = 0; i < items; ++i) {
       const std::uint64_t level = draw_level(weights_of(sc.prior.utility, i), sc.utility_levels[i].size(), rng);
-      index += level * radix;
-      radix *= sc.utility_levels[i].size();
+      utility.push_back(sc.utility_levels[i][level]);
     }
+    HubState state;
+    state.utility = *grid.find_utility(utility);  // levels of the grid's own items: always found
     for (std::size_t k = 0; k < arms; ++k) {
       const std::uint64_t d = draw_level(weights_of(sc.prior.arms, k), grid.num_distributions(), rng);
-      index += d * radix;
-      radix *= grid.num_distributions();
+      state.arms.push_back(static_cast<std::uint32_t>(d));
     }
-    if (seen.insert(index).second) out.push_back(index + 1);
+    const std::uint64_t index = grid.state_index(state);
+    if (seen.insert(index).second) out.push_back(index);
   }
   return out;
 }

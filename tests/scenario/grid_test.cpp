@@ -54,6 +54,9 @@ TEST_CASE("state_from_index wraps around the joint size and round-trips through 
   CHECK(grid.state_from_index(1 + 5 + 12 * (3 + 6 * 2) + 432) == s);
   CHECK(grid.state_of(grid.task_of(s, "x")) == s);
   CHECK_THROWS_AS(grid.state_from_index(0), ScenarioError);
+  // state_index is its inverse on 1 .. joint size, the hand-computed index above included.
+  CHECK(grid.state_index(s) == 1 + 5 + 12 * (3 + 6 * 2));
+  for (std::uint64_t i = 1; i <= 432; ++i) CHECK(grid.state_index(grid.state_from_index(i)) == i);
 }
 
 TEST_CASE("arm values and the best arm") {
@@ -91,4 +94,5 @@ TEST_CASE("unknown betas: hypotheses are the utility vectors times the candidate
   const HubState s = grid.state_from_index(1 + 5 + 12 * (3 + 6 * 2));
   CHECK(s.utility == 5u + 12u);
   CHECK(grid.state_of(grid.task_of(s, "x")) == s);
+  CHECK(grid.state_index(s) == 1 + 5 + 12 * (3 + 6 * 2));  // the betas are no digit of the index
 }
