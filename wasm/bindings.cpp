@@ -21,6 +21,7 @@
 #include "api/catalog.h"
 #include "api/episode_session.h"
 #include "api/version.h"
+#include "experiment/confidence.h"
 #include "policy/policy_options.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_source.h"
@@ -137,6 +138,26 @@ val seriesNames() {
 val parseSpec(val text) { return guarded([&] { return val(hublab::parse_spec_json(string_arg(text, "spec")).dump()); }); }
 val formatSpec(val spec) { return guarded([&] { return val(hublab::format_spec_json(string_arg(spec, "spec")).dump()); }); }
 val seriesInfo() { return guarded([] { return val(hublab::series_json().dump()); }); }
+// Per column of a rows x width table (a row-major Float64Array): the
+// level-confidence Student-t interval of the column's mean, as
+// {mean, lo, hi} Float64Arrays (experiment/confidence.h).
+val columnIntervals(val values, val rows, val level) {
+  return guarded([&] {
+    if (!values.instanceof(val::global("Float64Array"))) throw ScenarioError("values", "must be a Float64Array");
+    if (!level.isNumber()) throw ScenarioError("level", "must be a number");
+    const int n = int_arg(rows, "rows", 1, 1e9);
+    const std::vector<double> v = emscripten::convertJSArrayToNumberVector<double>(values);
+    if (v.size() % n != 0) throw ScenarioError("values", "its length must be a multiple of rows");
+    const auto intervals = hublab::column_intervals(v, n, v.size() / n, level.as<double>());
+    std::vector<double> mean, lo, hi;
+    for (const auto& c : intervals) mean.push_back(c.mean), lo.push_back(c.lo), hi.push_back(c.hi);
+    val out = val::object();
+    out.set("mean", typed_array("Float64Array", mean));
+    out.set("lo", typed_array("Float64Array", lo));
+    out.set("hi", typed_array("Float64Array", hi));
+    return out;
+  });
+}
 std::string version() { return hublab::kVersion; }
 
 // Bytes the C++ heap has handed out and not taken back: for leak tests.
@@ -155,6 +176,7 @@ EMSCRIPTEN_BINDINGS(hublab) {
   emscripten::function("parseSpec", &parseSpec);
   emscripten::function("formatSpec", &formatSpec);
   emscripten::function("heapBytesInUse", &heapBytesInUse);
+  emscripten::function("columnIntervals", &columnIntervals);
   emscripten::function("version", &version);
   emscripten::class_<Session>("Session")
       .constructor<>()

@@ -93,6 +93,8 @@ export class Hublab {
   /** The specification of a name and options (options with an empty value left out). */
   formatSpec(spec: { name: string; options: { key: string; value: string }[] }): { ok: true; text: string } |
     { ok: false; field: string; reason: string; message: string };
+  /** Per column of a row-major rows x width table: the mean and its level-confidence (default 0.95) Student-t interval. */
+  columnIntervals(values: Float64Array, rows: number, level?: number): { mean: Float64Array; lo: Float64Array; hi: Float64Array };
   heapBytesInUse(): number;
   openEpisode(config: EpisodeConfig): Episode;
   withEpisode<T>(config: EpisodeConfig, fn: (episode: Episode) => T): T;

@@ -117,6 +117,10 @@ export class Hublab {
   // or {ok: false, field, reason, message}; formatSpec({name, options}) writes one back ({ok, text}).
   parseSpec(text) { return json(this.#m.parseSpec(text)); }
   formatSpec(spec) { return json(this.#m.formatSpec(JSON.stringify(spec))); }
+  // Per column of a row-major table (Float64Array of rows x width values): the
+  // mean and its level-confidence Student-t interval, {mean, lo, hi} Float64Arrays
+  // (exact t quantiles; one row gives lo = hi = mean).
+  columnIntervals(values, rows, level = 0.95) { return unwrap(this.#m.columnIntervals(values, rows, level)); }
   // Bytes of C++ heap in use (for leak checks).
   heapBytesInUse() { return this.#m.heapBytesInUse(); }
 

@@ -88,6 +88,25 @@ function rejects(config) {
   assert.fail(`accepted ${JSON.stringify(config)}`);
 }
 
+test("columnIntervals: each column's mean with its exact Student-t 95% interval", () => {
+  // Rows (1, 2), (3, 4), (5, 9): columns with means 3 and 5, sd 2 and sqrt(13); t_{0.975, 2} = 4.302652729749464
+  // (closed form (2p - 1) / sqrt(2 p (1 - p))), not the table's 4.303.
+  const t2 = 0.95 / Math.sqrt(2 * 0.975 * 0.025);
+  const { mean, lo, hi } = hub.columnIntervals(new Float64Array([1, 2, 3, 4, 5, 9]), 3);
+  assert.deepEqual([...mean], [3, 5]);
+  assert.ok(Math.abs(hi[0] - (3 + t2 * 2 / Math.sqrt(3))) < 1e-12, String(hi[0]));
+  assert.ok(Math.abs(lo[1] - (5 - t2 * Math.sqrt(13) / Math.sqrt(3))) < 1e-12, String(lo[1]));
+  // Five rows: t_{0.975, 4} = 2.7764451051977944 (mpmath), where a three-decimal table says 2.776.
+  const five = hub.columnIntervals(new Float64Array([1, 2, 3, 4, 5]), 5);
+  assert.ok(Math.abs(five.hi[0] - (3 + 2.7764451051977944 * Math.sqrt(0.5))) < 1e-12, String(five.hi[0]));
+  const one = hub.columnIntervals(new Float64Array([7, 8]), 1);
+  assert.deepEqual([...one.lo], [7, 8]);
+  assert.throws(() => hub.columnIntervals([1, 2], 1), (e) => e instanceof HublabError && /^values: must be a Float64Array/.test(e.message));
+  assert.throws(() => hub.columnIntervals(new Float64Array(5), 2), (e) => e instanceof HublabError && /^values: /.test(e.message));
+  assert.throws(() => hub.columnIntervals(new Float64Array(4), 2, 1.5), (e) => e instanceof HublabError && /level/.test(e.message));
+  assert.throws(() => hub.columnIntervals(new Float64Array(4), 0), (e) => e instanceof HublabError && /^rows: /.test(e.message));
+});
+
 test('bad input from JS gives an Error with the message the CLI prints', () => {
   assert.equal(rejects({ scenario: 'fruit', policy: 'bogus' }), cliMessage(['run', 'fruit', '-p', 'bogus']));
   assert.equal(rejects({ scenario: 'fruit', policy: 'naive:T=-3' }), cliMessage(['run', 'fruit', '-p', 'naive:T=-3']));

@@ -6,7 +6,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { startBrowser, newPage, openExplorer as open, waitForStatus, scoreboard, nativeReturn, nativeQueries, dist, shot } from './support.mjs';
+import { startBrowser, newPage, openExplorer as open, waitForStatus, scoreboard, nativeReturn, nativeReturnCurve, nativeQueries, dist, shot } from './support.mjs';
 
 let env;
 before(async () => { env = await startBrowser(); });
@@ -134,15 +134,46 @@ test('N-seed mode: the mean and 95% band over seeds match the native CLI', async
   assert.equal(await page.locator('[data-plot=seeds]').isVisible(), true);
   await page.locator('[data-role=play]').click();
   await waitForStatus(page, /^Done: 6 seeds/);
-  const returns = [20, 21, 22, 23, 24, 25].map((seed) => nativeReturn({ scenario: 'fruit', task: '', policy: 'myopic', seed, steps: 40 }));
+  const curves = [20, 21, 22, 23, 24, 25].map((seed) => nativeReturnCurve({ scenario: 'fruit', task: '', policy: 'myopic', seed, steps: 40 }));
+  const returns = curves.map((c) => c.at(-1));
   const mean = returns.reduce((a, b) => a + b) / 6;
   const sd = Math.sqrt(returns.reduce((a, r) => a + (r - mean) ** 2, 0) / 5);
-  const half = 2.571 * sd / Math.sqrt(6);
+  const half = 2.5705818356363155 * sd / Math.sqrt(6);   // t_{0.975, 5}, exact (mpmath)
   const [m, h] = (await scoreboard(page))[0].text.split(' +- ').map(Number);
   assert.ok(Math.abs(m - mean) < 0.0005 + 1e-9, `mean: page ${m}, native ${mean}`);
   assert.ok(Math.abs(h - half) < 0.0005 + 1e-9, `95% half-width: page ${h}, native ${half}`);
   assert.match(await page.locator('[data-plot=seeds] [data-role=summary]').textContent(), /over 6 seeds/);
   await page.screenshot({ path: shot('explorer-seeds.png'), fullPage: true });
+  // The export: every seed's row, step by step, equals the CLI's run of that seed; the band is the exact one.
+  const read = async (format) => {
+    const [download] = await Promise.all([page.waitForEvent('download'), page.locator(`[data-role=export][data-format=${format}]`).click()]);
+    return { name: download.suggestedFilename(), text: fs.readFileSync(await download.path(), 'utf8') };
+  };
+  const csv = await read('csv');
+  assert.match(csv.name, /^hublab-fruit-taskfigure-1-seeds20-25-t40\.csv$/);
+  const lines = csv.text.trimEnd().split('\n');
+  assert.equal(lines[2], '# seeds run 20 21 22 23 24 25');
+  const config = JSON.parse(lines[3].slice('# config '.length));
+  assert.deepEqual([config.mode, config.seeds, config.seed, config.steps], ['seeds', 6, 20, 40]);
+  assert.equal(lines[5], 'policy,t,mean,lo95,hi95,seed_20,seed_21,seed_22,seed_23,seed_24,seed_25');
+  const rows = lines.slice(6).map((l) => l.split(','));
+  assert.equal(rows.length, 2 * 40, 'myopic and the oracle, 40 steps each');
+  for (const r of rows.filter((row) => row[0] === 'myopic')) {
+    const t = Number(r[1]);
+    const values = r.slice(5).map(Number);
+    values.forEach((v, k) => assert.ok(Math.abs(v - curves[k][t - 1]) < 1e-9, `seed ${20 + k} t ${t}: page ${v}, native ${curves[k][t - 1]}`));
+    const m = values.reduce((a, b) => a + b) / 6;
+    const s = Math.sqrt(values.reduce((a, v) => a + (v - m) ** 2, 0) / 5);
+    assert.ok(Math.abs(Number(r[2]) - m) < 1e-9 && Math.abs(Number(r[4]) - (m + 2.5705818356363155 * s / Math.sqrt(6))) < 1e-9, `band at t ${t}`);
+  }
+  const jsonl = (await read('jsonl')).text.trimEnd().split('\n').map((l) => JSON.parse(l));
+  assert.deepEqual(jsonl[0].seeds_run, [20, 21, 22, 23, 24, 25]);
+  assert.equal(jsonl.length, 1 + 80);
+  assert.equal(jsonl[40].seed_25, Number(rows[39][10]));
+  const records = JSON.parse((await read('json')).text);
+  assert.equal(records.policies[0].runs.length, 6);
+  assert.equal(records.policies[0].runs[5].discounted_return.length, 40);
+  assert.equal(records.config.seeds, 6);
   assert.deepEqual(errors, []);
   await close();
 });

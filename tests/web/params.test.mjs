@@ -1,13 +1,11 @@
-// The explorer's parameter schema and statistics, under node (no browser):
+// The explorer's parameter schema, under node (no browser):
 // URL and attribute values are clamped or defaulted with a reason, a written
-// query reads back to the same configuration, every parameter is documented,
-// and the 95% band uses Student's t.
+// query reads back to the same configuration, and every parameter is documented.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { PARAMS, readQuery, readParams, toQuery, toAttributes } from '../../web/src/lib/params.js';
-import { meanBands, t975 } from '../../web/src/lib/stats.js';
 import { root } from './support.mjs';
 
 test('defaults, clamping and fallbacks, each with its reason', () => {
@@ -48,15 +46,4 @@ test('a written query, or attributes, read back to the same configuration', () =
 test('every parameter is documented in docs/EMBEDDING.md', () => {
   const doc = fs.readFileSync(path.join(root, 'docs/EMBEDDING.md'), 'utf8');
   for (const name of Object.keys(PARAMS)) assert.match(doc, new RegExp(`^\\| \`${name}\` \\|`, 'm'), name);
-});
-
-test('95% bands: Student t quantiles and the mean +- t * sd / sqrt(n)', () => {
-  assert.equal(t975(1), 12.706);
-  assert.equal(t975(30), 2.042);
-  assert.ok(Math.abs(t975(60) - 2.0003) < 1e-3);
-  assert.ok(Math.abs(t975(1e6) - 1.95996) < 1e-4);
-  const { mean, lo, hi } = meanBands([[1, 2], [3, 4], [5, 9]]);
-  assert.deepEqual([...mean], [3, 5]);
-  assert.ok(Math.abs(hi[0] - (3 + 4.303 * 2 / Math.sqrt(3))) < 1e-12);
-  assert.ok(Math.abs(lo[1] - (5 - 4.303 * Math.sqrt(13) / Math.sqrt(3))) < 1e-12);
 });

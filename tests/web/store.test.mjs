@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { createEpisodeStore, hiddenTeachers } from '../../web/src/lib/episode_store.js';
+import { createEpisodeStore, hiddenTeachers, KEPT_EVENTS } from '../../web/src/lib/episode_store.js';
 import { EPISODE_PLOTS, PLOT_NEEDS, PLOT_KEYS } from '../../web/src/lib/plots/index.js';
 import { cli } from './support.mjs';
 
@@ -64,18 +64,40 @@ test('each plot renders from a store alone: one data row per uPlot series and a 
     series: [...info.series, { name: 'utility_sd', width: 3 }, { name: 'arm_best_probability', width: 2 }, { name: 'belief_entropy', width: 1 }] };
   const labels = ['p', 'q', 'oracle'];
   const store = createEpisodeStore(full, labels, PLOT_NEEDS);
-  const rows = (from, n) => ({
+  // Each policy's rows differ (shifted by its index), so a plot that follows the focus shows that policy's.
+  const rows = (from, n, shift) => ({
     from, events: [], insight: null,
-    rows: Object.fromEntries(full.series.map((s) => [s.name, (s.name === 'code' ? Int32Array : Float64Array).from({ length: s.width * n }, (_, k) => (s.name === 'code' ? k % 4 : k))])),
+    rows: Object.fromEntries(full.series.map((s) => [s.name, (s.name === 'code' ? Int32Array : Float64Array).from({ length: s.width * n }, (_, k) => (s.name === 'code' ? (k + shift) % 4 : k + 10 * shift))])),
   });
-  store.append(labels.map(() => rows(0, 4)));
+  store.append(labels.map((_, i) => rows(0, 4, i)));
   const x = store.x;
-  const frame = { info: full, labels, store, x, at: (a) => a[x.length - 1], tShown: 3 };
-  for (const plot of EPISODE_PLOTS) {
-    const spec = plot.spec({ info: full, labels });
-    const { data, summary } = plot.render(frame);
-    assert.equal(data.length, spec.series.length + 1, `${plot.key}: x and one row per series`);
-    for (const d of data) assert.equal(d.length, x.length, `${plot.key}: rows as long as x`);
-    assert.match(summary, /t = 3/, plot.key);
+  for (const focus of [0, 1]) {
+    const frame = { info: full, labels, focus, store, x, at: (a) => a[x.length - 1], tShown: 3 };
+    for (const plot of EPISODE_PLOTS) {
+      const spec = plot.spec({ info: full, labels, focus });
+      const { data, summary } = plot.render(frame);
+      assert.equal(data.length, spec.series.length + 1, `${plot.key}: x and one row per series`);
+      for (const d of data) assert.equal(d.length, x.length, `${plot.key}: rows as long as x`);
+      assert.match(summary, /t = 3/, plot.key);
+      if (plot.caption) assert.doesNotMatch(plot.caption({ info: full, labels, focus }), focus === 1 ? /\bp's/ : /\bq's/, `${plot.key}: the caption names the followed policy`);
+    }
+    const teachers = EPISODE_PLOTS.find((p) => p.key === 'teachers').render(frame).data.slice(1);
+    assert.deepEqual(teachers, store.policy(focus).asked, `the queries plot follows policy ${focus}`);
+    const best = EPISODE_PLOTS.find((p) => p.key === 'best').render(frame).data[1];
+    assert.deepEqual(best, store.policy(focus).column('arm_best_probability', 0));
   }
+  assert.notDeepEqual(store.policy(0).asked, store.policy(1).asked, 'the two policies differ, so the check above can fail');
+});
+
+test("the store keeps each policy's last KEPT_EVENTS events, for a log rebuilt when the focus changes", () => {
+  const store = createEpisodeStore(info, ['p', 'oracle'], []);
+  const code = (n) => ({ code: Int32Array.from({ length: n }, () => 0) });
+  const events = (from, n) => Array.from({ length: n }, (_, k) => ({ t: from + k, action_name: 'pull a', observation: 'x' }));
+  store.append([{ from: 0, rows: code(1), events: [] }, { from: 0, rows: code(1), events: [] }]);
+  store.append([{ from: 1, rows: code(150), events: events(1, 150) }, { from: 1, rows: code(150), events: [] }]);
+  store.append([{ from: 151, rows: code(150), events: events(151, 150) }, { from: 151, rows: code(150), events: [] }]);
+  const kept = store.policy(0).events;
+  assert.equal(kept.length, KEPT_EVENTS);
+  assert.deepEqual([kept[0].t, kept.at(-1).t], [300 - KEPT_EVENTS + 1, 300]);
+  assert.deepEqual(store.policy(1).events, []);
 });

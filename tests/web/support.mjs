@@ -82,7 +82,7 @@ export function scoreboard(page, prefix = '') {
     ret: Number(r.querySelector('[data-testid=return]').textContent), queries: r.children[3].textContent })));
 }
 
-function nativeSteps({ scenario = 'paper-recommendation', task = '1217', policy, seed = 1, steps }) {
+export function nativeSteps({ scenario = 'paper-recommendation', task = '1217', policy, seed = 1, steps }) {
   const args = ['run', scenario, '-p', policy, '-s', String(seed), '-n', String(steps), '-f', 'jsonl'];
   if (task) args.push('-t', task);
   const r = spawnSync(cli, args, { encoding: 'utf8' });
@@ -96,10 +96,14 @@ export const nativeQueries = (episode) => nativeSteps(episode).filter((s) => s.a
 // The native CLI's discounted expected return after `upTo` steps (default:
 // all) of an episode of `steps` steps (planners look to the episode's end, so
 // a shorter episode is another episode), discounted by the scenario's `discount`.
-export function nativeReturn({ upTo, discount = 0.99, ...episode }) {
+export function nativeReturnCurve({ discount = 0.99, ...episode }) {
   let g = 1, sum = 0;
-  for (const step of nativeSteps(episode).slice(0, upTo ?? episode.steps)) { g *= discount; sum += g * step.expected_reward; }
-  return sum;
+  return nativeSteps(episode).map((step) => { g *= discount; sum += g * step.expected_reward; return sum; });
+}
+
+// The same at step upTo (default: the last).
+export function nativeReturn({ upTo, ...episode }) {
+  return nativeReturnCurve(episode)[(upTo ?? episode.steps) - 1];
 }
 
 export const shot = (name) => path.join(shots, name);

@@ -1,7 +1,8 @@
 // The widget and the iframe, on the mock course page (web/examples/course-page.html):
 // a widget starts only when scrolled into view, two widgets run independently
 // on one shared module (and match the native CLI), the iframe works and sizes
-// itself through its height message, and autoplay yields to
+// itself through its height message, a widget playing pauses off screen and in a
+// hidden tab, and autoplay yields to
 // prefers-reduced-motion. Screenshots of the course page at desktop and phone widths.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -43,6 +44,37 @@ test('widgets start when scrolled into view and run independently on one shared 
   assert.equal(await page.evaluate(() => document.querySelector('#widget-a').view.client === document.querySelector('#widget-b').view.client), true,
     'both widgets talk to one client, one worker, one module');
   await page.locator('#widget-b').screenshot({ path: shot('widget.png') });
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('a widget playing pauses off screen and in a hidden tab, and plays on when seen again', async () => {
+  const { page, errors, close } = await newPage(env.browser);
+  await page.goto(`${env.base}/examples/course-page.html`);
+  await waitForStatus(page, /Press Play/, { prefix: '#widget-a' });
+  await page.locator('#widget-a [data-role=speed]').selectOption('10');
+  await page.locator('#widget-a [data-role=play]').click();
+  await page.waitForFunction(() => Number(document.querySelector('#widget-a [data-role=scoreboard] tbody tr td').textContent) >= 3);
+  const t = async () => (await scoreboard(page, '#widget-a'))[0].t;
+  // Scrolled away: paused, and it stays where it was.
+  await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
+  await waitForStatus(page, /while out of view/, { prefix: '#widget-a' });
+  const at = await t();
+  await page.waitForTimeout(800);
+  assert.equal(await t(), at, 'no step while off screen');
+  // Back in view: it plays on.
+  await page.locator('#widget-a').scrollIntoViewIfNeeded();
+  await waitForStatus(page, /^Playing/, { prefix: '#widget-a' });
+  await page.waitForFunction((before) => Number(document.querySelector('#widget-a [data-role=scoreboard] tbody tr td').textContent) > before, at);
+  // A hidden tab (the browser says so by document.visibilityState): paused too, and on again when shown.
+  const setHidden = (hidden) => page.evaluate((h) => {
+    Object.defineProperty(document, 'visibilityState', { configurable: true, get: () => (h ? 'hidden' : 'visible') });
+    document.dispatchEvent(new Event('visibilitychange'));
+  }, hidden);
+  await setHidden(true);
+  await waitForStatus(page, /while out of view/, { prefix: '#widget-a' });
+  await setHidden(false);
+  await waitForStatus(page, /^Playing/, { prefix: '#widget-a' });
   assert.deepEqual(errors, []);
   await close();
 });

@@ -5,6 +5,7 @@
 // The parent's origin is the referrer's (or "*" when the browser sends none;
 // the message carries nothing but a height). The embedding page should accept
 // it only from the frame's own origin and window (web/examples/course-page.html).
+// Like the widget, a run playing pauses while the frame is off screen or its tab hidden.
 import { mountExplorer } from './lib/explorer.js';
 import { readQuery } from './lib/params.js';
 
@@ -23,5 +24,5 @@ function reportHeight() {
 new ResizeObserver(reportHeight).observe(root);
 
 const { config, problems } = readQuery(location.search);
-window.__hublab = await mountExplorer(root, config, { problems, title: 'hublab explorer' });
+window.__hublab = await mountExplorer(root, config, { problems, title: 'hublab explorer', pauseUnseen: true });
 document.addEventListener('keydown', (e) => { if (e.target === document.body) window.__hublab.shortcut(e); });

@@ -7,7 +7,8 @@
 // the widget for screen readers) and `version` (the hublab version the snippet was made for: a
 // different one loaded shows a notice). Nothing loads until the element comes near the viewport:
 // then its code, uPlot and, for the first widget, the worker with the WebAssembly module, which
-// every widget on the page shares. Autoplay never happens under prefers-reduced-motion.
+// every widget on the page shares. Autoplay never happens under prefers-reduced-motion. A run
+// playing pauses while the widget is off screen or its tab hidden, and plays on when seen again.
 const here = new URL('./', import.meta.url);
 
 function addStyles() {
@@ -65,7 +66,7 @@ class HubExplorerElement extends HTMLElement {
     root.setAttribute('role', 'region');
     root.setAttribute('aria-label', this.getAttribute('label') ?? 'hublab explorer');
     this.replaceChildren(root);
-    const view = await mountExplorer(root, config, { problems, title: this.getAttribute('label') ?? 'hublab explorer', baseUrl: here.href });
+    const view = await mountExplorer(root, config, { problems, title: this.getAttribute('label') ?? 'hublab explorer', baseUrl: here.href, pauseUnseen: true });
     if (this.#mount !== mount) {   // taken off the page while it was mounting
       view.destroy();
       return;

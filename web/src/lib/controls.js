@@ -30,6 +30,13 @@ export class Controls {
     this.part('turbo').checked = config.turbo;
   }
 
+  // The policies the views may follow (the oracle's belief is the truth: not offered), `focus` chosen.
+  fillFocus(labels, focus) {
+    const select = this.part('focus');
+    select.replaceChildren(...labels.slice(0, -1).map((l, i) => new Option(l, String(i))));
+    select.value = String(focus);
+  }
+
   // The task menu: the scenario's named tasks, and the state index in use if it is none of them.
   fillTasks(info, config) {
     const tasks = info.scenario.tasks ?? [];
@@ -53,6 +60,7 @@ export class Controls {
       if (value !== CUSTOM) view.choosePreset(value);
     });
     on('task', 'change', () => view.setConfig('task', this.part('task').value));
+    on('focus', 'change', () => view.setFocus(Number(this.part('focus').value)));
     on('random-world', 'click', () => view.randomWorld());
     // An integer field, in the range params.js gives it.
     const integer = (key, what) => on(key, 'change', () => {

@@ -11,12 +11,15 @@
 //   const store = createEpisodeStore(info, labels, ['discounted_return', 'mean_utility']);
 //   store.append(progress.policies);   // the worker's 'progress' message
 //   store.policy(0).column('mean_utility', 2)   // item 2's posterior mean, t = 0..t
+//   store.policy(0).events                       // the last KEPT_EVENTS steps in words (the log's)
 
 // The series a store keeps given the ones asked for: those and its own (the step codes, for the query counts).
 export const storedSeries = (keep) => [...new Set([...keep, 'code'])];
 
 // The teachers whose beta the agent does not know (it weighs candidates), in order.
 export const hiddenTeachers = (info) => (info?.beta_candidates ?? []).flatMap((c, m) => (c.length > 0 ? [m] : []));
+
+export const KEPT_EVENTS = 200;
 
 export function createEpisodeStore(info, labels, keep = []) {
   const widths = new Map(info.series.map((s) => [s.name, s.width]));
@@ -33,6 +36,7 @@ export function createEpisodeStore(info, labels, keep = []) {
     asked: Array.from({ length: teachers }, () => []),  // per teacher, queries it answered by t
     counts: { queries: 0, asked: new Array(teachers).fill(0) },
     insight: null,                                  // the planner's view at the last step
+    events: [],                                     // the last KEPT_EVENTS events ({t, action_name, observation, ...})
   }));
 
   const view = (p) => ({
@@ -47,12 +51,13 @@ export function createEpisodeStore(info, labels, keep = []) {
     queries: p.queries,
     asked: p.asked,
     insight: p.insight,
+    events: p.events,
   });
 
   return {
     labels,
     info,
-    // The rows of one 'progress' message: [{label, from, rows: {name: typed array}, insight}], one per policy.
+    // The rows of one 'progress' message: [{label, from, rows: {name: typed array}, events, insight}], one per policy.
     append(updates) {
       updates.forEach((u, i) => {
         const p = policies[i];
@@ -70,6 +75,10 @@ export function createEpisodeStore(info, labels, keep = []) {
           p.counts.asked.forEach((n, m) => p.asked[m].push(n));
         }
         p.insight = u.insight ?? p.insight;
+        if (u.events?.length) {
+          p.events.push(...u.events);
+          if (p.events.length > KEPT_EVENTS) p.events.splice(0, p.events.length - KEPT_EVENTS);
+        }
       });
     },
     policy: (i) => view(policies[i]),

@@ -10,21 +10,22 @@
 //   config:  from params.js (readQuery or readAttributes)
 //   options: {client, problems (params.js's notes, shown once), onConfigChange(config) (the page writes its URL),
 //             title (names the view for screen readers), baseUrl (where the static files live, for embed code),
-//             probe (probe.js: what the view reports of its own work; default: nothing)}
+//             probe (probe.js: what the view reports of its own work; default: nothing),
+//             pauseUnseen (a run playing pauses while the view is off screen or its tab hidden, and plays on when seen
+//             again: the widget's and the iframe's choice, not the page's, where a long run in a background tab is wanted)}
 // destroy() removes everything the view added outside its root (listeners on
 // the window) and frees its episodes in the worker.
 import { sharedClient } from './client.js';
 import { viewHtml } from './view.js';
 import { Figure } from './figure.js';
-import { MAX_POLICIES, MAX_SEED, PLOTS, toQuery, toAttributes } from './params.js';
+import { MAX_POLICIES, MAX_SEED, PARAMS, PLOTS, toQuery, toAttributes } from './params.js';
 import { EPISODE_PLOTS, PLOT_NEEDS, SEEDS_PLOT } from './plots/index.js';
 import { createEpisodeStore, storedSeries } from './episode_store.js';
-import { meanBands } from './stats.js';
 import { ScenarioEditor } from './editor.js';
 import { renderPolicyPicker } from './options.js';
 import { Controls } from './controls.js';
 import { appendLog, renderInsight, renderScoreboard, renderTeachers } from './panels.js';
-import { exportText, download, EXPORT_TYPES } from './export.js';
+import { exportText, seedsExportText, download, EXPORT_TYPES } from './export.js';
 import { busyMark, clearBusy, readBusy } from './busy.js';
 import { escapeHtml } from './format.js';
 import { NO_PROBE } from './probe.js';
@@ -40,7 +41,8 @@ export async function mountExplorer(root, config, options = {}) {
 }
 
 export class Explorer {
-  constructor(root, config, { client = sharedClient(), problems = [], onConfigChange = null, title = 'hublab explorer', baseUrl = null, probe = NO_PROBE } = {}) {
+  constructor(root, config, { client = sharedClient(), problems = [], onConfigChange = null, title = 'hublab explorer', baseUrl = null, probe = NO_PROBE,
+    pauseUnseen = false } = {}) {
     this.root = root;
     this.config = { ...config };
     this.client = client;
@@ -52,6 +54,7 @@ export class Explorer {
     this.custom = null;          // a scenario object, when not a preset
     this.info = null;            // the open episodes' facts (the core's info)
     this.labels = [];            // the policies running, the oracle last
+    this.focus = 0;              // the index in labels of the policy the belief plots, teachers panel, planner view and log follow
     this.specs = [];             // config.policies parsed by the core: [{name, options, text}]
     this.pendingSpecs = null;    // the same with a policy's options changed, until the episodes of open #pendingSeq open
     this.pendingSeq = 0;
@@ -60,16 +63,40 @@ export class Explorer {
     this.playWhenOpen = false;   // Play was pressed while an open was on its way
     this.store = null;           // the episodes' series (episode_store.js)
     this.figures = {};           // plot key -> Figure
+    this.zoom = null;            // the x range every plot shows (a drag on one of them), or null: all of t
     this.playing = false;
     this.cursor = null;          // the step shown (null: the newest)
     this.seedRuns = null;        // many-seeds mode: per policy, the return curves of the seeds done
     this.pending = {};           // reply type -> [resolve], answered in order
     this.draw = { pending: false, last: 0, tablesDue: false, timer: 0, frame: 0 };   // the next frame's timer and animation frame
     this.destroyed = false;
+    this.onScreen = true;        // (pauseUnseen) the view intersects the viewport
+    this.pausedUnseen = false;   // (pauseUnseen) a run paused because nobody could see it: it plays on when seen
     root.classList.add('hx');
     root.innerHTML = viewHtml({ title });
     this.controls = new Controls(root, this, this.lifetime.signal);
     this.channel = client.connect((m) => this.onMessage(m));
+    if (pauseUnseen) this.watchSeen();
+  }
+
+  // Off screen or in a hidden tab nobody sees a run play: it pauses (the
+  // worker's cores go back to the page) and plays on when seen again.
+  watchSeen() {
+    this.seenObserver = new IntersectionObserver((entries) => { this.onScreen = entries.at(-1).isIntersecting; this.seenChanged(); });
+    this.seenObserver.observe(this.root);
+    document.addEventListener('visibilitychange', () => this.seenChanged(), { signal: this.lifetime.signal });
+  }
+
+  seenChanged() {
+    const seen = this.onScreen && document.visibilityState !== 'hidden';
+    if (!seen && this.playing && this.config.mode !== 'seeds') {
+      this.play();   // pauses
+      this.pausedUnseen = true;
+      this.status(`Paused at step ${this.store.x.at(-1)} while out of view; it plays on when seen again.`);
+    } else if (seen && this.pausedUnseen) {
+      this.pausedUnseen = false;
+      if (!this.playing) this.play();
+    }
   }
 
   part(role) { return this.root.querySelector(`[data-role="${role}"]`); }
@@ -164,15 +191,18 @@ export class Explorer {
   }
 
   // config.policies as the core parses them; one that does not parse is left out, and said.
-  async parsePolicies() {
-    const { specs } = await this.request('parse', 'parsed', { specs: this.config.policies });
+  async parsePolicies(policies = this.config.policies) {
+    const { specs } = await this.request('parse', 'parsed', { specs: policies });
+    const known = this.schemas.map((p) => p.name).filter((n) => n !== 'oracle');
     this.specs = specs.filter((s, i) => {
-      if (!s.ok) this.problems.push(`policies: "${this.config.policies[i]}" left out (${s.message})`);
-      return s.ok;
+      if (!s.ok) this.problems.push(`policies: "${policies[i]}" left out (${s.message})`);
+      else if (!known.includes(s.name)) this.problems.push(`policies: "${policies[i]}" left out (no policy of that name; known: ${known.join(', ')})`);
+      return s.ok && known.includes(s.name);
     });
     if (!this.specs.length) {
-      this.problems.push('policies: none left; using random');
-      this.specs = [{ ok: true, name: 'random', options: [], text: 'random' }];
+      const fallback = PARAMS.policies[1];
+      this.problems.push(`policies: none left; using ${fallback.join(';')}`);
+      return this.parsePolicies(fallback);
     }
     this.config.policies = this.specs.map((s) => s.text);
   }
@@ -181,7 +211,7 @@ export class Explorer {
 
   applyVisibility() {
     const hidden = new Set(this.config.hide);
-    if (!this.config.controls) for (const p of ['scenario', 'task', 'editor', 'policies', 'seed', 'steps', 'speed', 'mode', 'export', 'share']) hidden.add(p);
+    if (!this.config.controls) for (const p of ['scenario', 'task', 'editor', 'policies', 'focus', 'seed', 'steps', 'speed', 'mode', 'export', 'share']) hidden.add(p);
     for (const el of this.all('[data-part]')) el.hidden = hidden.has(el.dataset.part);
     const plots = new Set(this.config.plots.length ? this.config.plots : PLOTS);
     const seeds = this.config.mode === 'seeds';
@@ -191,7 +221,9 @@ export class Explorer {
     }
     this.part('seeds').closest('label').hidden = !seeds;
     // Many seeds have one plot; the step-by-step parts belong to a single episode.
-    for (const part of ['planner', 'log', 'scrub', 'teachers']) if (seeds) this.root.querySelector(`[data-part=${part}]`).hidden = true;
+    // Following one of one policy is no choice: the control shows with two or more.
+    if (this.labels.length <= 2) this.root.querySelector('[data-part=focus]').hidden = true;
+    for (const part of ['planner', 'log', 'scrub', 'teachers', 'focus']) if (seeds) this.root.querySelector(`[data-part=${part}]`).hidden = true;
     this.part('step').disabled = seeds;
     this.root.querySelector(`[data-plot="${SEEDS_PLOT.key}"]`).hidden = !seeds;
     this.root.classList.toggle('hx-no-controls', !this.config.controls);
@@ -208,7 +240,10 @@ export class Explorer {
           this.status(`Pick 1 to ${MAX_POLICIES} policies.`, true);
           return false;
         }
-        const chosen = names.map((n) => this.currentSpecs().find((s) => s.name === n) ?? { ok: true, name: n, options: [], text: n });
+        // The user's order: the policies kept as they were, a newly ticked one last.
+        const kept = this.currentSpecs().filter((s) => names.includes(s.name));
+        const chosen = [...kept, ...names.filter((n) => !kept.some((s) => s.name === n)).map((n) => ({ ok: true, name: n, options: [], text: n }))];
+        if (this.focus > 0 && !names.includes(this.labels[this.focus]?.split(':')[0])) this.config.focus = '';   // the followed one was unticked: follow the first
         if (this.pendingSpecs) this.pendingSpecs = chosen;
         else { this.specs = chosen; this.config.policies = chosen.map((s) => s.text); }
         this.renderPolicies();
@@ -283,6 +318,7 @@ export class Explorer {
 
   restart() {
     this.setPlaying(false);
+    this.pausedUnseen = false;   // a new configuration waits for Play
     if (!this.pendingSpecs) this.changed();   // else once the episodes open, with the specifications written
     this.open();
   }
@@ -368,7 +404,7 @@ export class Explorer {
         break;
       }
       case 'seed': this.onSeed(m); break;
-      case 'insight': this.showInsight(m.insights[0], m.t); break;
+      case 'insight': this.showInsight(m.insights[this.focus], m.t); break;
       case 'scenario': this.editor.show(m.scenario, this.info?.task ?? ''); break;
       case 'policies': this.schemas = m.policies; this.renderPolicies(); break;
       case 'cancelled':
@@ -385,6 +421,8 @@ export class Explorer {
         this.setPlaying(false);
         this.playWhenOpen = false;
         this.status(m.message, true);
+        // Nothing on screen yet (the first open failed): say it at the top, where the eye is.
+        if (!this.info && m.seq !== undefined) this.notice(`Nothing is running: ${m.message}. Change the setting named there, or pick another preset.`);
         break;
       }
       default: break;
@@ -392,7 +430,40 @@ export class Explorer {
   }
 
   // What the plots' specs and captions read: the episodes' facts and the policies.
-  viewFacts() { return { info: this.info, labels: this.labels }; }
+  viewFacts() { return { info: this.info, labels: this.labels, focus: this.focus }; }
+
+  // The policy the views follow: config.focus names it (as in config.policies; a
+  // bare name picks the first of that name); none named, or gone, is the first.
+  focusIndex() {
+    const named = this.config.focus;
+    if (!named) return 0;
+    const policies = this.labels.slice(0, -1);
+    const exact = policies.indexOf(named);
+    const byName = policies.findIndex((l) => l.split(':')[0] === named);
+    if (exact >= 0 || byName >= 0) return exact >= 0 ? exact : byName;
+    const said = this.part('notice').hidden ? '' : this.part('notice').textContent;
+    this.notice(`${said ? `${said} ` : ''}focus: no policy "${named}" is running (${policies.join(', ')}); the views follow ${policies[0]}.`);
+    this.config.focus = '';
+    return 0;
+  }
+
+  // The user picked the policy the views follow: the figures, the teachers panel, the log and the planner view switch now.
+  setFocus(index) {
+    if (index === this.focus || !this.store) return;
+    this.focus = index;
+    this.config.focus = index === 0 ? '' : this.labels[index];
+    this.changed();
+    this.setUpFigures();
+    this.applyVisibility();
+    this.rebuildLog();
+    this.showStep(this.cursor);
+  }
+
+  rebuildLog() {
+    this.part('log').replaceChildren();
+    appendLog(this.part('log'), this.store.policy(this.focus).events);
+    for (const li of this.all('[data-role=log] li')) li.classList.toggle('hx-current', Number(li.dataset.t) === this.cursor);
+  }
 
   onOpened(m) {
     this.answeredSeq = m.seq;
@@ -409,9 +480,13 @@ export class Explorer {
     this.seedRuns = null;
     this.store = createEpisodeStore(this.info, this.labels, KEPT_SERIES);
     this.controls.fillTasks(this.info, this.config);
+    this.focus = this.focusIndex();
+    if (this.focus > 0) this.config.focus = this.labels[this.focus];   // as the core writes it (a changed option renames it)
+    this.controls.fillFocus(this.labels, this.focus);
     // A reset of the same shape keeps its figures (and their canvases): only the data goes.
-    const shape = JSON.stringify([this.labels, this.info.items, this.info.arms, this.info.teachers, this.info.truth.utility, this.info.beta_candidates, this.info.truth.betas]);
+    const shape = JSON.stringify([this.labels, this.focus, this.info.items, this.info.arms, this.info.teachers, this.info.truth.utility, this.info.beta_candidates, this.info.truth.betas]);
     if (shape !== this.figureShape) { this.figureShape = shape; this.setUpFigures(); }
+    if (this.zoom) this.zoomAll(null);   // new episodes start at t = 0: a zoom into the last ones would show nothing
     this.applyVisibility();
     this.part('log').replaceChildren();
     this.showStep(null);
@@ -435,7 +510,7 @@ export class Explorer {
 
   onProgress(m) {
     this.store.append(m.policies);
-    appendLog(this.part('log'), m.policies[0].events);
+    appendLog(this.part('log'), m.policies[this.focus].events);
     if (m.done) {
       this.setPlaying(false);
       // Said once every figure shows the last step: what the status says is what the page shows.
@@ -447,6 +522,7 @@ export class Explorer {
 
   onSeed(m) {
     m.returns.forEach((r, i) => this.seedRuns[i].push(r));
+    this.seedStats = m.bands;
     this.drawSeeds();
     if (m.k >= m.seeds) {
       this.setPlaying(false);
@@ -464,10 +540,20 @@ export class Explorer {
     this.figures = {};
     for (const plot of [...EPISODE_PLOTS, SEEDS_PLOT]) {
       const el = this.root.querySelector(`[data-plot="${plot.key}"]`);
-      this.figures[plot.key] = new Figure(el, { ...plot.spec(facts), onCursor: (t) => this.showStep(t) });
+      this.figures[plot.key] = new Figure(el, { ...plot.spec(facts), onCursor: (t) => this.showStep(t), onZoom: (range) => this.zoomAll(range) });
       if (plot.caption) el.querySelector('[data-role=caption]').innerHTML = plot.caption(facts);
     }
-    this.part('planner-title').textContent = `Inside ${this.labels[0]}`;
+    const followed = this.labels[this.focus];
+    this.part('planner-title').textContent = `Inside ${followed}`;
+    this.part('teachers-title').textContent = `The teachers, and what ${followed} believes about them`;
+    this.part('log-title').textContent = `What happened (${followed})`;
+    if (this.zoom) for (const f of Object.values(this.figures)) f.zoomTo(this.zoom);
+  }
+
+  // One x range for every plot (a drag on any of them), kept through updates; null: all of t.
+  zoomAll(range) {
+    this.zoom = range;
+    for (const f of Object.values(this.figures)) f.zoomTo(range);
   }
 
   scheduleDraw(withTables = false) {
@@ -525,7 +611,7 @@ export class Explorer {
       () => {
         const last = this.store.x.length - 1;
         this.drawScoreboard();
-        if (this.cursor === null) this.showInsight(this.store.policy(0).insight, this.store.x[last]);
+        if (this.cursor === null) this.showInsight(this.store.policy(this.focus).insight, this.store.x[last]);
         const scrub = this.part('scrub');
         scrub.max = String(Math.max(0, last));
         if (this.cursor === null) scrub.value = scrub.max;
@@ -537,11 +623,10 @@ export class Explorer {
   drawScoreboard() {
     const seeds = this.seedRuns?.[0]?.length ? { runs: this.seedRuns[0].length, stats: this.seedStats } : null;
     renderScoreboard(this.part('scoreboard'), this.store, this.labels, this.cursor, seeds);
-    renderTeachers(this.part('teachers'), this.store, this.cursor);
+    renderTeachers(this.part('teachers'), this.store, this.cursor, this.focus);
   }
 
   drawSeeds() {
-    this.seedStats = this.seedRuns.map((runs) => meanBands(runs));
     const { data, summary, tableColumns } = SEEDS_PLOT.render({ labels: this.labels, stats: this.seedStats, seeds: this.seedRuns[0].length });
     this.figures[SEEDS_PLOT.key].setData(data, { summary, tableColumns });
     this.figures[SEEDS_PLOT.key].refreshTable();
@@ -562,21 +647,31 @@ export class Explorer {
   }
 
   showInsight(insight, t) {
-    renderInsight({ summary: this.part('insight-summary'), table: this.part('insight'), path: this.part('insight-path') }, insight, t, this.labels[0]);
+    renderInsight({ summary: this.part('insight-summary'), table: this.part('insight'), path: this.part('insight-path') }, insight, t, this.labels[this.focus]);
   }
 
   // ---- sharing and export -----------------------------------------------------
 
   meta() {
-    return { hublab_version: this.version, seed: this.config.seed, config: { ...this.episodeConfig(), speed: this.config.speed, mode: this.config.mode }, url: this.shareUrl() };
+    const seeds = this.config.mode === 'seeds' ? { seeds: this.config.seeds } : {};
+    return { hublab_version: this.version, seed: this.config.seed, config: { ...this.episodeConfig(), speed: this.config.speed, mode: this.config.mode, ...seeds }, url: this.shareUrl() };
   }
 
   shareUrl() { return `${this.baseUrl}index.html?${this.query()}`; }
 
   async exportRun(format) {
     if (!this.info) return;
-    const reply = await this.request('export', 'export', { format });
     const [ext, type] = EXPORT_TYPES[format];
+    if (this.config.mode === 'seeds') {
+      const runs = this.seedRuns?.[0]?.length ?? 0;
+      if (!runs) { this.status('Nothing to export yet: press Play to run the seeds.', true); return; }
+      const seeds = Array.from({ length: runs }, (_, k) => this.config.seed + k);
+      const name = `hublab-${this.info.scenario.name}-task${this.info.task}-seeds${seeds[0]}-${seeds.at(-1)}-t${this.info.steps}.${ext}`;
+      download(name, seedsExportText(format, { labels: this.labels, seeds, runs: this.seedRuns, bands: this.seedStats }, this.meta()), type);
+      this.status(`Exported ${name}.`);
+      return;
+    }
+    const reply = await this.request('export', 'export', { format });
     const name = `hublab-${this.info.scenario.name}-task${this.info.task}-seed${this.config.seed}-t${this.store.x.at(-1)}.${ext}`;
     download(name, exportText(format, reply.files, this.meta()), type);
     this.status(`Exported ${name}.`);
@@ -616,6 +711,7 @@ export class Explorer {
     clearTimeout(this.draw.timer);
     cancelAnimationFrame(this.draw.frame);
     this.lifetime.abort();
+    this.seenObserver?.disconnect();
     this.editor?.destroy();
     for (const f of Object.values(this.figures)) f.destroy();
     this.figures = {};

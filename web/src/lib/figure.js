@@ -2,6 +2,11 @@
 // legend), a keyboard data cursor (focus a plot, then arrow keys, Home, End),
 // a one-line text summary and a data table for screen readers and print. What
 // each figure shows is its plot module's (plots/).
+//
+// Zoom: a drag across a plot picks a range of t, a double-click resets it.
+// Either goes to onZoom(range | null), and the view applies it to every figure
+// (zoomTo): the plots keep one x range, and keep it through new data and
+// scrubbing (uPlot alone would reset it at the next setData).
 import uPlot from '../vendor/uPlot.esm.js';
 import { fmt, escapeHtml } from './format.js';
 
@@ -11,15 +16,25 @@ export class Figure {
   // el: the figure's element with [data-role=plot|summary|table] inside;
   // onCursor(index) is called when the keyboard moves the cursor.
   // legendHide: indices into series whose legend rows are left out (a band's edges).
-  constructor(el, { series, yLabel, bands, legend = true, legendHide = [], onCursor }) {
+  // onZoom(range): a drag (range {min, max} of t) or double-click (null) on this plot.
+  constructor(el, { series, yLabel, bands, legend = true, legendHide = [], onCursor, onZoom }) {
     this.el = el;
     this.series = series;
     this.plotEl = el.querySelector('[data-role=plot]');
     this.plotEl.replaceChildren();
     this.columns = [];
+    this.zoom = null;   // the x range shown, or null: all of it
     const width = Math.max(260, this.plotEl.clientWidth || 420);
+    // The cursor marks a step (a vertical line and the series' points there); a
+    // horizontal line would mark a y value the data do not have.
+    const hooks = {
+      setSelect: [(u) => {
+        if (u.select.width < 2) return;
+        onZoom?.({ min: u.posToVal(u.select.left, 'x'), max: u.posToVal(u.select.left + u.select.width, 'x') });
+      }],
+    };
     this.plot = new uPlot({
-      width, height: 210, scales: { x: { time: false } }, legend: { show: legend, live: true },
+      width, height: 210, scales: { x: { time: false } }, legend: { show: legend, live: true }, cursor: { y: false }, hooks,
       axes: [{ label: 't', stroke: 'currentColor', grid: { stroke: '#8884' } }, { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
       series: [{ label: 't' }, ...series], bands,
     }, [[]].concat(series.map(() => [])), this.plotEl);
@@ -30,6 +45,7 @@ export class Figure {
       if (w > 0 && Math.abs(w - this.plot.width) > 2) this.plot.setSize({ width: w, height: 210 });
     });
     this.resize.observe(this.plotEl);
+    this.plot.over.addEventListener('dblclick', () => onZoom?.(null));
     // The data table is built when someone opens it (or prints), not on every
     // frame: seven tables rebuilt at the end of a run made a long task.
     this.tableEl = el.querySelector('details.hx-table');
@@ -51,11 +67,20 @@ export class Figure {
   setData(data, { summary, tableColumns } = {}) {
     this.plot.setData(data);
     this.data = data;
+    if (this.zoom) this.plot.setScale('x', this.zoom);
     if (summary !== undefined) {
       this.el.querySelector('[data-role=summary]').textContent = summary;
       this.plotEl.setAttribute('aria-label', summary);
     }
     this.tableColumns = tableColumns ?? this.series.map((_, i) => i);
+  }
+
+  // Shows the x range {min, max} (null: all the data), now and after every setData.
+  zoomTo(range) {
+    this.zoom = range;
+    const x = this.plot.data[0];
+    if (range) this.plot.setScale('x', range);
+    else if (x.length) this.plot.setScale('x', { min: x[0], max: x[x.length - 1] });
   }
 
   // The data table (TABLE_ROWS rows evenly spread), rebuilt when it is open and the data change, when opened, or to print.
@@ -78,7 +103,7 @@ export class Figure {
     const u = this.plot;
     if (index === null || !u.data[0].length) { u.setCursor({ left: -10, top: -10 }); return; }
     const x = u.data[0][Math.min(index, u.data[0].length - 1)];
-    u.setCursor({ left: u.valToPos(x, 'x'), top: u.bbox.height / devicePixelRatio / 2 });
+    u.setCursor({ left: u.valToPos(x, 'x'), top: u.bbox.height / devicePixelRatio / 2 });   // top: inside the plot (cursor.y is off, no line there)
   }
 
   destroy() { this.resize.disconnect(); this.plot.destroy(); }

@@ -1,10 +1,11 @@
 // The explorer's text panels, each a small renderer over the episode store:
-// the scoreboard (each policy's return so far), the teachers (what the first
-// policy believes about each one), the planner view (what the first policy
+// the scoreboard (each policy's return so far), the teachers (what the followed
+// policy, the view's focus, believes about each one), the planner view (what it
 // thought at the step shown) and the log (what happened, in words).
 import { POLICY_COLORS, escapeHtml } from './format.js';
+import { KEPT_EVENTS } from './episode_store.js';
 
-const LOG_LINES = 200;
+const LOG_LINES = KEPT_EVENTS;   // the log shows what the store keeps: a refocused log is rebuilt from it
 
 // The scoreboard's rows at row index `cursor` (null: the newest); `seeds`: the
 // many-seeds mode's statistics ({runs, stats}), or null.
@@ -23,14 +24,14 @@ export function renderScoreboard(table, store, labels, cursor, seeds = null) {
   }));
 }
 
-// Per teacher at row index `cursor` (null: the newest), for the first policy:
+// Per teacher at row index `cursor` (null: the newest), for policy `focus`:
 // its true beta (and the candidates when the agent is not told it), its cost,
 // the policy's posterior mean beta and probability of the true one ("known"
 // when the agent is told the beta), and the
 // queries the teacher has answered.
-export function renderTeachers(table, store, cursor) {
+export function renderTeachers(table, store, cursor, focus = 0) {
   const { info } = store;
-  const p = store.policy(0);
+  const p = store.policy(focus);
   const idx = cursor ?? p.t.length - 1;
   table.tBodies[0].replaceChildren(...info.teachers.map((name, m) => {
     const candidates = info.beta_candidates[m] ?? [];

@@ -8,7 +8,7 @@
 import { PLOT_KEYS } from './plots/index.js';
 
 export const PLOTS = PLOT_KEYS;
-export const PARTS = ['about', 'scenario', 'task', 'editor', 'policies', 'seed', 'steps', 'speed', 'mode', 'export', 'share',
+export const PARTS = ['about', 'scenario', 'task', 'editor', 'policies', 'focus', 'seed', 'steps', 'speed', 'mode', 'export', 'share',
   'scoreboard', 'teachers', 'scrub', 'planner', 'log'];
 export const SPEEDS = ['10', '50', '200', 'max'];
 export const MAX_POLICIES = 4;
@@ -22,6 +22,7 @@ export const PARAMS = {
   'scenario-json': ['text', '', 'a whole scenario as JSON (what the editor writes into a shared link)'],
   task: ['text', '', 'a task name or a 1-based state index (default: the scenario\'s first)'],
   policies: ['list', ['ats-posterior', 'naive:T=50,teacher=2'], `1 to ${MAX_POLICIES} policy specifications, separated by ";" (the oracle always runs)`],
+  focus: ['text', '', 'the policy the belief plots, planner view, teachers panel and log follow: one of policies, as written there (default: the first)'],
   seed: ['int', 1, 'the seed: with the task it fixes every episode', { min: 0, max: MAX_SEED }],
   steps: ['int', 300, 'steps per episode', { min: 1, max: MAX_STEPS }],
   speed: ['choice', 'max', 'steps per second while playing', { choices: SPEEDS }],

@@ -27,6 +27,7 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
       Selection for Reward Learning</i></a>; computed by hublab's C++ core compiled to WebAssembly, in your browser.</p>
     </details>
   </div>
+  <p data-role="notice" class="hx-notice" aria-live="polite" hidden></p>
   <div class="hx-layout">
     <section class="hx-controls" aria-label="${title}: configuration">
       <label data-part="scenario">Scenario <select data-role="scenario"></select></label>
@@ -43,6 +44,7 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
         <button type="button" data-role="apply">Apply</button>
       </details>
       <fieldset data-part="policies"><legend>Policies (1 to 4; the oracle always runs)</legend><div data-role="policies"></div></fieldset>
+      <label data-part="focus" title="The belief plots, the planner view, the teachers panel and the log show this policy's episode">Views follow <select data-role="focus"></select></label>
       <label data-part="seed">Seed <input data-role="seed" type="number" min="0" step="1" inputmode="numeric"></label>
       <label data-part="steps">Steps <input data-role="steps" type="number" min="1" max="100000" step="1" inputmode="numeric"></label>
       <label data-part="speed">Speed <select data-role="speed">
@@ -61,7 +63,6 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
         <button type="button" data-role="cancel" class="hx-secondary" title="Stop the computation now (restarts the worker)">Cancel</button>
       </div>
       <p data-role="status" role="status" class="hx-status">Loading the WebAssembly module...</p>
-      <p data-role="notice" class="hx-notice" hidden></p>
       <div data-part="export" class="hx-buttons" role="group" aria-label="Export the run">
         <button type="button" data-role="export" data-format="csv" class="hx-secondary">Export CSV</button>
         <button type="button" data-role="export" data-format="jsonl" class="hx-secondary">Export JSON lines</button>
@@ -81,7 +82,7 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
         <thead><tr><th scope="col">policy</th><th scope="col" class="num">t</th><th scope="col" class="num">discounted return</th><th scope="col" class="num">queries</th></tr></thead><tbody></tbody>
       </table>
       <table data-part="teachers" data-role="teachers" class="hx-scoreboard hx-teachers">
-        <caption>The teachers, and what the first policy believes about them</caption>
+        <caption data-role="teachers-title">The teachers, and what the first policy believes about them</caption>
         <thead><tr><th scope="col">teacher</th><th scope="col">true &beta;</th><th scope="col" class="num">cost</th><th scope="col" class="num">mean &beta;</th><th scope="col" class="num">P(true &beta;)</th><th scope="col" class="num">queries</th></tr></thead><tbody></tbody>
       </table>
       <label data-part="scrub" class="hx-scrub">Step shown <input data-role="scrub" type="range" min="0" max="0" value="0" step="1">
@@ -95,7 +96,7 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
         <p data-role="insight-path"></p>
       </section>
       <section data-part="log" class="hx-log" aria-label="What happened">
-        <h2>What happened (first policy)</h2>
+        <h2 data-role="log-title">What happened (first policy)</h2>
         <ol data-role="log" reversed></ol>
       </section>
     </section>

@@ -21,7 +21,7 @@
 //   {type: 'parse', id, specs}         specifications parsed by the core's grammar (hub.parseSpec)
 // Out: {type: 'ready', version, presets, policies} (once, no id), and per id
 //   'opened' {seq, info, labels} | 'progress' {t, done, policies: [{label, from, rows, events, insight}]}
-//   | 'insight' {t, insights} | 'export' {format, files: [{label, text}]} | 'seed' {k, seeds, returns}
+//   | 'insight' {t, insights} | 'export' {format, files: [{label, text}]} | 'seed' {k, seeds, labels, returns, bands: [{mean, lo, hi}]}
 //   | 'scenario' {scenario} | 'checked' {result} | 'heap' {bytes} | 'policies' {policies} | 'parsed' {specs}
 //   | 'error' {message, field, seq (an open's)}
 import { loadHublab } from '../wasm/hublab.mjs';
@@ -113,8 +113,16 @@ function report(id, s) {
   post({ type: 'progress', id, t, done: allDone(s.episodes), policies }, transfer);
 }
 
+// The rows of equal length as one row-major Float64Array.
+function concat(rows) {
+  const out = new Float64Array(rows.length * (rows[0]?.length ?? 0));
+  rows.forEach((r, i) => out.set(r, i * r.length));
+  return out;
+}
+
 // N-seed mode: one seed's episodes at a time, run to the end in slices; each
-// finished seed posts its discounted-return curves.
+// finished seed posts its discounted-return curves and, over the seeds so far,
+// each policy's mean curve with its 95% band (the core's exact Student-t interval).
 function seedsSlice(id, s, budgetMs) {
   const job = s.seeds;
   const until = performance.now() + budgetMs;
@@ -126,7 +134,9 @@ function seedsSlice(id, s, budgetMs) {
       freeAll(job.episodes);
       job.episodes = null;
       job.k += 1;
-      post({ type: 'seed', id, k: job.k, seeds: job.seeds, labels: job.labels, returns }, returns.map((r) => r.buffer));
+      returns.forEach((r, i) => job.runs[i].push(r));
+      const bands = job.runs.map((runs) => hub.columnIntervals(concat(runs), runs.length, 0.95));
+      post({ type: 'seed', id, k: job.k, seeds: job.seeds, labels: job.labels, returns, bands }, bands.flatMap((b) => [b.mean.buffer, b.lo.buffer, b.hi.buffer]));
       if (job.k >= job.seeds) { s.seeds = null; return; }
     }
   }
@@ -197,7 +207,7 @@ const handlers = {
     s.running = false;
     if (s.seeds?.episodes) freeAll(s.seeds.episodes);
     const labels = labelsOf(m.config);
-    s.seeds = { config: m.config, seeds: m.seeds, k: 0, episodes: null, labels };
+    s.seeds = { config: m.config, seeds: m.seeds, k: 0, episodes: null, labels, runs: labels.map(() => []) };
   },
   scenario: (id, m) => post({ type: 'scenario', id, scenario: hub.presetScenario(m.preset) }),
   check: (id, m) => post({ type: 'checked', id, result: hub.checkScenario(m.scenario) }),

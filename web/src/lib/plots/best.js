@@ -1,4 +1,4 @@
-// The posterior probability that each arm is best, under the first policy's belief.
+// The posterior probability that each arm is best, under the followed policy's belief (the view's focus).
 import { escapeHtml } from '../format.js';
 import { readout, seriesColor } from './lines.js';
 
@@ -8,9 +8,9 @@ export default function bestPlot() {
     title: 'Probability that each arm is best',
     needs: ['arm_best_probability'],
     spec: ({ info }) => ({ series: info.arms.map((a, k) => ({ label: a, stroke: seriesColor(k), width: 2 })), yLabel: 'P(best)' }),
-    caption: ({ labels }) => `Probability that each arm is best, under ${escapeHtml(labels[0])}'s belief`,
-    render: ({ store, info, x, at, tShown }) => {
-      const best = info.arms.map((_, k) => store.policy(0).column('arm_best_probability', k));
+    caption: ({ labels, focus }) => `Probability that each arm is best, under ${escapeHtml(labels[focus])}'s belief`,
+    render: ({ store, info, focus, x, at, tShown }) => {
+      const best = info.arms.map((_, k) => store.policy(focus).column('arm_best_probability', k));
       return { data: [x, ...best], summary: `At t = ${tShown}, P(best): ${readout(info.arms, best.map(at))} (truly best: ${info.arms[info.truth.best_arm] ?? '?'}).` };
     },
   };

@@ -1,6 +1,7 @@
 // The explorer's plots, in page order: each module a factory returning a plot,
 //   {key, title, needs (the series it reads, by the core's names), shown(view)?,
 //    spec(view) (the figure: uPlot series, bands, y label), caption(view)?,
+//    where view = {info, labels, focus (the index of the policy the belief views follow)},
 //    render(frame) -> {data, summary, tableColumns?}}
 // where render is pure: it reads the episode store and writes nothing. Adding
 // a plot is its module and one line here (params.js's `plots=` knows it then).

@@ -1,4 +1,4 @@
-// Each item's posterior mean utility under the first policy's belief, a band of
+// Each item's posterior mean utility under the followed policy's belief (the view's focus), a band of
 // +-1 sd around it, and the truth dashed. Four uPlot series per item: the mean,
 // the band's upper and lower edge, the truth.
 import { escapeHtml, fmt } from '../format.js';
@@ -19,10 +19,10 @@ export default function itemsPlot() {
       bands: info.items.map((_, j) => ({ series: [4 * j + 2, 4 * j + 3], fill: `${color(j)}33` })),   // uPlot counts x as series 0
       legend: false, yLabel: 'utility',
     }),
-    caption: ({ info, labels }) => `Posterior mean utility of each item under ${escapeHtml(labels[0])}'s belief, +-1 sd (dashed: the truth): ${
+    caption: ({ info, labels, focus }) => `Posterior mean utility of each item under ${escapeHtml(labels[focus])}'s belief, +-1 sd (dashed: the truth): ${
       info.items.map((it, j) => `<span style="color:${color(j)}">&#9632; ${escapeHtml(it)}</span>`).join(' ')}`,
-    render: ({ store, info, x, at, tShown }) => {
-      const p = store.policy(0);
+    render: ({ store, info, focus, x, at, tShown }) => {
+      const p = store.policy(focus);
       const truth = info.truth.utility;
       const lines = info.items.map((_, j) => {
         const mean = p.column('mean_utility', j), sd = p.column('utility_sd', j);

@@ -1,4 +1,4 @@
-// For each teacher whose beta is hidden, the first policy's posterior
+// For each teacher whose beta is hidden, the followed policy's (the focus) posterior
 // probability of its true beta: does the agent learn who is reliable? Shown
 // only when some teacher's beta is hidden.
 import { escapeHtml } from '../format.js';
@@ -15,11 +15,11 @@ export default function rationalityPlot() {
       series: hiddenTeachers(info).map((m) => ({ label: `${info.teachers[m]} (true \u03b2 ${info.truth.betas[m]})`, stroke: seriesColor(m, 5), width: 2 })),
       yLabel: 'P(true \u03b2)',
     }),
-    caption: ({ info, labels }) => `Posterior probability of each teacher's true rationality under ${escapeHtml(labels[0])}'s belief: ${hiddenTeachers(info).map((m) =>
+    caption: ({ info, labels, focus }) => `Posterior probability of each teacher's true rationality under ${escapeHtml(labels[focus])}'s belief: ${hiddenTeachers(info).map((m) =>
       `${escapeHtml(info.teachers[m])}, true &beta; ${info.truth.betas[m]} among ${info.beta_candidates[m].join(', ')}`).join('; ') || 'every teacher\'s &beta; is known'}`,
-    render: ({ store, info, x, at, tShown }) => {
+    render: ({ store, info, focus, x, at, tShown }) => {
       const shown = hiddenTeachers(info);
-      const p = store.policy(0);
+      const p = store.policy(focus);
       const probability = shown.map((m) => p.column('true_beta_probability', m));
       return { data: [x, ...probability], summary: `At t = ${tShown}, P(true \u03b2): ${readout(shown.map((m) => info.teachers[m]), probability.map(at))}.` };
     },

@@ -18,7 +18,7 @@ export default function seedsPlot() {
         yLabel: 'mean return', legend: true, legendHide: labels.flatMap((_, i) => [3 * i + 1, 3 * i + 2]),
       };
     },
-    // stats: per policy {mean, lo, hi} (stats.js's meanBands), over `seeds` seeds.
+    // stats: per policy {mean, lo, hi} (the core's Student-t intervals, worker.js), over `seeds` seeds.
     render: ({ labels, stats, seeds }) => {
       const x = [...stats[0].mean.keys()];
       const last = x.length - 1;

@@ -1,0 +1,120 @@
+// What the views follow and how the plots behave, as a person uses them: the
+// "Views follow" menu (the user's policy order kept when ticking another one;
+// the belief plots, planner view, teachers panel and log switch to the chosen
+// policy and the link keeps it), and the plots' zoom (a drag on one plot zooms
+// every plot to that range of t, kept through 50 more steps and scrubbing;
+// a double-click resets all; no horizontal cursor line at a y that no series has).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { startBrowser, newPage, openExplorer as open, waitForStatus, scoreboard, nativeSteps, shot } from './support.mjs';
+
+let env;
+before(async () => { env = await startBrowser(); });
+after(async () => { await env?.close(); });
+
+const openExplorer = (query, options) => open(env, query, options);
+
+test('the user picks the policy the views follow; their order of policies is kept', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=ats;naive:T=30&seed=3&steps=40');
+  const focus = page.locator('[data-role=focus]');
+  assert.deepEqual(await focus.locator('option').allTextContents(), ['ats', 'naive:T=30'], 'the oracle is not offered');
+  assert.equal(await page.locator('[data-role=planner-title]').textContent(), 'Inside ats');
+  // Ticking myopic appends it: ats stays first, and the views stay on ats.
+  await page.locator('[data-role=policies] input[value=myopic]').check();
+  await waitForStatus(page, /Press Play/);
+  assert.deepEqual((await scoreboard(page)).map((r) => r.policy), ['ats', 'naive:T=30', 'myopic', 'oracle']);
+  assert.equal(await page.locator('[data-role=planner-title]').textContent(), 'Inside ats');
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  // Follow naive: its captions, planner view, teachers panel and log.
+  await focus.selectOption({ label: 'naive:T=30' });
+  assert.equal(await page.locator('[data-role=planner-title]').textContent(), 'Inside naive:T=30');
+  assert.match(await page.locator('[data-plot=best] [data-role=caption]').textContent(), /under naive:T=30's belief/);
+  assert.match(new URL(page.url()).searchParams.get('focus'), /^naive:T=30$/);
+  const native = nativeSteps({ scenario: 'fruit', task: '', policy: 'naive:T=30', seed: 3, steps: 40 });
+  const log = await page.$$eval('[data-role=log] li', (items) => items.map((li) => ({ t: Number(li.dataset.t), text: li.textContent })));
+  assert.equal(log.length, 40);
+  for (const { t, text } of log) {
+    const step = native[t - 1];
+    const expected = step.action_name.startsWith('ask') ? `ask ${step.observation}` : `${step.action_name}: got ${step.observation}`;
+    assert.equal(text, expected, `log line of t = ${t}`);
+  }
+  const asked = native.filter((s) => s.action_name.startsWith('ask')).length;
+  const panel = await page.$$eval('[data-role=teachers] tbody tr', (rows) => rows.map((r) => Number(r.lastElementChild.textContent)));
+  assert.equal(panel.reduce((a, b) => a + b, 0), asked, "the teachers panel counts naive's queries");
+  await page.screenshot({ path: shot('explorer-focus.png'), fullPage: true });
+  // The link reopens following naive.
+  const { page: again, close: closeAgain } = await openExplorer(`?${new URL(page.url()).searchParams}`);
+  assert.equal(await again.locator('[data-role=planner-title]').textContent(), 'Inside naive:T=30');
+  assert.equal(await again.locator('[data-role=focus]').inputValue(), '1');
+  await closeAgain();
+  // An unknown focus is said, and the first policy is followed.
+  const { page: unknown, close: closeUnknown } = await openExplorer('?scenario=fruit&policies=myopic;random&focus=nosuch');
+  assert.match(await unknown.locator('[data-role=notice]').textContent(), /focus: no policy "nosuch" is running/);
+  assert.equal(await unknown.locator('[data-role=planner-title]').textContent(), 'Inside myopic');
+  await closeUnknown();
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+// Every visible plot's x range: [min, max].
+const ranges = (page) => page.evaluate(() => Object.entries(window.__hublab.figures)
+  .filter(([, f]) => !f.el.hidden).map(([key, f]) => [key, f.plot.scales.x.min, f.plot.scales.x.max]));
+
+test('a drag zooms every plot to one range of t, kept through 50 more steps; a double-click resets it', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic;random&seed=4&steps=200');
+  for (let i = 0; i < 60; i++) await page.locator('[data-role=step]').click();
+  await page.waitForFunction(() => document.querySelector('[data-role=scrub]').max === '60');
+  assert.equal(await page.locator('.u-cursor-y').count(), 0, 'no horizontal cursor line');
+  // Drag across the reward plot from about t = 15 to t = 40.
+  const over = page.locator('[data-plot=reward] .u-over');
+  await over.scrollIntoViewIfNeeded();
+  const box = await over.boundingBox();
+  const xAt = (t) => box.x + (box.width * t) / 60;
+  await page.mouse.move(xAt(15), box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(xAt(28), box.y + box.height / 2, { steps: 4 });
+  await page.mouse.move(xAt(40), box.y + box.height / 2, { steps: 4 });
+  await page.mouse.up();
+  const zoomed = await ranges(page);
+  assert.ok(zoomed.length >= 5, `plots: ${zoomed.map((r) => r[0])}`);
+  const [, min, max] = zoomed[0];
+  assert.ok(min > 10 && min < 20 && max > 35 && max < 45, `zoomed to [${min}, ${max}]`);
+  for (const [key, a, b] of zoomed) assert.deepEqual([a, b], [min, max], `${key} has the same range`);
+  // 50 more steps and a scrub: the range stays.
+  for (let i = 0; i < 50; i++) await page.locator('[data-role=step]').click();
+  await page.waitForFunction(() => document.querySelector('[data-role=scrub]').max === '110');
+  await page.locator('[data-role=scrub]').fill('30');
+  await page.waitForFunction(() => document.querySelector('[data-role=scrub-value]').textContent === 't = 30');
+  for (const [key, a, b] of await ranges(page)) assert.deepEqual([a, b], [min, max], `${key} kept the zoom`);
+  await page.screenshot({ path: shot('explorer-zoom.png'), fullPage: true });
+  // A double-click on another plot resets every plot to all of t.
+  await page.locator('[data-plot=best] .u-over').dblclick();
+  for (const [key, a, b] of await ranges(page)) assert.deepEqual([a, b], [0, 110], `${key} shows all of t again`);
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('a bad value in the link is said at the top of the page, with what was used instead', async () => {
+  const viewport = { width: 390, height: 844 };
+  const { page, errors, close } = await openExplorer('?policies=nosuch&seed=abc', { viewport });
+  const notice = page.locator('[data-role=notice]');
+  const text = await notice.textContent();
+  assert.match(text, /policies: "nosuch" left out \(no policy of that name; known: random, /);
+  assert.match(text, /none left; using ats-posterior;naive:T=50,teacher=2/);
+  assert.match(text, /seed: "abc" is not a number; using 1/);
+  const box = await notice.boundingBox();
+  assert.ok(box && box.y + box.height <= viewport.height, `the notice is on the first screen (y ${box?.y})`);
+  assert.deepEqual((await scoreboard(page)).map((r) => r.policy), ['ats-posterior', 'naive:T=50,teacher=2', 'oracle']);
+  await page.screenshot({ path: shot('explorer-bad-link-phone.png') });
+  await close();
+  // A policy whose options the core refuses opens nothing: the reason is at the top too.
+  const bad = await newPage(env.browser, { viewport });
+  await bad.page.goto(`${env.base}/index.html?scenario=fruit&policies=naive:T=-5`);
+  await bad.page.waitForFunction(() => !document.querySelector('[data-role=notice]').hidden);
+  assert.match(await bad.page.locator('[data-role=notice]').textContent(), /^Nothing is running: policy naive\.T: /);
+  const badBox = await bad.page.locator('[data-role=notice]').boundingBox();
+  assert.ok(badBox.y + badBox.height <= viewport.height, `on the first screen (y ${badBox.y})`);
+  await bad.close();
+  assert.deepEqual(errors, []);
+});
