@@ -39,7 +39,10 @@ class HubExplorerElement extends HTMLElement {
     this.#observer = new IntersectionObserver((entries) => {
       if (entries.some((e) => e.isIntersecting)) this.#start();
     }, { rootMargin: '200px 0px' });
-    this.#observer.observe(this);
+    // A page opened at a #fragment scrolls there once it has loaded: watching
+    // before that would start the widgets at the top of the page, out of sight.
+    if (location.hash && document.readyState !== 'complete') addEventListener('load', () => this.isConnected && this.#observer?.observe(this), { once: true });
+    else this.#observer.observe(this);
   }
 
   disconnectedCallback() {

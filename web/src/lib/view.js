@@ -89,15 +89,15 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
         <output data-role="scrub-value">live</output> <button type="button" data-role="live" class="hx-secondary">Follow</button></label>
       ${EPISODE_PLOTS.map((p) => figure(p)).join('')}
       ${figure(SEEDS_PLOT, true)}
-      <section data-part="planner" class="hx-planner" aria-label="Inside the planner">
+      <section data-part="planner" class="hx-planner" aria-label="${title}: inside the planner">
         <h2 data-role="planner-title">Inside the first policy</h2>
         <p data-role="insight-summary"></p>
         <table data-role="insight"><thead><tr><th scope="col">action</th><th scope="col" class="num">value (Q)</th><th scope="col" class="num">visits</th></tr></thead><tbody></tbody></table>
         <p data-role="insight-path"></p>
       </section>
-      <section data-part="log" class="hx-log" aria-label="What happened">
+      <section data-part="log" class="hx-log" aria-label="${title}: what happened">
         <h2 data-role="log-title">What happened (first policy)</h2>
-        <ol data-role="log" reversed></ol>
+        <ol data-role="log" reversed tabindex="0" aria-label="The steps, newest first (scrolls)"></ol>
       </section>
     </section>
   </div>`;

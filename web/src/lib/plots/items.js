@@ -20,7 +20,7 @@ export default function itemsPlot() {
       legend: false, yLabel: 'utility',
     }),
     caption: ({ info, labels, focus }) => `Posterior mean utility of each item under ${escapeHtml(labels[focus])}'s belief, +-1 sd (dashed: the truth): ${
-      info.items.map((it, j) => `<span style="color:${color(j)}">&#9632; ${escapeHtml(it)}</span>`).join(' ')}`,
+      info.items.map((it, j) => `<span><span style="color:${color(j)}" aria-hidden="true">&#9632;</span> ${escapeHtml(it)}</span>`).join(' ')}`,
     render: ({ store, info, focus, x, at, tShown }) => {
       const p = store.policy(focus);
       const truth = info.truth.utility;
