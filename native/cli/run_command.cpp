@@ -38,8 +38,10 @@ int run(const RunArgs& a) {
   }
   const EpisodeRecord rec = episode.record();
   if (file) file->commit();
-  std::cerr << "task " << rec.task << ", " << episode.steps() << " steps: sampled return " << rec.sampled_undiscounted
-            << " (discounted " << rec.sampled_discounted << ")\n";
+  // The names of the metrics (experiment/metrics.cpp), as the explorer's scoreboard and the reports use them:
+  // the discounted return counts each step's expected reward, the sampled one what the drawn item earned.
+  std::cerr << "task " << rec.task << ", " << episode.steps() << " steps: discounted return " << episode.discounted_expected_return()
+            << " (expected rewards); sampled return " << rec.sampled_undiscounted << " (discounted " << rec.sampled_discounted << ")\n";
   return 0;
 }
 

@@ -60,7 +60,7 @@ test('hidden teachers are those with candidate betas; the plots read only series
 });
 
 test('each plot renders from a store alone: one data row per uPlot series and a summary', () => {
-  const full = { ...info, truth: { best_arm: 0, utility: [1, 2, 3], betas: [1, 2] }, beta_candidates: [[], [0.5, 2]],
+  const full = { ...info, truth: { best_arm: 0, utility: [1, 2, 3], betas: [1, 2] }, beta_candidates: [[], [0.5, 2]], scenario: { teachers: [{ cost: 0.1 }, { cost: 1 }] },
     series: [...info.series, { name: 'utility_sd', width: 3 }, { name: 'arm_best_probability', width: 2 }, { name: 'belief_entropy', width: 1 }] };
   const labels = ['p', 'q', 'oracle'];
   const store = createEpisodeStore(full, labels, PLOT_NEEDS);
@@ -81,6 +81,9 @@ test('each plot renders from a store alone: one data row per uPlot series and a 
       assert.match(summary, /t = 3/, plot.key);
       if (plot.caption) assert.doesNotMatch(plot.caption({ info: full, labels, focus }), focus === 1 ? /\bp's/ : /\bq's/, `${plot.key}: the caption names the followed policy`);
     }
+    // Teachers are named with their beta (hidden when the agent is not told it) and cost.
+    assert.deepEqual(EPISODE_PLOTS.find((p) => p.key === 'teachers').spec({ info: full, labels, focus }).series.map((s) => s.label),
+      ['t0 (\u03b2 1, cost 0.1)', 't1 (\u03b2 hidden, cost 1)']);
     const teachers = EPISODE_PLOTS.find((p) => p.key === 'teachers').render(frame).data.slice(1);
     assert.deepEqual(teachers, store.policy(focus).asked, `the queries plot follows policy ${focus}`);
     const best = EPISODE_PLOTS.find((p) => p.key === 'best').render(frame).data[1];

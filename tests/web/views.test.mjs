@@ -6,7 +6,8 @@
 // a double-click resets all; no horizontal cursor line at a y that no series has).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { startBrowser, newPage, openExplorer as open, waitForStatus, scoreboard, nativeSteps, shot } from './support.mjs';
+import { spawnSync } from 'node:child_process';
+import { startBrowser, cli, newPage, openExplorer as open, waitForStatus, scoreboard, nativeSteps, shot } from './support.mjs';
 
 let env;
 before(async () => { env = await startBrowser(); });
@@ -27,6 +28,11 @@ test('the user picks the policy the views follow; their order of policies is kep
   await page.locator('[data-role=play]').click();
   await waitForStatus(page, /^Done/);
   // Follow naive: its captions, planner view, teachers panel and log.
+  // The scoreboard's return is the CLI's "discounted return", and says what it counts.
+  assert.match(await page.locator('[data-role=scoreboard-title]').textContent(), /sum over steps t of 0\.99\^t times the step's expected reward/);
+  const said = spawnSync(cli, ['run', 'fruit', '-p', 'ats', '-s', '3', '-n', '40', '-f', 'jsonl'], { encoding: 'utf8' }).stderr;
+  const cliReturn = Number(said.match(/steps: discounted return (\S+) \(expected rewards\); sampled return/)[1]);
+  assert.equal((await scoreboard(page))[0].text, cliReturn.toFixed(3));
   await focus.selectOption({ label: 'naive:T=30' });
   assert.equal(await page.locator('[data-role=planner-title]').textContent(), 'Inside naive:T=30');
   assert.match(await page.locator('[data-plot=best] [data-role=caption]').textContent(), /under naive:T=30's belief/);
@@ -117,4 +123,28 @@ test('a bad value in the link is said at the top of the page, with what was used
   assert.ok(badBox.y + badBox.height <= viewport.height, `on the first screen (y ${badBox.y})`);
   await bad.close();
   assert.deepEqual(errors, []);
+});
+
+test('a first visit opens the explanation; closing it is remembered; every plot says how to read it', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&steps=30');
+  const about = page.locator('[data-role=about]');
+  assert.equal(await about.evaluate((d) => d.open), true, 'open on the first visit');
+  assert.match(await about.textContent(), /fruit stand/);
+  await page.screenshot({ path: shot('explorer-first-visit.png') });
+  await page.locator('[data-role=about-done]').click();
+  assert.equal(await about.evaluate((d) => d.open), false);
+  await page.reload();
+  await waitForStatus(page, /Press Play/);
+  assert.equal(await page.locator('[data-role=about]').evaluate((d) => d.open), false, 'closed once, not opened again');
+  for (const line of await page.$$eval('figure[data-plot]:not([hidden]) .hx-howto', (p) => p.map((e) => e.textContent))) assert.match(line, /^How to read it: /);
+  assert.ok(await page.locator('figure[data-plot]:not([hidden]) .hx-howto').count() >= 5);
+  // Teachers are named with their beta and cost in the queries plot and the options' teacher menu.
+  assert.match(await page.locator('[data-plot=teachers] .u-legend').textContent(), /expert \(β 5, cost 1\)/);
+  await page.locator('[data-role=policies] input[value=naive]').check();
+  await waitForStatus(page, /Press Play/);
+  await page.locator('.hx-options summary', { hasText: 'naive' }).click();
+  assert.deepEqual(await page.locator('.hx-options select[data-key=teacher] option').allTextContents(),
+    ['default', '1: noisy (β 0.2, cost 0.2)', '2: expert (β 5, cost 1)']);
+  assert.deepEqual(errors, []);
+  await close();
 });

@@ -16,7 +16,7 @@ if (typeof WebAssembly !== 'object') {
   const writeUrl = (c) => history.replaceState(null, '', `${location.pathname}?${toQuery(c)}`);
   writeUrl(config);
   const probe = createWorkProbe(DRAW_CHUNK);   // what the browser tests and bench-web read of the page's work
-  const view = await mountExplorer(root, config, { problems, onConfigChange: writeUrl, title: 'hublab explorer', probe });
+  const view = await mountExplorer(root, config, { problems, onConfigChange: writeUrl, title: 'hublab explorer', probe, explainFirstVisit: true });
   document.addEventListener('keydown', (e) => { if (e.target === document.body) view.shortcut(e); });
   window.__hublab = view;   // for the browser tests: view.probe, the heap
 }

@@ -21,6 +21,12 @@ export const hiddenTeachers = (info) => (info?.beta_candidates ?? []).flatMap((c
 
 export const KEPT_EVENTS = 200;
 
+// A teacher as the views name it: with its beta (or "beta hidden" when the agent is not told it) and cost.
+export const teacherLabel = (info, m) => {
+  const hidden = (info.beta_candidates?.[m] ?? []).length > 0;
+  return `${info.teachers[m]} (${hidden ? '\u03b2 hidden' : `\u03b2 ${info.truth.betas[m]}`}, cost ${info.scenario.teachers[m].cost})`;
+};
+
 export function createEpisodeStore(info, labels, keep = []) {
   const widths = new Map(info.series.map((s) => [s.name, s.width]));
   const kept = storedSeries(keep);

@@ -11,6 +11,7 @@
 //   options: {client, problems (params.js's notes, shown once), onConfigChange(config) (the page writes its URL),
 //             title (names the view for screen readers), baseUrl (where the static files live, for embed code),
 //             probe (probe.js: what the view reports of its own work; default: nothing),
+//             explainFirstVisit (open "What am I looking at?" on a browser's first visit, until it is closed once: the page's choice),
 //             pauseUnseen (a run playing pauses while the view is off screen or its tab hidden, and plays on when seen
 //             again: the widget's and the iframe's choice, not the page's, where a long run in a background tab is wanted)}
 // destroy() removes everything the view added outside its root (listeners on
@@ -20,7 +21,7 @@ import { viewHtml } from './view.js';
 import { Figure } from './figure.js';
 import { MAX_POLICIES, MAX_SEED, PARAMS, PLOTS, toQuery, toAttributes } from './params.js';
 import { EPISODE_PLOTS, PLOT_NEEDS, SEEDS_PLOT } from './plots/index.js';
-import { createEpisodeStore, storedSeries } from './episode_store.js';
+import { createEpisodeStore, storedSeries, teacherLabel } from './episode_store.js';
 import { ScenarioEditor } from './editor.js';
 import { renderPolicyPicker } from './options.js';
 import { Controls } from './controls.js';
@@ -30,6 +31,7 @@ import { busyMark, clearBusy, readBusy } from './busy.js';
 import { escapeHtml } from './format.js';
 import { NO_PROBE } from './probe.js';
 
+const ABOUT_SEEN = 'hublab:about-seen';   // localStorage: the first-visit explanation was closed once
 export const DRAW_CHUNK = 2;   // figures drawn per task while playing (redraw's chunked mode)
 const DRAW_MS = 100;           // at most one frame per DRAW_MS: nobody sees 60 redraws a second of five plots
 const KEPT_SERIES = storedSeries([...PLOT_NEEDS, 'discounted_return', 'beta_mean', 'true_beta_probability']);   // the plots', the panels' and the store's own
@@ -42,7 +44,7 @@ export async function mountExplorer(root, config, options = {}) {
 
 export class Explorer {
   constructor(root, config, { client = sharedClient(), problems = [], onConfigChange = null, title = 'hublab explorer', baseUrl = null, probe = NO_PROBE,
-    pauseUnseen = false } = {}) {
+    pauseUnseen = false, explainFirstVisit = false } = {}) {
     this.root = root;
     this.config = { ...config };
     this.client = client;
@@ -77,6 +79,16 @@ export class Explorer {
     this.controls = new Controls(root, this, this.lifetime.signal);
     this.channel = client.connect((m) => this.onMessage(m));
     if (pauseUnseen) this.watchSeen();
+    this.explainOnce(explainFirstVisit);
+  }
+
+  // The explanation opens by itself on a first visit; closing it (or "Got it") is remembered in localStorage.
+  explainOnce(firstVisit) {
+    const about = this.part('about');
+    const seen = () => { try { return localStorage.getItem(ABOUT_SEEN) === '1'; } catch { return true; } };
+    if (firstVisit && !seen()) about.open = true;
+    about.addEventListener('toggle', () => { if (!about.open) try { localStorage.setItem(ABOUT_SEEN, '1'); } catch { /* private mode: shown again next time */ } });
+    this.part('about-done').addEventListener('click', () => { about.open = false; });
   }
 
   // Off screen or in a hidden tab nobody sees a run play: it pauses (the
@@ -234,7 +246,7 @@ export class Explorer {
     renderPolicyPicker(this.part('policies'), {
       schemas: this.schemas,
       chosen: this.specs,
-      teachers: this.info?.teachers ?? [],
+      teachers: this.info ? this.info.teachers.map((name, m) => ({ name, label: teacherLabel(this.info, m) })) : [],
       onToggle: (names) => {
         if (names.length === 0 || names.length > MAX_POLICIES) {
           this.status(`Pick 1 to ${MAX_POLICIES} policies.`, true);
@@ -543,6 +555,9 @@ export class Explorer {
       this.figures[plot.key] = new Figure(el, { ...plot.spec(facts), onCursor: (t) => this.showStep(t), onZoom: (range) => this.zoomAll(range) });
       if (plot.caption) el.querySelector('[data-role=caption]').innerHTML = plot.caption(facts);
     }
+    // Every number on the scoreboard defined where it is shown, with the names the CLI and the reports use.
+    this.part('scoreboard-title').textContent = `Discounted return so far: the sum over steps t of ${this.info.scenario.discount}^t times the step's expected reward ` +
+      '(the pulled arm\'s mean utility, or minus the teacher\'s cost), as hublab run and the reports print it; queries: the teachers asked so far.';
     const followed = this.labels[this.focus];
     this.part('planner-title').textContent = `Inside ${followed}`;
     this.part('teachers-title').textContent = `The teachers, and what ${followed} believes about them`;

@@ -18,7 +18,7 @@ function inputFor(option, value, teachers) {
       return label(`<select id="${id}" data-key="${option.key}" data-default="${escapeHtml(option.default)}">${option.choices.map((c) => `<option ${c === current ? 'selected' : ''}>${escapeHtml(c)}</option>`).join('')}</select>`);
     case 'teacher': {
       // Teachers are named by their 1-based index, as on the command line.
-      const options = [`<option value="">default</option>`, ...teachers.map((t, i) => `<option value="${i + 1}" ${String(i + 1) === current || t === current ? 'selected' : ''}>${i + 1}: ${escapeHtml(t)}</option>`)];
+      const options = [`<option value="">default</option>`, ...teachers.map((t, i) => `<option value="${i + 1}" ${String(i + 1) === current || t.name === current ? 'selected' : ''}>${i + 1}: ${escapeHtml(t.label)}</option>`)];
       return label(`<select id="${id}" data-key="${option.key}" data-default="">${options.join('')}</select>`);
     }
     default: {
@@ -52,7 +52,8 @@ function renderOptions(el, schema, spec, teachers, onChange) {
 
 // One checkbox per policy of `schemas` but the oracle (which always runs), checked
 // for those of `chosen` (parsed specs, in the user's order), with the options
-// form of each chosen one. onToggle(names): the checked names, in menu order;
+// form of each chosen one; teachers: [{name, label}] (label with beta and cost,
+// for a teacher option's menu). onToggle(names): the checked names, in menu order;
 // onOptions({name, options}): a chosen policy's options changed.
 export function renderPolicyPicker(box, { schemas, chosen, teachers, onToggle, onOptions }) {
   box.replaceChildren();

@@ -5,9 +5,10 @@
 
 import { EPISODE_PLOTS, SEEDS_PLOT } from './plots/index.js';
 
-const figure = ({ key, title }, hidden = false) => `
+const figure = ({ key, title, howTo }, hidden = false) => `
   <figure data-plot="${key}"${hidden ? ' hidden' : ''}>
     <figcaption data-role="caption">${title}</figcaption>
+    <p class="hx-howto">${howTo}</p>
     <div data-role="plot" class="hx-plot"></div>
     <p data-role="summary" class="hx-summary" aria-live="off"></p>
     <details class="hx-table"><summary>Data table</summary><table data-role="table"></table></details>
@@ -15,19 +16,26 @@ const figure = ({ key, title }, hidden = false) => `
 
 export function viewHtml({ title = 'hublab explorer' } = {}) {
   return `
+  <p data-role="notice" class="hx-notice" aria-live="polite" hidden></p>
   <div class="hx-about" data-part="about">
-    <details>
+    <details data-role="about">
       <summary>What am I looking at?</summary>
-      <p>An agent learns what people value from <em>teachers</em> who differ in how reliable (rationality &beta;) and
-      how costly they are. Each step it either <em>pulls an arm</em>, earning an item whose utility it never sees, or
-      <em>pays a teacher</em> to say which of two items is better. Every policy here runs on the same world with the same
-      seed; the oracle knows the world and is the best possible line. The planners (ATS) look ahead to decide
-      <em>when</em> to ask and <em>whom</em>; the planner view shows their reasons.
+      <p>An agent must learn what people value without being told. Picture a fruit stand that gets its fruit from an
+      <em>orchard</em> (mostly apples) or a <em>market</em> (mostly bananas). Customers love apples and barely like
+      bananas, but the agent does not know that. Each step it either <em>pulls an arm</em> (takes fruit from one source
+      and earns what customers think of it, without being told how much) or <em>pays a teacher</em> to say which of two
+      fruits customers prefer. Teachers differ: a <em>noisy</em> one is cheap and answers nearly at random (rationality
+      &beta; = 0.2), an <em>expert</em> costs more and is rarely wrong (&beta; = 5). This is a Hidden Utility Bandit (HUB);
+      <em>Active Teacher Selection</em> (ATS) plans ahead to decide <em>when</em> to ask and <em>whom</em>.</p>
+      <p>Every policy here runs on the same world with the same seed. The <b>oracle</b> knows the world: its dashed line
+      is the best anyone could do. The <b>discounted return</b> adds up each step's expected reward, weighted so that early
+      steps count more. Each plot says how to read it; the planner view shows why a planner chose what it did. Press
+      <b>Play</b> to start.
       From <a href="https://arxiv.org/abs/2310.15288" target="_blank" rel="noopener">Freedman et al., <i>Active Teacher
       Selection for Reward Learning</i></a>; computed by hublab's C++ core compiled to WebAssembly, in your browser.</p>
+      <button type="button" data-role="about-done" class="hx-secondary">Got it</button>
     </details>
   </div>
-  <p data-role="notice" class="hx-notice" aria-live="polite" hidden></p>
   <div class="hx-layout">
     <section class="hx-controls" aria-label="${title}: configuration">
       <label data-part="scenario">Scenario <select data-role="scenario"></select></label>
@@ -78,7 +86,7 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
     </section>
     <section class="hx-results" aria-label="${title}: results">
       <table data-part="scoreboard" data-role="scoreboard" class="hx-scoreboard">
-        <caption>Discounted return so far</caption>
+        <caption data-role="scoreboard-title">Discounted return so far</caption>
         <thead><tr><th scope="col">policy</th><th scope="col" class="num">t</th><th scope="col" class="num">discounted return</th><th scope="col" class="num">queries</th></tr></thead><tbody></tbody>
       </table>
       <table data-part="teachers" data-role="teachers" class="hx-scoreboard hx-teachers">

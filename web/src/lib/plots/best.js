@@ -6,6 +6,7 @@ export default function bestPlot() {
   return {
     key: 'best',
     title: 'Probability that each arm is best',
+    howTo: 'How to read it: each line is how sure the agent is that an arm is the best one; a line reaching 1 means it has made up its mind (right or wrong: the summary below names the truly best arm).',
     needs: ['arm_best_probability'],
     spec: ({ info }) => ({ series: info.arms.map((a, k) => ({ label: a, stroke: seriesColor(k), width: 2 })), yLabel: 'P(best)' }),
     caption: ({ labels, focus }) => `Probability that each arm is best, under ${escapeHtml(labels[focus])}'s belief`,

@@ -1,5 +1,5 @@
 // The explorer's plots, in page order: each module a factory returning a plot,
-//   {key, title, needs (the series it reads, by the core's names), shown(view)?,
+//   {key, title, howTo (one line: how to read it, for a newcomer), needs (the series it reads, by the core's names), shown(view)?,
 //    spec(view) (the figure: uPlot series, bands, y label), caption(view)?,
 //    where view = {info, labels, focus (the index of the policy the belief views follow)},
 //    render(frame) -> {data, summary, tableColumns?}}

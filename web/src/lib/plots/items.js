@@ -10,6 +10,7 @@ export default function itemsPlot() {
   return {
     key: 'items',
     title: 'Posterior mean utility of each item, +-1 sd (dashed: the truth)',
+    howTo: "How to read it: each item's estimated utility with a band of +-1 sd; the band narrows as the agent learns, and the dashed line in the same colour is the truth.",
     needs: ['mean_utility', 'utility_sd'],
     spec: ({ info }) => ({
       series: info.items.flatMap((item, j) => [{ label: item, stroke: color(j), width: 2 },

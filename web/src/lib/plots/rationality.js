@@ -9,6 +9,7 @@ export default function rationalityPlot() {
   return {
     key: 'rationality',
     title: 'Posterior probability of each teacher\'s true rationality (shown when some teacher\'s &beta; is hidden)',
+    howTo: 'How to read it: for each teacher whose &beta; the agent is not told, the probability it gives the true one; a line rising toward 1 means it has worked out how reliable that teacher is.',
     needs: ['true_beta_probability'],
     shown: ({ info }) => hiddenTeachers(info).length > 0,
     spec: ({ info }) => ({

@@ -5,6 +5,7 @@ export default function regretPlot() {
   return {
     key: 'regret',
     title: 'Regret: the oracle\'s discounted return minus each policy\'s',
+    howTo: 'How to read it: lower is better; a line that levels off belongs to a policy that found the best arm, one that keeps climbing is still paying for not knowing.',
     needs: ['discounted_return'],
     spec: ({ labels }) => ({ series: labels.slice(0, -1).map(policyLine(labels)), yLabel: 'regret' }),
     render: ({ store, labels, x, at, tShown }) => {

@@ -8,6 +8,7 @@ export default function seedsPlot() {
   return {
     key: 'seeds',
     title: 'Mean cumulative discounted reward over seeds, with 95% confidence bands',
+    howTo: "How to read it: each policy's mean over the seeds run, with its 95% confidence band; bands that do not overlap at the end differ beyond chance.",
     needs: [],
     spec: ({ labels }) => {
       const line = policyLine(labels);
