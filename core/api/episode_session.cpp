@@ -140,6 +140,14 @@ nlohmann::ordered_json EpisodeSession::info() const {
           {"series", series_json(layout_.get())},
           {"utility_levels", levels},
           {"truth", {{"utility", std::vector<double>(u.data(), u.data() + u.size())},
+                     {"arms", [&] {  // each arm's distribution over the items (the world, also when the task is a state index)
+                        nlohmann::ordered_json arms = nlohmann::ordered_json::array();
+                        for (const std::uint32_t d : truth.arms) {
+                          const auto row = grid.distributions().row(static_cast<Eigen::Index>(d));
+                          arms.push_back(std::vector<double>(row.data(), row.data() + row.size()));
+                        }
+                        return arms;
+                      }()},
                      {"arm_values", arm_values},
                      {"best_arm", grid.best_arm(truth)},
                      {"betas", [&] {

@@ -44,7 +44,7 @@ class EpisodeSession {
   std::vector<int> integer_series(const std::string& name, int from, int to) const;
 
   // The episode's facts as JSON: scenario (as the file format), task, policy,
-  // action names, the truth (utilities, arm values, best arm, betas), the
+  // action names, the truth (utilities, arm distributions, arm values, best arm, betas), the
   // steps, and the series [{name, type, shape, width, meaning, in_trace}].
   nlohmann::ordered_json info() const;
   // What the policy thought before the action of step t (1 <= t <= t(), and

@@ -24,12 +24,12 @@ test('a broken scenario shows the field error inline and keeps the last good sta
   const broken = JSON.parse(await page.locator('[data-role=json]').inputValue());
   broken.teachers[1].beta = -2;
   await page.locator('[data-role=json]').fill(JSON.stringify(broken, null, 2));
-  await page.waitForFunction(() => /teachers\[1\]\.beta/.test(document.querySelector('[data-role=json-check]').textContent));
-  assert.match(await page.locator('[data-role=json-check]').textContent(), /^teachers\[1\]\.beta: /);
+  await page.waitForFunction(() => /teachers\[1\] "expert"\.beta/.test(document.querySelector('[data-role=json-check]').textContent));
+  assert.match(await page.locator('[data-role=json-check]').textContent(), /^teachers\[1\] "expert"\.beta: /);
   assert.equal(await page.locator('[data-role=json]').getAttribute('aria-invalid'), 'true');
   await page.locator('[data-role=apply]').click();
   await page.waitForFunction(() => document.querySelector('[data-role=status]').classList.contains('hx-error'));
-  assert.match(await page.locator('[data-role=status]').textContent(), /teachers\[1\]\.beta/);
+  assert.match(await page.locator('[data-role=status]').textContent(), /teachers\[1\] "expert"\.beta/);
   assert.deepEqual(await scoreboard(page), good, 'the last good episodes stay on screen');
   await page.locator('[data-role=json]').fill('{"items": ["a", "b"], ');
   await page.waitForFunction(() => /not valid JSON/.test(document.querySelector('[data-role=json-check]').textContent));

@@ -28,6 +28,10 @@ async function checkReport(page, summary) {
   const myopic = summary.policies.myopic.metrics.discounted_return;
   assert.equal(rows[0][1], myopic.mean.toFixed(1), 'one task: the mean alone, no SE');
   assert.ok(await page.$$eval('#report-figures canvas', (c) => c.length) >= 5, 'return, best arm, queries, teachers, L2');
+  // Plain words, not the summary's field names; bars measured from zero.
+  assert.doesNotMatch(await page.locator('#report-meta').textContent(), /curve_bin|curve_t|discounted_cumulative/);
+  const bars = await page.evaluate(() => window.__hublabReport.plots.filter(([u]) => u.series[0].label === 'policy').map(([u]) => u.scales.y.min));
+  assert.ok(bars.length >= 1 && bars.every((min) => min <= 0), `bar plots start at zero: y minima ${bars}`);
 }
 
 test('hublab experiment writes a self-contained report.html that draws its summary', async () => {

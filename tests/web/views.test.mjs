@@ -148,3 +148,31 @@ test('a first visit opens the explanation; closing it is remembered; every plot 
   assert.deepEqual(errors, []);
   await close();
 });
+
+test("the editor's form edits the world that is running, and its errors stand by the field, by name", async () => {
+  const { page, errors, close } = await openExplorer('?scenario=covid-vaccine&task=777&policies=myopic&steps=20');
+  await page.locator('[data-part=editor] summary').click();
+  await page.waitForFunction(() => /The world "state 777"/.test(document.querySelector('[data-role=form]').textContent));
+  // State 777's world is (10, 0, 10), not the first task's.
+  const utilities = () => page.$$eval('[data-role=form] select[data-path^="task.utility"]', (s) => s.map((e) => Number(e.value)));
+  assert.deepEqual(await utilities(), [10, 0, 10]);
+  // An edit runs that world, edited, as a named task.
+  await page.locator('[data-role=form] select[data-path="task.utility.1"]').selectOption('5');
+  await waitForStatus(page, /task state 777: 20 steps/);
+  assert.equal(new URL(page.url()).searchParams.get('task'), 'state 777');
+  assert.deepEqual(await page.evaluate(() => window.__hublab.info.truth.utility), [10, 5, 10]);
+  assert.deepEqual(await utilities(), [10, 5, 10]);
+  // A bad cost: the error beside the RT-PCR cost field, naming the test.
+  const cost = page.locator('[data-role=form] input[data-path="teachers.2.cost"]');
+  await cost.fill('-1');
+  await cost.press('Tab');
+  const note = page.locator('[data-role=form] .hx-field-error');
+  await note.waitFor();
+  assert.match(await note.textContent(), /^teachers\[2\] "RT-PCR"\.cost: /);
+  assert.equal(await cost.getAttribute('aria-invalid'), 'true');
+  const [a, b] = [await cost.boundingBox(), await note.boundingBox()];
+  assert.ok(Math.abs(b.y - (a.y + a.height)) < 40, `the error is next to its field (field y ${a.y}, error y ${b.y})`);
+  await page.locator('[data-part=editor]').screenshot({ path: shot('explorer-editor-field-error.png') });
+  assert.deepEqual(errors, []);
+  await close();
+});

@@ -14,6 +14,7 @@
   const esc = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
   const num = (v, d = 3) => (v === undefined || v === null || !Number.isFinite(v) ? '' : Math.abs(v) >= 100 ? v.toFixed(1) : v.toFixed(d));
   const plots = [];
+  window.__hublabReport = { plots };   // for the browser tests: the uPlot instances drawn
   // Each plot follows its own box: a plot drawn while it was the only figure
   // spans the row, and the next figures shrink its grid cell without
   // resizing the grid itself.
@@ -82,10 +83,19 @@
     track(u, el);
   }
 
+  // How the curves were made, in words (the summary's conventions name its JSON fields instead).
+  function curvesInWords(s) {
+    const bin = s.curve_bin ?? 1;
+    return `Curves: at each step, the mean over all episodes${
+      bin > 1 ? `; with ${s.steps} steps, each point is the mean of ${bin} steps, and the return is the one at the last of them` : ''}.`;
+  }
+
   function barPlot(el, names, values, lo, hi, yLabel, labels = ['median', '25%', '75%']) {
     const x = names.map((_, i) => i);
     const u = new uPlot({
-      width: Math.max(280, el.clientWidth || 480), height: 240, scales: { x: { time: false, range: [-0.6, names.length - 0.4] } },
+      // Bars start at zero: a bar's length is its value (an axis from 3 made 4 look twice 3.5).
+      width: Math.max(280, el.clientWidth || 480), height: 240,
+      scales: { x: { time: false, range: [-0.6, names.length - 0.4] }, y: { range: (_, lo, hi) => [Math.min(0, lo), Math.max(0, hi) + 0.05 * (Math.max(0, hi) - Math.min(0, lo) || 1)] } },
       axes: [{ values: (_, ticks) => ticks.map((t) => names[t] ?? ''), splits: () => x, stroke: 'currentColor', grid: { show: false } },
         { label: yLabel, stroke: 'currentColor', grid: { stroke: '#8884' } }],
       series: [{ label: 'policy', value: (_, i) => names[i] ?? '' },
@@ -242,7 +252,7 @@
     $('#report-title').textContent = `Experiment report: ${s.scenario}`;
     const tasks = s.tasks?.length ?? 0;
     $('#report-meta').textContent = `${tasks} task${tasks === 1 ? '' : 's'} x ${cfg.runs ?? '?'} runs x ${s.steps} steps, master seed ${cfg.seed ?? '?'}` +
-      `${s.hublab_version ? `, hublab ${s.hublab_version}` : ''}. From ${source}. ${s.conventions?.curves ?? ''}.`;
+      `${s.hublab_version ? `, hublab ${s.hublab_version}` : ''}. From ${source}. ${curvesInWords(s)}`;
     const teachers = s.step_codes.filter((c) => c.startsWith('ask ')).map((c) => c.slice(4));
     const m = (p, key) => s.policies[p].metrics[key] ?? {};
     table('Per policy: mean discounted return +- SE over task means (and the other metrics of the paper\'s Table 1)',

@@ -7,9 +7,29 @@ import { escapeHtml } from './format.js';
 
 const CHECK_DELAY_MS = 250;
 
+// The core names a field by its path ("teachers[2].beta"); people know it by name: the path with the
+// named element's name after it ('teachers[2] "RT-PCR".beta'), for teachers, items, arms and tasks.
+export function namedField(field, scenario) {
+  return field.replace(/^(teachers|items|arms|tasks)\[(\d+)\]/, (whole, list, i) => {
+    const entry = scenario?.[list]?.[Number(i)];
+    const name = typeof entry === 'string' ? entry : entry?.name;
+    return typeof name === 'string' && name ? `${whole} "${name}"` : whole;
+  });
+}
+
+// The form field that edits the core's `field` (teachers[2].cost -> teachers.2.cost; the task in
+// use's utility[i] and arms[k] -> task.utility.i, task.arms.k), if the form has one.
+function formPath(field, scenario, taskName) {
+  const m = field.match(/^tasks\[(\d+)\]\.(utility|arms)\[(\d+)\]/);
+  if (m) return scenario?.tasks?.[Number(m[1])]?.name === taskName ? `task.${m[2]}.${m[3]}` : null;
+  const t = field.match(/^(teachers)\[(\d+)\]\.(beta|cost)$/) ?? field.match(/^(steps|discount|query_choice)$/);
+  return t ? (t[2] !== undefined ? `${t[1]}.${t[2]}.${t[3]}` : t[1]) : null;
+}
+
 export class ScenarioEditor {
   // parts: {json, check, apply, form}; check(text) -> Promise<{ok, facts} | {ok: false, field, message}>;
-  // apply(scenario object, text) when the user applies a scenario.
+  // apply(scenario object, task) when the user applies a scenario (task: the world to run, when the form
+  // made the running world a named task; else undefined: the task in use stays).
   constructor(parts, { check, apply }) {
     Object.assign(this, { parts, check, apply });
     this.timer = null;
@@ -25,10 +45,12 @@ export class ScenarioEditor {
   // Stops a pending check (the view is going away).
   destroy() { clearTimeout(this.timer); }
 
-  // Shows `scenario` (an object, every field explicit) with `task` the world the form edits.
-  show(scenario, task) {
+  // Shows `scenario` (an object, every field explicit) with `task` the world the form edits; `world`
+  // ({utility, arms}, the episode's truth) is that world when `task` is a state index, not a named task.
+  show(scenario, task, world = null) {
     this.scenario = structuredClone(scenario);
     this.task = task;
+    this.world = world;
     this.parts.json.value = JSON.stringify(scenario, null, 2);
     this.setCheck('', false);
     this.renderForm();
@@ -54,28 +76,50 @@ export class ScenarioEditor {
     const scenario = this.parse();
     if (!scenario) return false;
     const result = await this.check(JSON.stringify(scenario));
+    this.markField(result.ok ? null : result);
     if (result.ok) {
       const f = result.facts;
       const betas = f.beta_profiles > 1 ? ` x ${f.beta_profiles} combinations of the unknown betas` : '';
       this.setCheck(`Valid: ${f.items} items, ${f.arms} arms, ${f.teachers} teachers, ${f.utility_vectors} utility vectors${betas} x ${f.distributions_per_arm} distributions per arm, ${f.tasks} tasks.`, false);
     } else {
-      this.setCheck(result.message, true);
+      this.setCheck(`${namedField(result.field, scenario)}: ${result.reason}`, true);
     }
     return result.ok;
   }
 
-  applyText() {
+  // An error of a field the form shows goes beside that field too (the JSON's line is further down).
+  markField(error) {
+    const form = this.parts.form;
+    for (const el of form.querySelectorAll('.hx-field-error')) el.remove();
+    for (const el of form.querySelectorAll('[aria-invalid=true]')) el.removeAttribute('aria-invalid');
+    const path = error && formPath(error.field, this.scenario, this.currentTask()?.name);
+    const input = path && form.querySelector(`[data-path="${path}"]`);
+    if (!input) return;
+    input.setAttribute('aria-invalid', 'true');
+    const note = document.createElement('span');
+    note.className = 'hx-field-error hx-error';
+    note.setAttribute('role', 'alert');
+    note.textContent = `${namedField(error.field, this.scenario)}: ${error.reason}`;
+    input.after(note);
+  }
+
+  applyText(task = undefined) {
     const scenario = this.parse();
     if (!scenario) return;
     this.validate();
     this.scenario = scenario;
     this.renderForm();
-    this.apply(scenario);   // the core checks it again and reports the field if it is wrong
+    this.apply(scenario, task);   // the core checks it again and reports the field if it is wrong
   }
 
+  // The world the form edits: the named task in use, or the running world of a state index
+  // (not yet among the tasks: an edit adds it, named "state N"), or the first task.
   currentTask() {
     const tasks = this.scenario?.tasks ?? [];
-    return tasks.find((t) => t.name === this.task) ?? tasks[0];
+    const named = tasks.find((t) => t.name === this.task);
+    if (named) return named;
+    if (this.world && this.task) return { name: `state ${this.task}`, utility: this.world.utility, arms: this.world.arms, running: true };
+    return tasks[0];
   }
 
   renderForm() {
@@ -116,13 +160,21 @@ export class ScenarioEditor {
   formChanged(input) {
     const path = input.dataset.path.split('.');
     const s = structuredClone(this.scenario);
-    let target = path[0] === 'task' ? (s.tasks ?? []).find((t) => t.name === this.currentTask()?.name) : s;
+    const current = this.currentTask();
+    let task;   // set when the edit makes the running world (a state index) a named task
+    if (path[0] === 'task' && current?.running) {
+      s.tasks = [...(s.tasks ?? []), { name: current.name, utility: [...current.utility], arms: current.arms.map((a) => [...a]) }];
+      task = current.name;
+      this.task = task;
+      this.world = null;
+    }
+    let target = path[0] === 'task' ? (s.tasks ?? []).find((t) => t.name === (task ?? current?.name)) : s;
     if (path[0] === 'task') path.shift();
     const key = path.pop();
     for (const p of path) target = target[p];
     const value = input.dataset.type === 'string' ? input.value : path.at(-1) === 'arms' ? input.value.split(',').map((v) => Number(v.trim())) : Number(input.value);
     target[key] = value;
     this.parts.json.value = JSON.stringify(s, null, 2);
-    this.applyText();
+    this.applyText(task);
   }
 }

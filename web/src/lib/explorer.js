@@ -22,7 +22,7 @@ import { Figure } from './figure.js';
 import { MAX_POLICIES, MAX_SEED, PARAMS, PLOTS, toQuery, toAttributes } from './params.js';
 import { EPISODE_PLOTS, PLOT_NEEDS, SEEDS_PLOT } from './plots/index.js';
 import { createEpisodeStore, storedSeries, teacherLabel } from './episode_store.js';
-import { ScenarioEditor } from './editor.js';
+import { ScenarioEditor, namedField } from './editor.js';
 import { renderPolicyPicker } from './options.js';
 import { Controls } from './controls.js';
 import { appendLog, renderInsight, renderScoreboard, renderTeachers } from './panels.js';
@@ -147,7 +147,7 @@ export class Explorer {
     this.applyVisibility();
     this.editor = new ScenarioEditor({ json: this.part('json'), check: this.part('json-check'), apply: this.part('apply'), form: this.part('form') }, {
       check: (text) => this.checkScenario(text),
-      apply: (scenario) => this.applyScenario(scenario),
+      apply: (scenario, task) => this.applyScenario(scenario, task),
     });
     // Printing shows every data table (print CSS opens them): fill them first.
     let closed = [];
@@ -340,12 +340,14 @@ export class Explorer {
 
   // A scenario from the editor replaces the current one only if it checks:
   // otherwise its error shows and the last good episodes stay.
-  async applyScenario(scenario) {
+  // task: the world to run (the editor's form made the running world a named task), else the one in use.
+  async applyScenario(scenario, task) {
     const result = await this.checkScenario(JSON.stringify(scenario));
     if (!result.ok) {
-      this.status(`The scenario was not applied: ${result.message}`, true);
+      this.status(`The scenario was not applied: ${namedField(result.field, scenario)}: ${result.reason}`, true);
       return;
     }
+    if (task !== undefined) this.config.task = task;
     this.custom = scenario;
     this.config['scenario-json'] = JSON.stringify(scenario);
     this.config['scenario-url'] = '';
@@ -417,7 +419,7 @@ export class Explorer {
       }
       case 'seed': this.onSeed(m); break;
       case 'insight': this.showInsight(m.insights[this.focus], m.t); break;
-      case 'scenario': this.editor.show(m.scenario, this.info?.task ?? ''); break;
+      case 'scenario': this.editor.show(m.scenario, this.info?.task ?? '', this.info?.truth); break;
       case 'policies': this.schemas = m.policies; this.renderPolicies(); break;
       case 'cancelled':
         this.open();
@@ -506,7 +508,7 @@ export class Explorer {
     const editorSource = `${source} ${this.info.task}`;
     if (editorSource !== this.editorSource) {   // the editor shows the scenario and the world in use
       this.editorSource = editorSource;
-      if (this.custom) this.editor.show(this.custom, this.info.task);
+      if (this.custom) this.editor.show(this.custom, this.info.task, this.info.truth);
       else this.channel.send({ type: 'scenario', preset: this.config.scenario });
     }
     if (source !== this.policiesFor) {   // option schemas depend on the scenario only
