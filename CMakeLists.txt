@@ -21,6 +21,7 @@ option(HUBLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(HUBLAB_BUILD_TESTS "Build the Catch2 suites" ${PROJECT_IS_TOP_LEVEL})
 option(HUBLAB_BUILD_TOOLS "Build the hublab program and benchmarks (native) or the wasm module (Emscripten)" ${PROJECT_IS_TOP_LEVEL})
 option(HUBLAB_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
+option(HUBLAB_WASM_SIMD "Emscripten: compile with wasm SIMD (off: the module for browsers without it)" ON)
 option(HUBLAB_INSTALL "Generate the install rules (headers, library, hublabConfig.cmake)" ${PROJECT_IS_TOP_LEVEL})
 
 include(cmake/Dependencies.cmake)
@@ -44,8 +45,12 @@ if(EMSCRIPTEN)
   add_compile_options(-fwasm-exceptions)
   # wasm SIMD lets clang vectorise element-wise loops as g++ does natively;
   # it reorders no floating-point sum, so results stay bit-identical (tested
-  # by tests/wasm/native_equals_wasm.test.mjs).
-  add_compile_options(-msimd128)
+  # by tests/wasm/native_equals_wasm.test.mjs). The explorer also ships a
+  # module without it (HUBLAB_WASM_SIMD=OFF, scripts/build.sh wasm-nosimd)
+  # for browsers that lack SIMD; the page picks one by feature detection.
+  if(HUBLAB_WASM_SIMD)
+    add_compile_options(-msimd128)
+  endif()
   add_link_options(-fwasm-exceptions -sALLOW_MEMORY_GROWTH=1 -sASSERTIONS=0)
 else()
   add_compile_options(-Wall -Wextra -Wpedantic)

@@ -225,14 +225,22 @@ test("the module's heap stays flat over 1,000 resets", async () => {
   await close();
 });
 
-test('Copy embed code gives a version-pinned snippet with a title', async () => {
+test('Copy embed code pins the versioned folder, with a title and a fallback link, and the pinned copy runs', async () => {
   const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&seed=3&steps=50&hide=log');
   await page.locator('[data-role=copy-embed]').click();
   const code = await page.locator('[data-role=embed-code]').inputValue();
   const version = await page.evaluate(() => window.__hublab.version);
-  assert.match(code, new RegExp(`<script type="module" src="http://127\\.0\\.0\\.1:\\d+/hub-explorer\\.js\\?v=${version}"></script>`));
-  assert.match(code, /<hub-explorer scenario="fruit" policies="myopic" seed="3" steps="50" hide="log" version="[^"]+" label="hublab explorer: myopic on fruit"><\/hub-explorer>/);
-  assert.match(code, /<iframe src="[^"]*embed\.html\?scenario=fruit&amp;policies=myopic&amp;seed=3&amp;steps=50&amp;hide=log&amp;v=[^"]+" title="hublab explorer: myopic on fruit"/);
+  const base = `http://127\\.0\\.0\\.1:\\d+/v${version.replace(/\./g, '\\.')}/`;
+  assert.match(code, new RegExp(`<script type="module" src="${base}hub-explorer\\.js"></script>`));
+  assert.match(code, new RegExp(`<hub-explorer scenario="fruit" policies="myopic" seed="3" steps="50" hide="log" version="${version}" label="hublab explorer: myopic on fruit"><a href="${base}index\\.html\\?[^"]+">hublab explorer: myopic on fruit</a> \\(an interactive figure: it needs JavaScript and WebAssembly\\)</hub-explorer>`));
+  assert.match(code, new RegExp(`<iframe src="${base}embed\\.html\\?scenario=fruit&amp;policies=myopic&amp;seed=3&amp;steps=50&amp;hide=log" title="hublab explorer: myopic on fruit"`));
+  // The snippet, pasted into a page, runs from the versioned folder.
+  const iframe = code.match(/<iframe src="([^"]+)"/)[1].replace(/&amp;/g, '&');
+  const pinned = await newPage(env.browser);
+  await pinned.page.goto(iframe);
+  await waitForStatus(pinned.page, /Press Play/);
+  assert.equal(await pinned.page.evaluate(() => window.__hublab.version), version);
+  await pinned.close();
   assert.deepEqual(errors, []);
   await close();
 });

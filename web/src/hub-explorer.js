@@ -53,6 +53,20 @@ class HubExplorerElement extends HTMLElement {
     this.#mount = null;   // a view still mounting sees this and destroys itself (#start)
   }
 
+  // What a reader sees when the figure cannot run: why, and a link to the same experiment in hublab's page.
+  #fallback(text, query) {
+    const box = document.createElement('div');
+    box.className = 'hub-explorer-fallback';
+    box.setAttribute('role', 'alert');
+    const p = document.createElement('p');
+    p.textContent = text;
+    const a = document.createElement('a');
+    a.href = new URL(`index.html${query ? `?${query}` : ''}`, here).href;
+    a.textContent = 'Open this experiment in the hublab explorer';
+    box.append(p, a);
+    this.replaceChildren(box);
+  }
+
   // The view, once started (for scripts and tests).
   get view() { return this.#view; }
 
@@ -62,14 +76,22 @@ class HubExplorerElement extends HTMLElement {
     const mount = (this.#mount = {});
     this.#observer.disconnect();
     addStyles();
-    const [{ mountExplorer }, { readAttributes }] = await Promise.all([import('./lib/explorer.js'), import('./lib/params.js')]);
+    let modules;
+    try {
+      modules = await Promise.all([import('./lib/explorer.js'), import('./lib/params.js')]);
+    } catch (error) {   // its code did not load (blocked, or a host without CORS for another origin's page)
+      this.#fallback(`The interactive figure could not load its code (${error.message}).`, '');
+      return;
+    }
+    const [{ mountExplorer }, { readAttributes, toQuery }] = modules;
     const { config, problems } = readAttributes(this);
     const root = document.createElement('div');
     root.className = 'hx-compact';
     root.setAttribute('role', 'region');
     root.setAttribute('aria-label', this.getAttribute('label') ?? 'hublab explorer');
     this.replaceChildren(root);
-    const view = await mountExplorer(root, config, { problems, title: this.getAttribute('label') ?? 'hublab explorer', baseUrl: here.href, pauseUnseen: true });
+    const view = await mountExplorer(root, config, { problems, title: this.getAttribute('label') ?? 'hublab explorer', baseUrl: here.href, pauseUnseen: true,
+      onFailure: (text) => this.#fallback(text, toQuery(config)) });
     if (this.#mount !== mount) {   // taken off the page while it was mounting
       view.destroy();
       return;

@@ -6,6 +6,14 @@
 
 let nextId = 1;
 
+// A module of one function returning a v128 constant: it validates only where
+// the browser has wasm SIMD (the explorer's main module is built with it).
+const SIMD_PROBE = new Uint8Array([0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00,   // magic, version 1
+  0x01, 0x05, 0x01, 0x60, 0x00, 0x01, 0x7b,                                         // types: () -> v128
+  0x03, 0x02, 0x01, 0x00,                                                           // one function of type 0
+  0x0a, 0x16, 0x01, 0x14, 0x00, 0xfd, 0x0c, ...new Array(16).fill(0), 0x0b]);      // its body: v128.const 0, end
+export const hasWasmSimd = () => { try { return WebAssembly.validate(SIMD_PROBE); } catch { return false; } };
+
 // A module worker from `url`. A page that embeds the widget from another
 // origin cannot start a worker from that origin directly, but can start one
 // from a blob that imports it (the host must send CORS headers).
@@ -20,10 +28,13 @@ export class HubClient {
   #worker = null;
   #views = new Map();   // id -> handler(message)
   #ready = null;        // the 'ready' message, once it came
+  #failure = null;      // the module's load error, once it came: a view that connects later hears it too
   #waiting = [];
 
+  // url: the worker; without wasm SIMD it loads the module built without it (worker.js?simd=0).
   constructor(url = new URL('./worker.js', import.meta.url)) {
-    this.#url = url;
+    this.#url = new URL(url);
+    if (!hasWasmSimd()) this.#url.searchParams.set('simd', '0');
     this.#spawn();
   }
 
@@ -37,13 +48,16 @@ export class HubClient {
         return;
       }
       if (data.id === null || data.id === undefined) {   // the module did not load: every view hears it
+        this.#failure = data;
         for (const handler of this.#views.values()) handler(data);
         return;
       }
       this.#views.get(data.id)?.(data);
     };
     this.#worker.onerror = (e) => {
-      for (const handler of this.#views.values()) handler({ type: 'error', message: `the worker failed: ${e.message ?? 'unknown error'}`, field: 'worker' });
+      const failure = { type: 'error', message: `the worker failed: ${e.message ?? 'unknown error'}`, field: 'worker' };
+      if (!this.#ready) this.#failure = failure;
+      for (const handler of this.#views.values()) handler(failure);
     };
   }
 
@@ -54,6 +68,7 @@ export class HubClient {
   connect(handler) {
     const id = nextId++;
     this.#views.set(id, handler);
+    if (this.#failure) { const failure = this.#failure; queueMicrotask(() => handler(failure)); }
     return {
       id,
       send: (message, transfer = []) => this.#worker.postMessage({ ...message, id }, transfer),

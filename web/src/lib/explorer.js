@@ -11,6 +11,8 @@
 //   options: {client, problems (params.js's notes, shown once), onConfigChange(config) (the page writes its URL),
 //             title (names the view for screen readers), baseUrl (where the static files live, for embed code),
 //             probe (probe.js: what the view reports of its own work; default: nothing),
+//             onFailure(message) (the WebAssembly module or its worker failed before the view could start: the
+//             host shows its static fallback; the view has said it in its notice and status already),
 //             explainFirstVisit (open "What am I looking at?" on a browser's first visit, until it is closed once: the page's choice),
 //             pauseUnseen (a run playing pauses while the view is off screen or its tab hidden, and plays on when seen
 //             again: the widget's and the iframe's choice, not the page's, where a long run in a background tab is wanted)}
@@ -44,7 +46,7 @@ export async function mountExplorer(root, config, options = {}) {
 
 export class Explorer {
   constructor(root, config, { client = sharedClient(), problems = [], onConfigChange = null, title = 'hublab explorer', baseUrl = null, probe = NO_PROBE,
-    pauseUnseen = false, explainFirstVisit = false } = {}) {
+    pauseUnseen = false, explainFirstVisit = false, onFailure = null } = {}) {
     this.root = root;
     this.config = { ...config };
     this.client = client;
@@ -74,6 +76,7 @@ export class Explorer {
     this.destroyed = false;
     this.onScreen = true;        // (pauseUnseen) the view intersects the viewport
     this.pausedUnseen = false;   // (pauseUnseen) a run paused because nobody could see it: it plays on when seen
+    this.onFailure = onFailure;
     root.classList.add('hx');
     root.innerHTML = viewHtml({ title });
     this.controls = new Controls(root, this, this.lifetime.signal);
@@ -160,6 +163,7 @@ export class Explorer {
     addEventListener('afterprint', () => { for (const d of closed) d.open = false; closed = []; }, { signal });
     const ready = await this.client.ready();
     this.version = ready.version;
+    this.simd = ready.simd;   // which module the worker loaded: with wasm SIMD or the fallback without
     this.presets = ready.presets;
     this.schemas = ready.policies;
     await this.resolveScenario();
@@ -409,6 +413,7 @@ export class Explorer {
   onMessage(m) {
     const waiting = this.pending[m.type];
     if (waiting?.length) { waiting.shift()(m); return; }
+    if (m.type === 'error' && !this.version && (m.field === 'module' || m.field === 'worker')) { this.failed(m.message); return; }
     switch (m.type) {
       case 'opened': this.onOpened(m); break;
       case 'progress': {
@@ -544,6 +549,15 @@ export class Explorer {
     } else {
       this.status(`Seed ${m.k} of ${m.seeds} done...`);
     }
+  }
+
+  // The module never loaded (blocked, no WebAssembly or a feature it needs): nothing can run here.
+  failed(message) {
+    const text = `The explorer could not start: ${message}. It runs hublab compiled to WebAssembly and needs a browser with ` +
+      'WebAssembly exceptions (Chromium 95+, Firefox 100+, Safari 15.2+), and the page must be allowed to load its .wasm file.';
+    this.status(text, true);
+    this.notice(text);
+    this.onFailure?.(text);
   }
 
   // ---- figures ------------------------------------------------------------
@@ -694,13 +708,22 @@ export class Explorer {
     this.status(`Exported ${name}.`);
   }
 
+  // The folder of this version's files: build-web.sh lays out a copy of every file under
+  // v<version>/, which later releases leave alone, so an embed pinned there keeps working.
+  pinnedBase() {
+    const folder = `v${this.version}/`;
+    return this.baseUrl.endsWith(`/${folder}`) ? this.baseUrl : `${this.baseUrl}${folder}`;
+  }
+
   embedCode() {
     const title = `hublab explorer: ${this.labels.slice(0, -1).join(' vs ')} on ${this.info?.scenario.name ?? this.config.scenario}`;
     const config = { ...this.config, hide: this.config.hide, autoplay: false };
-    const v = encodeURIComponent(this.version);
-    return `<script type="module" src="${this.baseUrl}hub-explorer.js?v=${v}"></script>\n` +
-      `<hub-explorer${toAttributes(config)} version="${escapeHtml(this.version)}" label="${escapeHtml(title)}"></hub-explorer>\n\n` +
-      `<!-- where scripts are not allowed: -->\n<iframe src="${escapeHtml(`${this.baseUrl}embed.html?${this.query()}&v=${v}`)}" title="${escapeHtml(title)}" style="width:100%;border:0" loading="lazy"></iframe>`;
+    const base = this.pinnedBase();
+    // The element's content is what a reader sees where the script cannot run (blocked, no CORS, no JavaScript).
+    return `<script type="module" src="${base}hub-explorer.js"></script>\n` +
+      `<hub-explorer${toAttributes(config)} version="${escapeHtml(this.version)}" label="${escapeHtml(title)}">` +
+      `<a href="${escapeHtml(`${base}index.html?${this.query()}`)}">${escapeHtml(title)}</a> (an interactive figure: it needs JavaScript and WebAssembly)</hub-explorer>\n\n` +
+      `<!-- where scripts are not allowed: -->\n<iframe src="${escapeHtml(`${base}embed.html?${this.query()}`)}" title="${escapeHtml(title)}" style="width:100%;border:0" loading="lazy"></iframe>`;
   }
 
   showEmbedCode() {

@@ -19,12 +19,15 @@
 //   {type: 'heap', id}                 the C++ heap in use, in bytes
 //   {type: 'policies', id, scenario}   the policies and their option schemas for a scenario
 //   {type: 'parse', id, specs}         specifications parsed by the core's grammar (hub.parseSpec)
-// Out: {type: 'ready', version, presets, policies} (once, no id), and per id
+// Out: {type: 'ready', version, simd, presets, policies} (once, no id), and per id
 //   'opened' {seq, info, labels} | 'progress' {t, done, policies: [{label, from, rows, events, insight}]}
 //   | 'insight' {t, insights} | 'export' {format, files: [{label, text}]} | 'seed' {k, seeds, labels, returns, bands: [{mean, lo, hi}]}
 //   | 'scenario' {scenario} | 'checked' {result} | 'heap' {bytes} | 'policies' {policies} | 'parsed' {specs}
 //   | 'error' {message, field, seq (an open's)}
-import { loadHublab } from '../wasm/hublab.mjs';
+// The module: built with wasm SIMD, or without it where the browser lacks it
+// (client.js detects it and starts this worker as worker.js?simd=0).
+const SIMD = new URL(self.location.href).searchParams.get('simd') !== '0';
+const { loadHublab } = SIMD ? await import('../wasm/hublab.mjs') : await import('../wasm/nosimd/hublab.mjs');
 
 const SLICE_MS = 30;
 const ORACLE = 'oracle';
@@ -241,5 +244,5 @@ loadHublab().then((h) => {
   hub = h;
   SERIES = hub.seriesNames();
   warmUp(250);
-  post({ type: 'ready', version: hub.version, presets: hub.presets(), policies: hub.policies('paper-recommendation') });
+  post({ type: 'ready', version: hub.version, simd: SIMD, presets: hub.presets(), policies: hub.policies('paper-recommendation') });
 }, (error) => post({ type: 'error', id: null, message: `the WebAssembly module did not load: ${error}`, field: 'module' }));
