@@ -19,7 +19,10 @@ cp web/examples/*.html web/dist/examples/
 cp examples/scenarios/*.json web/dist/examples/scenarios/   # the lesson's hidden-teacher part loads one
 cp build/wasm/wasm/hublab.mjs build/wasm/wasm/hublab-core.mjs build/wasm/wasm/hublab-core.wasm web/dist/wasm/
 cp build/wasm-nosimd/wasm/hublab.mjs build/wasm-nosimd/wasm/hublab-core.mjs build/wasm-nosimd/wasm/hublab-core.wasm web/dist/wasm/nosimd/
-cp web/node_modules/uplot/dist/uPlot.esm.js web/node_modules/uplot/dist/uPlot.iife.min.js web/node_modules/uplot/dist/uPlot.min.css web/dist/vendor/
+cp web/node_modules/uplot/dist/uPlot.iife.min.js web/node_modules/uplot/dist/uPlot.min.css web/dist/vendor/
+# uPlot as an ES module, from its minified build (22 KB gzipped; its unminified
+# ES module is 42 KB): the same code with its one global made the export.
+{ cat web/node_modules/uplot/dist/uPlot.iife.min.js; printf '\nexport default uPlot;\n'; } > web/dist/vendor/uPlot.min.mjs
 cp docs/screenshots/explorer-desktop.png web/dist/poster.png
 # Every file again under v<version>/: "Copy embed code" pins that folder, and a
 # host that keeps each release's folder keeps old embeds working.

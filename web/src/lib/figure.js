@@ -7,7 +7,7 @@
 // Either goes to onZoom(range | null), and the view applies it to every figure
 // (zoomTo): the plots keep one x range, and keep it through new data and
 // scrubbing (uPlot alone would reset it at the next setData).
-import uPlot from '../vendor/uPlot.esm.js';
+import uPlot from '../vendor/uPlot.min.mjs';
 import { fmt, escapeHtml } from './format.js';
 
 const TABLE_ROWS = 11;
