@@ -57,6 +57,14 @@ test('hublab experiment writes a self-contained report.html that draws its summa
   await page.screenshot({ path: shot('report.png'), fullPage: true });
   assert.deepEqual(errors, []);
   await close();
+  // At a phone width: no sideways scrolling of the page (wide tables scroll inside their own box).
+  const phone = await newPage(env.browser, { viewport: { width: 390, height: 844 } });
+  await phone.page.goto(pathToFileURL(path.join(out, 'report.html')).href);
+  await checkReport(phone.page, summary);
+  assert.ok(await phone.page.evaluate(() => document.documentElement.scrollWidth) <= 390, 'no horizontal page scroll at 390 px');
+  await phone.page.screenshot({ path: shot('report-phone.png'), fullPage: true });
+  assert.deepEqual(phone.errors, []);
+  await phone.close();
 });
 
 test('the report page reads a summary.json by URL or file, and names what a wrong file lacks', async () => {

@@ -176,3 +176,29 @@ test("the editor's form edits the world that is running, and its errors stand by
   assert.deepEqual(errors, []);
   await close();
 });
+
+test("each item's belief as a strip of level probabilities: it sums to 1, marks the truth and follows the step shown", async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&seed=4&steps=60');
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Done/);
+  const strips = () => page.$$eval('[data-role=beliefs] tbody > tr', (rows) => rows.map((r) => ({
+    item: r.dataset.item,
+    levels: [...r.querySelectorAll('.hx-level')].map((c) => ({ level: Number(c.dataset.level), p: Number(c.querySelector('.num').textContent), truth: c.classList.contains('hx-true') })),
+  })));
+  const end = await strips();
+  assert.deepEqual(end.map((s) => s.item), ['apple', 'banana']);
+  for (const s of end) {
+    assert.deepEqual(s.levels.map((l) => l.level), [2, 5, 8]);
+    assert.ok(Math.abs(s.levels.reduce((a, l) => a + l.p, 0) - 1) <= 0.015, `${s.item}: probabilities sum to 1 (to the 2 decimals shown)`);
+    assert.equal(s.levels.filter((l) => l.truth).length, 1);
+  }
+  assert.deepEqual(end.map((s) => s.levels.find((l) => l.truth).level), [8, 2], 'the truth: apple 8, banana 2');
+  // At t = 0 the prior: uniform over the three levels.
+  await page.locator('[data-role=scrub]').fill('0');
+  await page.waitForFunction(() => document.querySelector('[data-role=scrub-value]').textContent === 't = 0');
+  for (const s of await strips()) assert.deepEqual(s.levels.map((l) => l.p), [0.33, 0.33, 0.33]);
+  await page.locator('[data-role=live]').click();
+  await page.locator('[data-role=beliefs]').screenshot({ path: shot('explorer-item-beliefs.png') });
+  assert.deepEqual(errors, []);
+  await close();
+});

@@ -27,7 +27,7 @@ import { createEpisodeStore, storedSeries, teacherLabel } from './episode_store.
 import { ScenarioEditor, namedField } from './editor.js';
 import { renderPolicyPicker } from './options.js';
 import { Controls } from './controls.js';
-import { appendLog, renderInsight, renderScoreboard, renderTeachers } from './panels.js';
+import { appendLog, renderInsight, renderItemBeliefs, renderScoreboard, renderTeachers } from './panels.js';
 import { exportText, seedsExportText, download, EXPORT_TYPES } from './export.js';
 import { busyMark, clearBusy, readBusy } from './busy.js';
 import { escapeHtml } from './format.js';
@@ -36,7 +36,7 @@ import { NO_PROBE } from './probe.js';
 const ABOUT_SEEN = 'hublab:about-seen';   // localStorage: the first-visit explanation was closed once
 export const DRAW_CHUNK = 2;   // figures drawn per task while playing (redraw's chunked mode)
 const DRAW_MS = 100;           // at most one frame per DRAW_MS: nobody sees 60 redraws a second of five plots
-const KEPT_SERIES = storedSeries([...PLOT_NEEDS, 'discounted_return', 'beta_mean', 'true_beta_probability']);   // the plots', the panels' and the store's own
+const KEPT_SERIES = storedSeries([...PLOT_NEEDS, 'discounted_return', 'beta_mean', 'true_beta_probability', 'item_marginals']);   // the plots', the panels' and the store's own
 
 export async function mountExplorer(root, config, options = {}) {
   const view = new Explorer(root, config, options);
@@ -239,7 +239,7 @@ export class Explorer {
     // Many seeds have one plot; the step-by-step parts belong to a single episode.
     // Following one of one policy is no choice: the control shows with two or more.
     if (this.labels.length <= 2) this.root.querySelector('[data-part=focus]').hidden = true;
-    for (const part of ['planner', 'log', 'scrub', 'teachers', 'focus']) if (seeds) this.root.querySelector(`[data-part=${part}]`).hidden = true;
+    for (const part of ['planner', 'log', 'scrub', 'teachers', 'beliefs', 'focus']) if (seeds) this.root.querySelector(`[data-part=${part}]`).hidden = true;
     this.part('step').disabled = seeds;
     this.root.querySelector(`[data-plot="${SEEDS_PLOT.key}"]`).hidden = !seeds;
     this.root.classList.toggle('hx-no-controls', !this.config.controls);
@@ -577,6 +577,7 @@ export class Explorer {
     const followed = this.labels[this.focus];
     this.part('planner-title').textContent = `Inside ${followed}`;
     this.part('teachers-title').textContent = `The teachers, and what ${followed} believes about them`;
+    this.part('beliefs-title').textContent = `What ${followed} believes about each item's utility: the probability of each level`;
     this.part('log-title').textContent = `What happened (${followed})`;
     if (this.zoom) for (const f of Object.values(this.figures)) f.zoomTo(this.zoom);
   }
@@ -655,6 +656,7 @@ export class Explorer {
     const seeds = this.seedRuns?.[0]?.length ? { runs: this.seedRuns[0].length, stats: this.seedStats } : null;
     renderScoreboard(this.part('scoreboard'), this.store, this.labels, this.cursor, seeds);
     renderTeachers(this.part('teachers'), this.store, this.cursor, this.focus);
+    renderItemBeliefs(this.part('beliefs'), this.store, this.cursor, this.focus);
   }
 
   drawSeeds() {

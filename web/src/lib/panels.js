@@ -49,6 +49,33 @@ export function renderTeachers(table, store, cursor, focus = 0) {
   }));
 }
 
+// Per item at row index `cursor` (null: the newest), for policy `focus`: the
+// posterior probability of each of its utility levels as a strip of cells
+// (shaded by the probability, the number written in it, the true level
+// outlined and named), which reads at a glance where the items plot's bands
+// overlap. Needs the store to keep 'item_marginals' (one column per level,
+// item by item, as info.utility_levels lists them).
+export function renderItemBeliefs(table, store, cursor, focus = 0) {
+  const { info } = store;
+  const p = store.policy(focus);
+  const idx = cursor ?? p.t.length - 1;
+  let column = 0;
+  table.tBodies[0].replaceChildren(...info.items.map((item, i) => {
+    const levels = info.utility_levels[i];
+    const row = document.createElement('tr');
+    row.dataset.item = item;
+    const cells = levels.map((level, l) => {
+      const prob = p.column('item_marginals', column + l)[idx] ?? 0;
+      const truth = level === info.truth.utility[i];
+      return `<span class="hx-level${truth ? ' hx-true' : ''}" style="--p:${(100 * prob).toFixed(1)}%" data-level="${level}">` +
+        `<span class="hx-level-value">${level}${truth ? ' (true)' : ''}:</span> <span class="num">${prob.toFixed(2)}</span></span>`;
+    });
+    column += levels.length;
+    row.innerHTML = `<th scope="row">${escapeHtml(item)}</th><td><div class="hx-strip">${cells.join('')}</div></td>`;
+    return row;
+  }));
+}
+
 // parts: {summary, table, path}; `insight` the core's (null: nothing to show), at step t, of policy `label`.
 export function renderInsight(parts, insight, t, label) {
   parts.summary.textContent = insight ? `At step ${t}, ${label} ${insight.summary}.` : '';

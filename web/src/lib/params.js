@@ -9,7 +9,7 @@ import { PLOT_KEYS } from './plots/index.js';
 
 export const PLOTS = PLOT_KEYS;
 export const PARTS = ['about', 'scenario', 'task', 'editor', 'policies', 'focus', 'seed', 'steps', 'speed', 'mode', 'export', 'share',
-  'scoreboard', 'teachers', 'scrub', 'planner', 'log'];
+  'scoreboard', 'teachers', 'beliefs', 'scrub', 'planner', 'log'];
 export const SPEEDS = ['10', '50', '200', 'max'];
 export const MAX_POLICIES = 4;
 export const MAX_STEPS = 100000;

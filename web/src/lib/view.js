@@ -93,6 +93,10 @@ export function viewHtml({ title = 'hublab explorer' } = {}) {
         <caption data-role="teachers-title">The teachers, and what the first policy believes about them</caption>
         <thead><tr><th scope="col">teacher</th><th scope="col">true &beta;</th><th scope="col" class="num">cost</th><th scope="col" class="num">mean &beta;</th><th scope="col" class="num">P(true &beta;)</th><th scope="col" class="num">queries</th></tr></thead><tbody></tbody>
       </table>
+      <table data-part="beliefs" data-role="beliefs" class="hx-scoreboard hx-beliefs">
+        <caption data-role="beliefs-title">What the first policy believes about each item's utility</caption>
+        <thead><tr><th scope="col">item</th><th scope="col">probability of each utility level (shaded; the true level outlined)</th></tr></thead><tbody></tbody>
+      </table>
       <label data-part="scrub" class="hx-scrub">Step shown <input data-role="scrub" type="range" min="0" max="0" value="0" step="1">
         <output data-role="scrub-value">live</output> <button type="button" data-role="live" class="hx-secondary">Follow</button></label>
       ${EPISODE_PLOTS.map((p) => figure(p)).join('')}
