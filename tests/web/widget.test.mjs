@@ -59,9 +59,10 @@ test('a widget playing pauses off screen and in a hidden tab, and plays on when 
   // Scrolled away: paused, and it stays where it was.
   await page.evaluate(() => window.scrollTo(0, document.body.scrollHeight));
   await waitForStatus(page, /while out of view/, { prefix: '#widget-a' });
+  await page.waitForTimeout(300);   // a step the worker posted before it heard the pause may still arrive
   const at = await t();
   await page.waitForTimeout(800);
-  assert.equal(await t(), at, 'no step while off screen');
+  assert.equal(await t(), at, `no step while off screen (t ${at} then ${await t()})`);
   // Back in view: it plays on.
   await page.locator('#widget-a').scrollIntoViewIfNeeded();
   await waitForStatus(page, /^Playing/, { prefix: '#widget-a' });
@@ -82,6 +83,7 @@ test('a widget playing pauses off screen and in a hidden tab, and plays on when 
 test('the iframe runs the explorer and reports its height to the page', async () => {
   const { page, errors, close } = await newPage(env.browser);
   await page.goto(`${env.base}/examples/course-page.html`);
+  await page.evaluate(() => { window.__frameMessages = []; addEventListener('message', (e) => window.__frameMessages.push(e.data)); });
   await page.locator('#frame').scrollIntoViewIfNeeded();
   await page.waitForFunction(() => document.getElementById('frame').contentDocument?.querySelector('[data-role=status]'));
   const inner = page.frames().find((f) => f.url().includes('embed.html'));
@@ -92,6 +94,12 @@ test('the iframe runs the explorer and reports its height to the page', async ()
   const height = await page.$eval('#frame', (f) => parseFloat(f.style.height));
   const content = await inner.evaluate(() => document.getElementById('embed').getBoundingClientRect().height);
   assert.ok(Math.abs(height - (content + 16)) <= 2, `the frame is as tall as its content: ${height} vs ${content} + padding`);
+  // The same height in Canvas's LTI resize message, beside each hublab:height.
+  const messages = await page.evaluate(() => window.__frameMessages);
+  const ours = messages.filter((m) => m?.type === 'hublab:height').map((m) => m.height);
+  const canvas = messages.filter((m) => typeof m === 'string').map((m) => JSON.parse(m)).filter((m) => m.subject === 'lti.frameResize').map((m) => m.height);
+  assert.ok(ours.length > 0);
+  assert.deepEqual(canvas, ours);
   const board = await scoreboard(inner);
   const native = nativeReturn({ scenario: 'fruit', task: '', policy: 'ats-posterior', seed: 5, steps: 100 });
   assert.ok(Math.abs(board[0].ret - native) < 0.0005 + 1e-9, `iframe ${board[0].ret}, native ${native}`);

@@ -2,6 +2,8 @@
 // scripts. Same parameters as the page's URL (docs/EMBEDDING.md). It reports
 // its height to the embedding page whenever that changes:
 //   parent.postMessage({type: 'hublab:height', height: <CSS px>, href: location.href}, <the parent's origin>)
+// and, for Canvas and LMSs that follow its LTI convention, the same height as
+//   parent.postMessage('{"subject":"lti.frameResize","height":<CSS px>}', <the parent's origin>)
 // The parent's origin is the referrer's (or "*" when the browser sends none;
 // the message carries nothing but a height). The embedding page should accept
 // it only from the frame's own origin and window (web/examples/course-page.html).
@@ -20,6 +22,8 @@ function reportHeight() {
   if (height === lastHeight || window.parent === window) return;
   lastHeight = height;
   window.parent.postMessage({ type: 'hublab:height', height, href: location.href }, parentOrigin);
+  // Canvas (and other LMSs following its LTI convention) resize a tool's frame on this message, a JSON string.
+  window.parent.postMessage(JSON.stringify({ subject: 'lti.frameResize', height }), parentOrigin);
 }
 new ResizeObserver(reportHeight).observe(root);
 
