@@ -202,3 +202,13 @@ test("each item's belief as a strip of level probabilities: it sums to 1, marks 
   assert.deepEqual(errors, []);
   await close();
 });
+
+test('many seeds refuse, before running, curves a tab cannot hold', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic;random&mode=seeds&seeds=500&steps=100000');
+  await page.locator('[data-role=play]').click();
+  await page.waitForFunction(() => document.querySelector('[data-role=status]').classList.contains('hx-error'));
+  assert.match(await page.locator('[data-role=status]').textContent(), /^seeds, steps: 500 seeds x 100000 steps x 3 policies would keep 3433 MiB of return curves \(at most 512 MiB\)/);
+  assert.equal(await page.locator('[data-role=play]').textContent(), 'Play', 'nothing started');
+  assert.deepEqual(errors, []);
+  await close();
+});

@@ -34,7 +34,8 @@ import { escapeHtml } from './format.js';
 import { NO_PROBE } from './probe.js';
 
 const ABOUT_SEEN = 'hublab:about-seen';   // localStorage: the first-visit explanation was closed once
-export const DRAW_CHUNK = 2;   // figures drawn per task while playing (redraw's chunked mode)
+export const DRAW_CHUNK = 2;
+const SEEDS_MEMORY_BYTES = 512 * 2 ** 20;   // the many-seeds mode's curves, in the page, the worker and the module's copy   // figures drawn per task while playing (redraw's chunked mode)
 const DRAW_MS = 100;           // at most one frame per DRAW_MS: nobody sees 60 redraws a second of five plots
 const KEPT_SERIES = storedSeries([...PLOT_NEEDS, 'discounted_return', 'beta_mean', 'true_beta_probability', 'item_marginals']);   // the plots', the panels' and the store's own
 
@@ -385,6 +386,16 @@ export class Explorer {
       this.status(`Paused at step ${this.store.x.at(-1)}.`);
       this.redraw(true);
       return;
+    }
+    if (this.config.mode === 'seeds') {
+      // Every seed's return curve is kept for the bands and the export, here and in the worker (and copied
+      // into the module for each band): refuse what a tab cannot hold, before anything runs.
+      const bytes = 3 * 8 * this.config.seeds * (this.config.steps + 1) * this.labels.length;
+      if (bytes > SEEDS_MEMORY_BYTES) {
+        this.status(`seeds, steps: ${this.config.seeds} seeds x ${this.config.steps} steps x ${this.labels.length} policies would keep ` +
+          `${Math.round(bytes / 2 ** 20)} MiB of return curves (at most ${SEEDS_MEMORY_BYTES / 2 ** 20} MiB): choose fewer seeds or steps.`, true);
+        return;
+      }
     }
     this.setPlaying(true);
     this.showStep(null);
