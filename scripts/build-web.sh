@@ -11,7 +11,8 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 [ -f build/wasm/wasm/hublab-core.wasm ] && [ "${HUBLAB_REBUILD_WASM:-1}" = 0 ] || bash scripts/build.sh wasm >/dev/null
 # The same module without wasm SIMD, for browsers that lack it (lib/client.js detects it).
-[ -f build/wasm-nosimd/wasm/hublab-core.wasm ] && [ "${HUBLAB_REBUILD_WASM:-1}" = 0 ] || bash scripts/build.sh wasm-nosimd >/dev/null
+# Always built (a no-op when up to date): an older one left in build/ would ship beside a newer main module.
+bash scripts/build.sh wasm-nosimd >/dev/null
 rm -rf web/dist
 mkdir -p web/dist/vendor web/dist/wasm/nosimd web/dist/examples/scenarios
 cp -r web/src/. web/dist/

@@ -14,7 +14,7 @@ namespace {
 // modified Lentz method; converges fast for x < (a + 1) / (a + b + 2).
 double beta_fraction(double x, double a, double b) {
   constexpr double kTiny = 1e-300;
-  constexpr double kEps = 1e-16;
+  constexpr double kEps = 1e-15;  // about 4.5 ulps of 1: the step has converged
   double c = 1.0;
   double d = 1.0 - (a + b) * x / (a + 1.0);
   if (std::fabs(d) < kTiny) d = kTiny;
@@ -55,12 +55,26 @@ double incomplete_beta(double x, double a, double b) {
   return 1.0 - front * beta_fraction(1.0 - x, b, a) / b;  // the symmetry I_x(a, b) = 1 - I_{1-x}(b, a)
 }
 
+namespace {
+
+// P(T > t) for t >= 0, without cancellation at either end: from I_{df/(df+t^2)}(df/2, 1/2) in the
+// far tail, and from 1/2 - I_{t^2/(df+t^2)}(1/2, df/2) / 2 near the centre (where df / (df + t^2)
+// rounds to 1). t / sqrt(df) is formed first so that t^2 overflows only beyond any double quantile.
+double upper_tail(double t, double df) {
+  const double r = t / std::sqrt(df);
+  if (r > 1e150) return 0.0;
+  const double r2 = r * r;
+  if (r2 < 1.0) return 0.5 - 0.5 * incomplete_beta(r2 / (1.0 + r2), 0.5, 0.5 * df);
+  return 0.5 * incomplete_beta(1.0 / (1.0 + r2), 0.5 * df, 0.5);
+}
+
+}  // namespace
+
 double student_t_cdf(double t, double df) {
-  if (!(df > 0.0)) throw std::invalid_argument("student_t_cdf: df must be positive");
+  if (!(df > 0.0) || !std::isfinite(df)) throw std::invalid_argument("student_t_cdf: df must be positive and finite");
   if (std::isnan(t)) return t;
   if (std::isinf(t)) return t > 0 ? 1.0 : 0.0;
-  // Both tails together: P(|T| > |t|) = I_{df / (df + t^2)}(df / 2, 1 / 2).
-  const double tail = 0.5 * incomplete_beta(df / (df + t * t), 0.5 * df, 0.5);
+  const double tail = upper_tail(std::fabs(t), df);
   return t > 0 ? 1.0 - tail : tail;
 }
 
@@ -68,30 +82,33 @@ double student_t_quantile(double p, double df) {
   if (!(p > 0.0 && p < 1.0)) throw std::invalid_argument("student_t_quantile: p must lie in (0, 1)");
   if (!(df > 0.0) || !std::isfinite(df)) throw std::invalid_argument("student_t_quantile: df must be positive and finite");
   if (p == 0.5) return 0.0;
-  if (p < 0.5) return -student_t_quantile(1.0 - p, df);
+  // Solve P(T > t) = q for t > 0, q the smaller tail: exact for p near 0 (no 1 - p), and p > 1/2 gives
+  // q = 1 - p without rounding (Sterbenz).
+  const double q = p < 0.5 ? p : 1.0 - p;
+  const double sign = p < 0.5 ? -1.0 : 1.0;
   // Closed forms where they exist (also the tests' references).
-  if (df == 1.0) return std::tan(M_PI * (p - 0.5));
-  if (df == 2.0) return (2.0 * p - 1.0) / std::sqrt(2.0 * p * (1.0 - p));
-  // Bracket [0, hi] with cdf(hi) >= p, then Newton steps kept inside the bracket.
+  if (df == 1.0) return sign * std::tan(M_PI * (0.5 - q));
+  if (df == 2.0) return sign * (1.0 - 2.0 * q) / std::sqrt(2.0 * q * (1.0 - q));
+  // Bracket [lo, hi] with tail(hi) <= q, then Newton steps kept inside the bracket.
   double lo = 0.0, hi = 1.0;
-  while (student_t_cdf(hi, df) < p) {
+  while (upper_tail(hi, df) > q) {
     lo = hi;
     hi *= 2.0;
-    if (hi > 1e300) return std::numeric_limits<double>::infinity();
+    if (hi > 1e150 * std::sqrt(df)) return sign * std::numeric_limits<double>::infinity();  // beyond what this evaluates
   }
   const double log_norm = std::lgamma(0.5 * (df + 1.0)) - std::lgamma(0.5 * df) - 0.5 * std::log(df * M_PI);
   double t = 0.5 * (lo + hi);
-  for (int i = 0; i < 200; ++i) {
-    const double f = student_t_cdf(t, df) - p;
-    if (f == 0.0) return t;
-    if (f < 0) lo = t; else hi = t;
-    const double density = std::exp(log_norm - 0.5 * (df + 1.0) * std::log1p(t * t / df));
-    double next = t - f / density;
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
-    if (std::fabs(next - t) <= 1e-14 * std::fabs(next)) return next;
+  for (int i = 0; i < 300; ++i) {
+    const double f = upper_tail(t, df) - q;  // decreasing in t
+    if (f == 0.0) return sign * t;
+    if (f > 0) lo = t; else hi = t;
+    const double density = std::exp(log_norm - 0.5 * (df + 1.0) * std::log1p((t / std::sqrt(df)) * (t / std::sqrt(df))));
+    double next = t + f / density;
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket (or the density underflowed): bisect
+    if (std::fabs(next - t) <= 1e-15 * std::fabs(next) || hi - lo <= 1e-15 * hi) return sign * next;
     t = next;
   }
-  return t;
+  return sign * t;
 }
 
 MeanInterval mean_interval(const std::vector<double>& values, double level) {

@@ -6,9 +6,13 @@
 // the CLI's figures are means with standard errors (summary.h).
 //
 // The t distribution's CDF is written with the regularized incomplete beta
-// function, P(|T| > t) = I_{df/(df+t^2)}(df/2, 1/2), evaluated by its
-// continued fraction (modified Lentz), and the quantile is found by
-// bisection safeguarded Newton steps on that CDF, to a relative 1e-13.
+// function, P(|T| > t) = I_{df/(df+t^2)}(df/2, 1/2) in the tails and
+// 1 - I_{t^2/(df+t^2)}(1/2, df/2) near the centre, evaluated by its continued
+// fraction (modified Lentz); the quantile solves the smaller tail by Newton
+// steps safeguarded by bisection. Relative accuracy about 1e-12 for
+// df <= 1e5 (the tests check 1e-12 against mpmath); beyond, the log-gamma
+// differences of the incomplete beta's prefactor lose digits (about 1e-7 at
+// df = 1e10), where the normal quantile is as good.
 #pragma once
 
 #include <cstddef>
@@ -19,7 +23,8 @@ namespace hublab {
 // Regularized incomplete beta I_x(a, b), 0 <= x <= 1, a, b > 0.
 double incomplete_beta(double x, double a, double b);
 
-// P(T <= t) for Student's t with df > 0 degrees of freedom.
+// P(T <= t) for Student's t with df > 0 (finite) degrees of freedom; throws
+// std::invalid_argument otherwise.
 double student_t_cdf(double t, double df);
 
 // The p-quantile of Student's t: the t with student_t_cdf(t, df) = p, for

@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 using namespace hublab;
@@ -47,6 +48,13 @@ TEST_CASE("student t quantile - exact, not a three-decimal table") {
   // The quantile inverts the CDF.
   for (double df : {1.5, 3.0, 6.0, 25.0})
     for (double p : {0.6, 0.9, 0.99}) CHECK(student_t_cdf(student_t_quantile(p, df), df) == Approx(p).epsilon(1e-13));
+  // Far tails, the centre and small df, where 1 - p, df / (df + t^2) or t^2 would round or overflow.
+  CHECK(student_t_quantile(1e-300, 5) == Approx(-1.5683925590993378e+60).epsilon(1e-11));
+  CHECK(student_t_quantile(0.5 + 1e-10, 4) == Approx(2.6666666666666667e-10).epsilon(1e-5));  // p itself is rounded at 1e-7 of the gap
+  CHECK(student_t_quantile(0.975, 0.1) == Approx(1682362288745.0282).epsilon(1e-10));
+  CHECK(student_t_quantile(0.975, 0.5) == Approx(164.55767348048853).epsilon(1e-12));
+  CHECK(student_t_quantile(0.6, 1e5) == Approx(0.25334777715717994).epsilon(1e-10));
+  CHECK_THROWS_AS(student_t_cdf(1.0, std::numeric_limits<double>::infinity()), std::invalid_argument);
   CHECK_THROWS_AS(student_t_quantile(1.0, 3), std::invalid_argument);
   CHECK_THROWS_AS(student_t_quantile(0.5, 0), std::invalid_argument);
 }

@@ -8,7 +8,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import { spawnSync } from 'node:child_process';
-import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, cli, shot } from './support.mjs';
+import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, cli, dist, shot } from './support.mjs';
 
 let env;
 before(async () => { env = await startBrowser(); });
@@ -55,6 +55,16 @@ test("with the widget's script blocked the element keeps its own content: a link
   assert.match(await page.locator('#widget-a').textContent(), /Exercise 1: ATS against naive\s+\(an interactive figure: it needs JavaScript and WebAssembly\)/);
   assert.equal(await page.locator('#widget-a a').isVisible(), true);
   await close();
+});
+
+test('the fallback module holds no wasm SIMD instruction, the main one does (binaryen wasm-dis)', () => {
+  const simd = (file) => {
+    const r = spawnSync('wasm-dis', ['--all-features', file], { encoding: 'utf8', maxBuffer: 1 << 30 });
+    assert.equal(r.status, 0, r.stderr);
+    return (r.stdout.match(/\b(v128|i8x16|i16x8|i32x4|i64x2|f32x4|f64x2)\./g) ?? []).length;
+  };
+  assert.equal(simd(`${dist}/wasm/nosimd/hublab-core.wasm`), 0);
+  assert.ok(simd(`${dist}/wasm/hublab-core.wasm`) > 100, 'the main module is the SIMD build');
 });
 
 test('a browser without wasm SIMD gets the module built without it, and the same episode', async () => {

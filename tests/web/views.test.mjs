@@ -7,6 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
 import { startBrowser, cli, newPage, openExplorer as open, waitForStatus, scoreboard, nativeSteps, shot } from './support.mjs';
 
 let env;
@@ -209,6 +210,58 @@ test('many seeds refuse, before running, curves a tab cannot hold', async () => 
   await page.waitForFunction(() => document.querySelector('[data-role=status]').classList.contains('hx-error'));
   assert.match(await page.locator('[data-role=status]').textContent(), /^seeds, steps: 500 seeds x 100000 steps x 3 policies would keep 3433 MiB of return curves \(at most 512 MiB\)/);
   assert.equal(await page.locator('[data-role=play]').textContent(), 'Play', 'nothing started');
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test("the followed policy stays followed when its options change, and in the link", async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=ats;naive:T=30&focus=naive:T=30&steps=30');
+  assert.equal(await page.locator('[data-role=planner-title]').textContent(), 'Inside naive:T=30');
+  await page.locator('.hx-options summary', { hasText: 'naive' }).click();
+  const t = page.locator('.hx-options input[data-key=T]');
+  await t.fill('10');
+  await t.press('Tab');
+  await page.waitForFunction(() => document.querySelector('[data-role=planner-title]').textContent === 'Inside naive:T=10');
+  await waitForStatus(page, /Press Play/);
+  assert.equal(new URL(page.url()).searchParams.get('focus'), 'naive:T=10');
+  assert.equal(await page.locator('[data-role=notice]').isVisible(), false, 'no complaint about the focus');
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('the editor recovers from a refused edit of the running world: the next edit runs', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=covid-vaccine&task=777&policies=myopic&steps=20');
+  await page.locator('[data-part=editor] summary').click();
+  await page.waitForFunction(() => /The world "state 777"/.test(document.querySelector('[data-role=form]').textContent));
+  const arm = page.locator('[data-role=form] input[data-path="task.arms.0"]');
+  const good = await arm.inputValue();
+  await arm.fill('0.5, 0.9, 0.1');   // sums to 1.5: refused
+  await arm.press('Tab');
+  await page.waitForFunction(() => document.querySelector('[data-role=status]').classList.contains('hx-error'));
+  await arm.fill(good);
+  await arm.press('Tab');
+  await page.locator('[data-role=form] select[data-path="task.utility.1"]').selectOption('5');
+  await waitForStatus(page, /task state 777: 20 steps/);
+  assert.deepEqual(await page.evaluate(() => window.__hublab.info.truth.utility), [10, 5, 10]);
+  const tasks = JSON.parse(await page.locator('[data-role=json]').inputValue()).tasks.map((x) => x.name);
+  assert.equal(tasks.filter((n) => n === 'state 777').length, 1, `one task of that name: ${tasks}`);
+  assert.deepEqual(errors, []);
+  await close();
+});
+
+test('Pause ends a many-seeds run: no seed arrives after it, and the seeds done export', async () => {
+  const { page, errors, close } = await openExplorer('?scenario=fruit&policies=ats-posterior&mode=seeds&seeds=200&steps=300&seed=5');
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Seed [2-9]\d* of 200 done/);
+  await page.locator('[data-role=play]').click();
+  await waitForStatus(page, /^Stopped after \d+ of 200 seeds/);
+  const said = await page.locator('[data-role=status]').textContent();
+  await page.waitForTimeout(1500);
+  assert.equal(await page.locator('[data-role=status]').textContent(), said, 'no seed after the pause');
+  const done = Number(said.match(/Stopped after (\d+)/)[1]);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.locator('[data-role=export][data-format=jsonl]').click()]);
+  const header = JSON.parse(fs.readFileSync(await download.path(), 'utf8').split('\n')[0]);
+  assert.equal(header.seeds_run.length, done);
   assert.deepEqual(errors, []);
   await close();
 });

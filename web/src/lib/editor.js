@@ -112,11 +112,12 @@ export class ScenarioEditor {
     this.apply(scenario, task);   // the core checks it again and reports the field if it is wrong
   }
 
-  // The world the form edits: the named task in use, or the running world of a state index
-  // (not yet among the tasks: an edit adds it, named "state N"), or the first task.
+  // The world the form edits: the named task in use, or for a state index N the task "state N"
+  // that an earlier edit added (applied or not), or the running world itself (an edit adds it
+  // under that name), or the first task.
   currentTask() {
     const tasks = this.scenario?.tasks ?? [];
-    const named = tasks.find((t) => t.name === this.task);
+    const named = tasks.find((t) => t.name === this.task) ?? (this.world && this.task ? tasks.find((t) => t.name === `state ${this.task}`) : undefined);
     if (named) return named;
     if (this.world && this.task) return { name: `state ${this.task}`, utility: this.world.utility, arms: this.world.arms, running: true };
     return tasks[0];
@@ -161,14 +162,12 @@ export class ScenarioEditor {
     const path = input.dataset.path.split('.');
     const s = structuredClone(this.scenario);
     const current = this.currentTask();
-    let task;   // set when the edit makes the running world (a state index) a named task
-    if (path[0] === 'task' && current?.running) {
+    if (path[0] === 'task' && current?.running) {   // the running world of a state index becomes a task
       s.tasks = [...(s.tasks ?? []), { name: current.name, utility: [...current.utility], arms: current.arms.map((a) => [...a]) }];
-      task = current.name;
-      this.task = task;
-      this.world = null;
     }
-    let target = path[0] === 'task' ? (s.tasks ?? []).find((t) => t.name === (task ?? current?.name)) : s;
+    // An edit of a world other than the one running (the state index's, now a task) runs that task.
+    const task = path[0] === 'task' && current && current.name !== this.task ? current.name : undefined;
+    let target = path[0] === 'task' ? (s.tasks ?? []).find((t) => t.name === current?.name) : s;
     if (path[0] === 'task') path.shift();
     const key = path.pop();
     for (const p of path) target = target[p];

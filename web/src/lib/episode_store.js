@@ -13,6 +13,8 @@
 //   store.policy(0).column('mean_utility', 2)   // item 2's posterior mean, t = 0..t
 //   store.policy(0).events                       // the last KEPT_EVENTS steps in words (the log's)
 
+import { short } from './format.js';
+
 // The series a store keeps given the ones asked for: those and its own (the step codes, for the query counts).
 export const storedSeries = (keep) => [...new Set([...keep, 'code'])];
 
@@ -24,7 +26,7 @@ export const KEPT_EVENTS = 200;
 // A teacher as the views name it: with its beta (or "beta hidden" when the agent is not told it) and cost.
 export const teacherLabel = (info, m) => {
   const hidden = (info.beta_candidates?.[m] ?? []).length > 0;
-  return `${info.teachers[m]} (${hidden ? '\u03b2 hidden' : `\u03b2 ${info.truth.betas[m]}`}, cost ${info.scenario.teachers[m].cost})`;
+  return `${info.teachers[m]} (${hidden ? '\u03b2 hidden' : `\u03b2 ${short(info.truth.betas[m])}`}, cost ${short(info.scenario.teachers[m].cost)})`;
 };
 
 export function createEpisodeStore(info, labels, keep = []) {

@@ -34,8 +34,8 @@ import { escapeHtml } from './format.js';
 import { NO_PROBE } from './probe.js';
 
 const ABOUT_SEEN = 'hublab:about-seen';   // localStorage: the first-visit explanation was closed once
-export const DRAW_CHUNK = 2;
-const SEEDS_MEMORY_BYTES = 512 * 2 ** 20;   // the many-seeds mode's curves, in the page, the worker and the module's copy   // figures drawn per task while playing (redraw's chunked mode)
+export const DRAW_CHUNK = 2;   // figures drawn per task while playing (redraw's chunked mode)
+const SEEDS_MEMORY_BYTES = 512 * 2 ** 20;   // the many-seeds mode's curves, in the page, the worker and the module's copy
 const DRAW_MS = 100;           // at most one frame per DRAW_MS: nobody sees 60 redraws a second of five plots
 const KEPT_SERIES = storedSeries([...PLOT_NEEDS, 'discounted_return', 'beta_mean', 'true_beta_probability', 'item_marginals']);   // the plots', the panels' and the store's own
 
@@ -72,6 +72,7 @@ export class Explorer {
     this.playing = false;
     this.cursor = null;          // the step shown (null: the newest)
     this.seedRuns = null;        // many-seeds mode: per policy, the return curves of the seeds done
+    this.seedJob = 0;            // the number of the last many-seeds job sent (its 'seed' messages echo it)
     this.pending = {};           // reply type -> [resolve], answered in order
     this.draw = { pending: false, last: 0, tablesDue: false, timer: 0, frame: 0 };   // the next frame's timer and animation frame
     this.destroyed = false;
@@ -103,8 +104,10 @@ export class Explorer {
     document.addEventListener('visibilitychange', () => this.seenChanged(), { signal: this.lifetime.signal });
   }
 
+  seen() { return this.onScreen && document.visibilityState !== 'hidden'; }
+
   seenChanged() {
-    const seen = this.onScreen && document.visibilityState !== 'hidden';
+    const seen = this.seen();
     if (!seen && this.playing && this.config.mode !== 'seeds') {
       this.play();   // pauses
       this.pausedUnseen = true;
@@ -383,6 +386,11 @@ export class Explorer {
     if (this.playing) {
       this.setPlaying(false);
       this.channel.send({ type: 'pause' });
+      if (this.config.mode === 'seeds') {   // the worker ends the job: the seeds done stay, to look at and export
+        this.seedJob += 1;
+        this.status(`Stopped after ${this.seedRuns?.[0]?.length ?? 0} of ${this.config.seeds} seeds; Play runs them again from seed ${this.config.seed}.`);
+        return;
+      }
       this.status(`Paused at step ${this.store.x.at(-1)}.`);
       this.redraw(true);
       return;
@@ -401,7 +409,9 @@ export class Explorer {
     this.showStep(null);
     if (this.config.mode === 'seeds') {
       this.seedRuns = this.labels.map(() => []);
-      this.channel.send({ type: 'seeds', config: this.episodeConfig(), seeds: this.config.seeds });
+      this.seedStats = null;
+      this.seedJob += 1;
+      this.channel.send({ type: 'seeds', job: this.seedJob, config: this.episodeConfig(), seeds: this.config.seeds });
       this.status(`Running ${this.config.seeds} seeds...`);
       return;
     }
@@ -462,14 +472,14 @@ export class Explorer {
   // What the plots' specs and captions read: the episodes' facts and the policies.
   viewFacts() { return { info: this.info, labels: this.labels, focus: this.focus }; }
 
-  // The policy the views follow: config.focus names it (as in config.policies; a
-  // bare name picks the first of that name); none named, or gone, is the first.
+  // The policy the views follow: config.focus names it (as in config.policies, or the first policy
+  // of the same name, e.g. after its options changed); none named, or gone, is the first.
   focusIndex() {
     const named = this.config.focus;
     if (!named) return 0;
     const policies = this.labels.slice(0, -1);
     const exact = policies.indexOf(named);
-    const byName = policies.findIndex((l) => l.split(':')[0] === named);
+    const byName = policies.findIndex((l) => l.split(':')[0] === named.split(':')[0]);
     if (exact >= 0 || byName >= 0) return exact >= 0 ? exact : byName;
     const said = this.part('notice').hidden ? '' : this.part('notice').textContent;
     this.notice(`${said ? `${said} ` : ''}focus: no policy "${named}" is running (${policies.join(', ')}); the views follow ${policies[0]}.`);
@@ -501,18 +511,21 @@ export class Explorer {
     if (!stale) this.unmark();
     this.info = m.info;
     this.labels = m.labels;
-    if (this.pendingSpecs && m.seq === this.pendingSeq) {   // the specifications the core wrote are the labels, in order, the oracle last
+    const optionsChanged = this.pendingSpecs && m.seq === this.pendingSeq;
+    if (optionsChanged) {   // the specifications the core wrote are the labels, in order, the oracle last
       this.specs = this.pendingSpecs.map((s, i) => ({ ...s, text: m.labels[i] }));
       this.config.policies = this.specs.map((s) => s.text);
       this.pendingSpecs = null;
-      this.changed();
+      // The same policies in the same places: the one followed stays followed under its new name.
+      if (this.focus > 0 && this.focus < m.labels.length - 1) this.config.focus = m.labels[this.focus];
     }
     this.seedRuns = null;
     this.store = createEpisodeStore(this.info, this.labels, KEPT_SERIES);
     this.controls.fillTasks(this.info, this.config);
     this.focus = this.focusIndex();
-    if (this.focus > 0) this.config.focus = this.labels[this.focus];   // as the core writes it (a changed option renames it)
+    if (this.focus > 0) this.config.focus = this.labels[this.focus];   // as the core writes it
     this.controls.fillFocus(this.labels, this.focus);
+    if (optionsChanged) this.changed();   // the URL takes the new specifications and the focus together
     // A reset of the same shape keeps its figures (and their canvases): only the data goes.
     const shape = JSON.stringify([this.labels, this.focus, this.info.items, this.info.arms, this.info.teachers, this.info.truth.utility, this.info.beta_candidates, this.info.truth.betas]);
     if (shape !== this.figureShape) { this.figureShape = shape; this.setUpFigures(); }
@@ -535,7 +548,11 @@ export class Explorer {
     const mode = this.config.mode === 'seeds' ? ` Play runs ${this.config.seeds} seeds (${this.config.seed} on).` : '';
     this.status(`${this.info.scenario.name}, task ${this.info.task}: ${this.info.steps} steps.${mode} Press Play (space) or Step (right arrow).`);
     this.root.dispatchEvent(new CustomEvent('hub-opened', { bubbles: true }));
-    if (this.autoplay || this.playWhenOpen) { this.autoplay = this.playWhenOpen = false; this.play(); }   // autoplay: set only as the page starts
+    if (this.autoplay || this.playWhenOpen) {   // autoplay: set only as the page starts
+      this.autoplay = this.playWhenOpen = false;
+      if (this.seenObserver && !this.seen()) this.pausedUnseen = true;   // nobody sees it yet: it plays once seen
+      else this.play();
+    }
   }
 
   onProgress(m) {
@@ -551,6 +568,7 @@ export class Explorer {
   }
 
   onSeed(m) {
+    if (m.job !== this.seedJob || !this.seedRuns) return;   // a seed of a job ended since (paused, restarted, reopened)
     m.returns.forEach((r, i) => this.seedRuns[i].push(r));
     this.seedStats = m.bands;
     this.drawSeeds();

@@ -2,7 +2,7 @@
 // the scoreboard (each policy's return so far), the teachers (what the followed
 // policy, the view's focus, believes about each one), the planner view (what it
 // thought at the step shown) and the log (what happened, in words).
-import { POLICY_COLORS, escapeHtml } from './format.js';
+import { POLICY_COLORS, escapeHtml, short } from './format.js';
 import { KEPT_EVENTS } from './episode_store.js';
 
 const LOG_LINES = KEPT_EVENTS;   // the log shows what the store keeps: a refocused log is rebuilt from it
@@ -42,8 +42,8 @@ export function renderTeachers(table, store, cursor, focus = 0) {
     const truth = p.column('true_beta_probability', m)[idx];
     // A beta the agent is told has no belief to show: say so rather than leave a blank.
     const belief = (value) => (hidden ? (value !== undefined ? value.toFixed(3) : '') : '<small>known</small>');
-    row.innerHTML = `<th scope="row">${escapeHtml(name)}</th><td>${info.truth.betas[m]}${hidden ? ` <small>hidden among ${escapeHtml(candidates.join(', '))}</small>` : ''}</td>` +
-      `<td class="num">${info.scenario.teachers[m].cost}</td><td class="num" data-testid="beta-mean">${belief(mean)}</td>` +
+    row.innerHTML = `<th scope="row">${escapeHtml(name)}</th><td>${short(info.truth.betas[m])}${hidden ? ` <small>hidden among ${escapeHtml(candidates.map(short).join(', '))}</small>` : ''}</td>` +
+      `<td class="num">${short(info.scenario.teachers[m].cost)}</td><td class="num" data-testid="beta-mean">${belief(mean)}</td>` +
       `<td class="num" data-testid="true-beta">${belief(truth)}</td><td class="num">${p.asked[m][idx] ?? 0}</td>`;
     return row;
   }));

@@ -13,7 +13,8 @@
 //   {type: 'step', id} | {type: 'pause', id} | {type: 'close', id}
 //   {type: 'insight', id, t}           the planners' view at step t (for scrubbing)
 //   {type: 'export', id, format}       'csv' | 'jsonl' | 'json' (records)
-//   {type: 'seeds', id, config, seeds} run `seeds` seeds (seed, seed + 1, ...) to the end, no drawing
+//   {type: 'seeds', id, job, config, seeds} run `seeds` seeds (seed, seed + 1, ...) to the end, no drawing;
+//                                      'pause' ends the job (its 'seed' messages carry `job`)
 //   {type: 'scenario', id, preset}     a preset's scenario, every field explicit
 //   {type: 'check', id, scenario}      a scenario checked (ok, facts) or its error naming the field
 //   {type: 'heap', id}                 the C++ heap in use, in bytes
@@ -21,12 +22,14 @@
 //   {type: 'parse', id, specs}         specifications parsed by the core's grammar (hub.parseSpec)
 // Out: {type: 'ready', version, simd, presets, policies} (once, no id), and per id
 //   'opened' {seq, info, labels} | 'progress' {t, done, policies: [{label, from, rows, events, insight}]}
-//   | 'insight' {t, insights} | 'export' {format, files: [{label, text}]} | 'seed' {k, seeds, labels, returns, bands: [{mean, lo, hi}]}
+//   | 'insight' {t, insights} | 'export' {format, files: [{label, text}]} | 'seed' {job, k, seeds, labels, returns, bands: [{mean, lo, hi}]}
 //   | 'scenario' {scenario} | 'checked' {result} | 'heap' {bytes} | 'policies' {policies} | 'parsed' {specs}
 //   | 'error' {message, field, seq (an open's)}
 // The module: built with wasm SIMD, or without it where the browser lacks it
-// (client.js detects it and starts this worker as worker.js?simd=0).
-const SIMD = new URL(self.location.href).searchParams.get('simd') !== '0';
+// (client.js detects it and starts this worker as worker.js?simd=0). This
+// module's own URL, not the worker's: a widget from another origin starts
+// the worker from a blob that imports this file.
+const SIMD = new URL(import.meta.url).searchParams.get('simd') !== '0';
 const { loadHublab } = SIMD ? await import('../wasm/hublab.mjs') : await import('../wasm/nosimd/hublab.mjs');
 
 const SLICE_MS = 30;
@@ -37,9 +40,14 @@ const sessions = new Map();   // id -> {episodes: [{label, episode, sent}], seri
 let timer = null;
 
 function post(message, transfer = []) { self.postMessage(message, transfer); }
+// Ends a session's many-seeds job, freeing the episodes of the seed under way.
+function stopSeeds(s) {
+  if (s.seeds?.episodes) freeAll(s.seeds.episodes);
+  s.seeds = null;
+}
 function fail(id, error, seq = undefined) {
   const s = sessions.get(id);
-  if (s) { s.running = false; s.seeds = null; }
+  if (s) { s.running = false; stopSeeds(s); }
   post({ type: 'error', id, seq, message: String(error?.message ?? error), field: error?.field ?? '' });
 }
 function freeAll(episodes) { for (const e of episodes) e.episode.free(); }
@@ -80,7 +88,7 @@ function open(id, config, seq) {
   s.episodes = opened;
   s.series = config.series ?? SERIES;
   s.running = false;
-  s.seeds = null;
+  stopSeeds(s);
   post({ type: 'opened', id, seq, info: opened[0].episode.info, labels: opened.map((e) => e.label) });
   report(id, s);
 }
@@ -89,7 +97,7 @@ function close(id) {
   const s = sessions.get(id);
   if (!s) return;
   freeAll(s.episodes);
-  if (s.seeds) freeAll(s.seeds.episodes);
+  stopSeeds(s);
   sessions.delete(id);
 }
 
@@ -139,8 +147,8 @@ function seedsSlice(id, s, budgetMs) {
       job.k += 1;
       returns.forEach((r, i) => job.runs[i].push(r));
       const bands = job.runs.map((runs) => hub.columnIntervals(concat(runs), runs.length, 0.95));
-      post({ type: 'seed', id, k: job.k, seeds: job.seeds, labels: job.labels, returns, bands }, bands.flatMap((b) => [b.mean.buffer, b.lo.buffer, b.hi.buffer]));
-      if (job.k >= job.seeds) { s.seeds = null; return; }
+      post({ type: 'seed', id, job: job.job, k: job.k, seeds: job.seeds, labels: job.labels, returns, bands }, bands.flatMap((b) => [b.mean.buffer, b.lo.buffer, b.hi.buffer]));
+      if (job.k >= job.seeds) { stopSeeds(s); return; }
     }
   }
 }
@@ -197,7 +205,7 @@ const handlers = {
   },
   run: (id, m) => { const s = session(id); s.stepsPerSecond = m.stepsPerSecond ?? Infinity; s.running = !allDone(s.episodes); s.nextDue = 0; },
   speed: (id, m) => { session(id).stepsPerSecond = m.stepsPerSecond; },
-  pause: (id) => { session(id).running = false; },
+  pause: (id) => { const s = session(id); s.running = false; stopSeeds(s); },   // many seeds: the seeds done stay with the page
   step: (id) => { const s = session(id); s.running = false; for (const e of s.episodes) e.episode.advance(1); report(id, s); },
   close: (id) => close(id),
   insight: (id, m) => {
@@ -208,9 +216,9 @@ const handlers = {
   seeds: (id, m) => {
     const s = session(id);
     s.running = false;
-    if (s.seeds?.episodes) freeAll(s.seeds.episodes);
+    stopSeeds(s);
     const labels = labelsOf(m.config);
-    s.seeds = { config: m.config, seeds: m.seeds, k: 0, episodes: null, labels, runs: labels.map(() => []) };
+    s.seeds = { job: m.job, config: m.config, seeds: m.seeds, k: 0, episodes: null, labels, runs: labels.map(() => []) };
   },
   scenario: (id, m) => post({ type: 'scenario', id, scenario: hub.presetScenario(m.preset) }),
   check: (id, m) => post({ type: 'checked', id, result: hub.checkScenario(m.scenario) }),

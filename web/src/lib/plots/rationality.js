@@ -1,7 +1,7 @@
 // For each teacher whose beta is hidden, the followed policy's (the focus) posterior
 // probability of its true beta: does the agent learn who is reliable? Shown
 // only when some teacher's beta is hidden.
-import { escapeHtml } from '../format.js';
+import { escapeHtml, short } from '../format.js';
 import { hiddenTeachers } from '../episode_store.js';
 import { readout, seriesColor } from './lines.js';
 
@@ -13,11 +13,11 @@ export default function rationalityPlot() {
     needs: ['true_beta_probability'],
     shown: ({ info }) => hiddenTeachers(info).length > 0,
     spec: ({ info }) => ({
-      series: hiddenTeachers(info).map((m) => ({ label: `${info.teachers[m]} (true \u03b2 ${info.truth.betas[m]})`, stroke: seriesColor(m, 5), width: 2 })),
+      series: hiddenTeachers(info).map((m) => ({ label: `${info.teachers[m]} (true \u03b2 ${short(info.truth.betas[m])})`, stroke: seriesColor(m, 5), width: 2 })),
       yLabel: 'P(true \u03b2)',
     }),
     caption: ({ info, labels, focus }) => `Posterior probability of each teacher's true rationality under ${escapeHtml(labels[focus])}'s belief: ${hiddenTeachers(info).map((m) =>
-      `${escapeHtml(info.teachers[m])}, true &beta; ${info.truth.betas[m]} among ${info.beta_candidates[m].join(', ')}`).join('; ') || 'every teacher\'s &beta; is known'}`,
+      `${escapeHtml(info.teachers[m])}, true &beta; ${short(info.truth.betas[m])} among ${info.beta_candidates[m].map(short).join(', ')}`).join('; ') || 'every teacher\'s &beta; is known'}`,
     render: ({ store, info, focus, x, at, tShown }) => {
       const shown = hiddenTeachers(info);
       const p = store.policy(focus);
