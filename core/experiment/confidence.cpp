@@ -111,15 +111,6 @@ double student_t_quantile(double p, double df) {
   return sign * t;
 }
 
-MeanInterval mean_interval(const std::vector<double>& values, double level) {
-  if (values.empty()) throw std::invalid_argument("mean_interval: needs at least one value");
-  if (!(level > 0.0 && level < 1.0)) throw std::invalid_argument("mean_interval: level must lie in (0, 1)");
-  const double mean = mean_of(values);
-  if (values.size() == 1) return {mean, mean, mean};
-  const double half = student_t_quantile(0.5 * (1.0 + level), static_cast<double>(values.size() - 1)) * standard_error(values);
-  return {mean, mean - half, mean + half};
-}
-
 std::vector<MeanInterval> column_intervals(const std::vector<double>& values, std::size_t rows, std::size_t width, double level) {
   if (rows == 0) throw std::invalid_argument("column_intervals: needs at least one row");
   if (values.size() != rows * width)

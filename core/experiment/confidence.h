@@ -37,10 +37,6 @@ struct MeanInterval {
   double hi = 0.0;
 };
 
-// The level-confidence Student-t interval of the mean of `values` (at least
-// one), with the sample sd (n - 1) of summary.h's standard_error; 0 < level < 1.
-MeanInterval mean_interval(const std::vector<double>& values, double level);
-
 // Per column j of a row-major rows x width table: the interval of column j's
 // mean over the rows. Throws std::invalid_argument when values.size() is not
 // rows * width, rows is 0 or level is outside (0, 1).

@@ -62,15 +62,14 @@ TEST_CASE("student t quantile - exact, not a three-decimal table") {
 TEST_CASE("mean intervals - by hand") {
   // 1, 2, 3, 4, 5: mean 3, sd sqrt(2.5), se sqrt(0.5); t_{0.975, 4} = 2.7764451051977944.
   const std::vector<double> x = {1, 2, 3, 4, 5};
-  const MeanInterval m = mean_interval(x, 0.95);
+  const MeanInterval m = column_intervals(x, 5, 1, 0.95)[0];
   const double half = 2.7764451051977944 * std::sqrt(0.5);
   CHECK(m.mean == Approx(3.0));
   CHECK(m.lo == Approx(3.0 - half).epsilon(1e-13));
   CHECK(m.hi == Approx(3.0 + half).epsilon(1e-13));
-  const MeanInterval one = mean_interval({7.5}, 0.95);
+  const MeanInterval one = column_intervals({7.5}, 1, 1, 0.95)[0];
   CHECK((one.mean == 7.5 && one.lo == 7.5 && one.hi == 7.5));
-  CHECK_THROWS_AS(mean_interval({}, 0.95), std::invalid_argument);
-  CHECK_THROWS_AS(mean_interval(x, 1.0), std::invalid_argument);
+  CHECK_THROWS_AS(column_intervals(x, 5, 1, 1.0), std::invalid_argument);
 
   // Columns of a row-major table: column 0 is x, column 1 a constant.
   std::vector<double> table;

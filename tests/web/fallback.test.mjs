@@ -6,9 +6,8 @@
 // fetched when the explorer runs.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
 import { spawnSync } from 'node:child_process';
-import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, cli, dist, shot } from './support.mjs';
+import { startBrowser, newPage, waitForStatus, scoreboard, nativeReturn, readExport, cli, dist, shot } from './support.mjs';
 
 let env;
 before(async () => { env = await startBrowser(); });
@@ -81,8 +80,7 @@ test('a browser without wasm SIMD gets the module built without it, and the same
     assert.ok(Math.abs(r.ret - native) < 0.0005 + 1e-9, `${r.policy}: no-SIMD module ${r.ret}, native ${native}`);
   }
   // Trace for trace: the exported rows are the CLI's, every column as printed.
-  const [download] = await Promise.all([probe.waitForEvent('download'), probe.locator('[data-role=export][data-format=csv]').click()]);
-  const rows = fs.readFileSync(await download.path(), 'utf8').trimEnd().split('\n').filter((l) => !l.startsWith('#'));
+  const rows = (await readExport(probe, 'csv')).text.trimEnd().split('\n').filter((l) => !l.startsWith('#'));
   for (const policy of ['ats-posterior', 'myopic']) {
     const r = spawnSync(cli, ['run', 'fruit', '-p', policy, '-s', '4', '-n', '60', '-f', 'csv'], { encoding: 'utf8' });
     const native = r.stdout.trimEnd().split('\n');

@@ -6,7 +6,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
-import { startBrowser, newPage, openExplorer as open, waitForStatus, scoreboard, nativeReturn, nativeReturnCurve, nativeQueries, dist, shot } from './support.mjs';
+import { startBrowser, newPage, openExplorer as open, waitForStatus, scoreboard, nativeReturn, nativeReturnCurve, nativeQueries, readExport, dist, shot } from './support.mjs';
 
 let env;
 before(async () => { env = await startBrowser(); });
@@ -103,10 +103,7 @@ test('exports carry the version, the seed and the configuration, and the rows of
   await page.locator('[data-role=play]').click();
   await waitForStatus(page, /^Done/);
   const version = await page.evaluate(() => window.__hublab.version);
-  const read = async (format) => {
-    const [download] = await Promise.all([page.waitForEvent('download'), page.locator(`[data-role=export][data-format=${format}]`).click()]);
-    return { name: download.suggestedFilename(), text: fs.readFileSync(await download.path(), 'utf8') };
-  };
+  const read = (format) => readExport(page, format);
   const csv = await read('csv');
   assert.match(csv.name, /^hublab-fruit-taskfigure-1-seed9-t25\.csv$/);
   const lines = csv.text.trimEnd().split('\n');
@@ -145,10 +142,7 @@ test('N-seed mode: the mean and 95% band over seeds match the native CLI', async
   assert.match(await page.locator('[data-plot=seeds] [data-role=summary]').textContent(), /over 6 seeds/);
   await page.screenshot({ path: shot('explorer-seeds.png'), fullPage: true });
   // The export: every seed's row, step by step, equals the CLI's run of that seed; the band is the exact one.
-  const read = async (format) => {
-    const [download] = await Promise.all([page.waitForEvent('download'), page.locator(`[data-role=export][data-format=${format}]`).click()]);
-    return { name: download.suggestedFilename(), text: fs.readFileSync(await download.path(), 'utf8') };
-  };
+  const read = (format) => readExport(page, format);
   const csv = await read('csv');
   assert.match(csv.name, /^hublab-fruit-taskfigure-1-seeds20-25-t40\.csv$/);
   const lines = csv.text.trimEnd().split('\n');

@@ -107,3 +107,9 @@ export function nativeReturn({ upTo, ...episode }) {
 }
 
 export const shot = (name) => path.join(shots, name);
+
+// Clicks a view's export button of `format` and reads the file it downloads: {name, text}.
+export async function readExport(page, format) {
+  const [download] = await Promise.all([page.waitForEvent('download'), page.locator(`[data-role=export][data-format=${format}]`).click()]);
+  return { name: download.suggestedFilename(), text: fs.readFileSync(await download.path(), 'utf8') };
+}

@@ -7,8 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import fs from 'node:fs';
-import { startBrowser, cli, newPage, openExplorer as open, waitForStatus, scoreboard, nativeSteps, shot } from './support.mjs';
+import { startBrowser, cli, newPage, openExplorer as open, waitForStatus, scoreboard, nativeSteps, readExport, shot } from './support.mjs';
 
 let env;
 before(async () => { env = await startBrowser(); });
@@ -259,8 +258,7 @@ test('Pause ends a many-seeds run: no seed arrives after it, and the seeds done 
   await page.waitForTimeout(1500);
   assert.equal(await page.locator('[data-role=status]').textContent(), said, 'no seed after the pause');
   const done = Number(said.match(/Stopped after (\d+)/)[1]);
-  const [download] = await Promise.all([page.waitForEvent('download'), page.locator('[data-role=export][data-format=jsonl]').click()]);
-  const header = JSON.parse(fs.readFileSync(await download.path(), 'utf8').split('\n')[0]);
+  const header = JSON.parse((await readExport(page, 'jsonl')).text.split('\n')[0]);
   assert.equal(header.seeds_run.length, done);
   assert.deepEqual(errors, []);
   await close();
