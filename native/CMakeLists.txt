@@ -21,6 +21,7 @@ add_custom_command(
 add_library(hublab_native STATIC
   cli/scenario_source.cpp
   runner/output_file.cpp
+  runner/checked_paths.cpp
   cli/validators.cpp
   cli/list_commands.cpp
   cli/episode_request.cpp
@@ -29,6 +30,7 @@ add_library(hublab_native STATIC
   cli/experiment_commands.cpp
   cli/study_commands.cpp
   runner/results_file.cpp
+  runner/results_lock.cpp
   runner/progress.cpp
   runner/parallel_episodes.cpp
   runner/interrupt.cpp

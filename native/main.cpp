@@ -2,11 +2,27 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstring>
+#include <string>
 #include <iostream>
 
 #include "api/version.h"
 #include "cli/commands.h"
 #include "scenario/scenario_error.h"
+
+namespace {
+
+// An error as printed: whole unless it is longer than a screen, when its start
+// and how much was left out (a 5 MB name or a 100 KB policy specification
+// quoted in full helps no one).
+std::string shortened(const std::string& message) {
+  constexpr std::size_t kMax = 1000;
+  if (message.size() <= kMax) return message;
+  std::size_t cut = kMax;
+  while (cut > 0 && (static_cast<unsigned char>(message[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+  return message.substr(0, cut) + "... (" + std::to_string(message.size() - cut) + " more characters)";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"hublab: Hidden Utility Bandits and Active Teacher Selection"};
@@ -27,7 +43,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "hublab: error: " << e.what() << "\n(run `hublab --help` for usage)\n";
+    std::cerr << "hublab: error: " << shortened(e.what()) << "\n(run `hublab --help` for usage)\n";
     return 2;
   }
   try {
@@ -41,10 +57,10 @@ int main(int argc, char** argv) {
     }
     return status;
   } catch (const hublab::ScenarioError& e) {
-    std::cerr << "hublab: error: " << e.what() << "\n";
+    std::cerr << "hublab: error: " << shortened(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "hublab: error: " << e.what() << "\n";
+    std::cerr << "hublab: error: " << shortened(e.what()) << "\n";
     return 1;
   }
 }

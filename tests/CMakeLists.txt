@@ -20,6 +20,8 @@ catch_discover_tests(hublab_core_tests TEST_PREFIX "core: ")
 if(NOT EMSCRIPTEN)
   add_test(NAME "native: command-line interface"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/native/cli_test.sh $<TARGET_FILE:hublab>)
+  add_test(NAME "native: files, devices, paths and writers"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/native/files_test.sh $<TARGET_FILE:hublab>)
 endif()
 if(NOT EMSCRIPTEN)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)

@@ -174,7 +174,11 @@ Scenario scenario_from_json(const json& doc, const ValidationLimits& limits) {
     t.name = teachers[m].contains("name") ? string(teachers[m]["name"], f + ".name") : "teacher " + std::to_string(m + 1);
     t.beta = number(teachers[m]["beta"], f + ".beta");
     t.cost = teachers[m].contains("cost") ? number(teachers[m]["cost"], f + ".cost") : 0.0;
-    if (teachers[m].contains("beta_candidates")) t.beta_candidates = numbers(teachers[m]["beta_candidates"], f + ".beta_candidates");
+    if (teachers[m].contains("beta_candidates")) {
+      t.beta_candidates = numbers(teachers[m]["beta_candidates"], f + ".beta_candidates");
+      // Present but empty would read as "known": say so instead of silently trusting `beta`.
+      if (t.beta_candidates.empty()) throw ScenarioError(f + ".beta_candidates", "needs at least 2 values (a known beta is given as beta alone)");
+    }
     if (teachers[m].contains("beta_prior")) {
       if (!teachers[m].contains("beta_candidates")) throw ScenarioError(f + ".beta_prior", "needs beta_candidates (a prior over which values?)");
       const json& prior = teachers[m]["beta_prior"];

@@ -35,7 +35,10 @@ class StrictBuilder {
   }
   bool parse_error(std::size_t, const std::string& token, const nlohmann::detail::exception& e) {
     if (e.id == 406) throw ScenarioError(current_path(), "number out of range of a double (" + token + ")");
-    throw SyntaxError{e.what()};
+    // The library's text without its "[json.exception.parse_error.101] " tag, which names its code, not the input.
+    std::string message = e.what();
+    if (message.rfind("[json.exception.", 0) == 0 && message.find("] ") != std::string::npos) message.erase(0, message.find("] ") + 2);
+    throw SyntaxError{message};
   }
 
   json take() { return std::move(doc_); }
@@ -115,6 +118,9 @@ class StrictBuilder {
 }  // namespace
 
 json parse_strict_json(const std::string& text, const std::string& root, const std::string& syntax_field) {
+  // The JSON library ends its input at a NUL byte, which would accept "{} \0 anything": JSON text holds none.
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw ScenarioError(syntax_field, "not valid JSON: a NUL byte at offset " + std::to_string(nul) + " (JSON text never holds one)");
   StrictBuilder builder(root);
   try {
     json::sax_parse(text, &builder);

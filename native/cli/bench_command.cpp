@@ -8,6 +8,7 @@
 
 #include "api/episode_session.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "cli/episode_request.h"
 #include "runner/parallel_episodes.h"
 
@@ -44,7 +45,7 @@ void add_bench_command(CLI::App& app, Action& action) {
   static BenchArgs a;
   auto* cmd = app.add_subcommand("bench", "Time the decisions of one episode (tree queries/s); the wasm benchmark runs the same");
   add_episode_options(*cmd, a.episode, false, false, "Timed steps");
-  cmd->add_option("--warmup", a.warmup, "Untimed steps first")->capture_default_str()->check(CLI::Range(0, 1'000'000));
+  cmd->add_option("--warmup", a.warmup, "Untimed steps first")->capture_default_str()->transform(integer_in(0, 1'000'000));
   cmd->callback([&action] { action = [] { return bench(a); }; });
 }
 

@@ -24,10 +24,10 @@ void add_episode_options(CLI::App& cmd, EpisodeArgs& a, bool scenario_required, 
   else scenario->capture_default_str();
   cmd.add_option("-p,--policy", a.policy, "Policy specification, e.g. naive:T=50,teacher=2")->capture_default_str();
   cmd.add_option("-t,--task", a.task, "Task name, 1-based state index, or prior:1 (a state drawn from the prior with the seed; default: the scenario's first task)")->capture_default_str();
-  cmd.add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->check(seed_up_to());
+  cmd.add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->transform(seed_up_to());
   if (with_run)
-    cmd.add_option("--run", a.run, "Run index (with the seed and task it fixes the episode)")->capture_default_str()->check(integer_in(0, kMaxRunIndex));
-  auto* steps = cmd.add_option("-n,--steps", a.steps, steps_help)->check(CLI::Range(1, ValidationLimits::kMaxSteps));
+    cmd.add_option("--run", a.run, "Run index (with the seed and task it fixes the episode)")->capture_default_str()->transform(integer_in(0, kMaxRunIndex));
+  auto* steps = cmd.add_option("-n,--steps", a.steps, steps_help)->transform(integer_in(1, ValidationLimits::kMaxSteps));
   if (a.steps > 0) steps->capture_default_str();
   add_memory_limit_option(cmd, a.memory_limit);
 }

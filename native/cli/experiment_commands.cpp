@@ -3,15 +3,18 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
+#include <limits>
 #include <optional>
 
 #include "cli/commands.h"
 #include "runner/output_file.h"
 #include "cli/scenario_source.h"
 #include "cli/validators.h"
+#include "policy/policy_options.h"
 #include "experiment/plan.h"
 #include "experiment/run_memory.h"
 #include "experiment/suites.h"
@@ -30,6 +33,8 @@ namespace hublab::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr double kLargestDouble = std::numeric_limits<double>::max();
 
 struct ExperimentArgs {
   std::string scenario;
@@ -58,7 +63,11 @@ struct ExperimentArgs {
 
 // The default results folder's name for a scenario name: letters, digits,
 // '.', '_' and '-' only, no leading dot, never empty, so that the folder is
-// always a child of results/ ("../../x" becomes "x", "/tmp/y" "tmp-y").
+// always a child of results/ ("../../x" becomes "x", "/tmp/y" "tmp-y"); a name
+// longer than kMaxFolderName keeps its start and gets a hash of the whole (a
+// file name may have 255 bytes, and two long names that share a start must
+// not share a folder).
+constexpr std::size_t kMaxFolderName = 80;
 std::string folder_name(const std::string& name) {
   std::string out;
   for (const char c : name) {
@@ -68,6 +77,13 @@ std::string folder_name(const std::string& name) {
   }
   while (!out.empty() && (out.front() == '.' || out.front() == '-')) out.erase(out.begin());
   while (!out.empty() && out.back() == '-') out.pop_back();
+  if (out.size() > kMaxFolderName) {
+    std::uint64_t hash = 14695981039346656037ull;  // FNV-1a of the whole name
+    for (const char c : name) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+    out = out.substr(0, kMaxFolderName - 17) + "-" + hex;
+  }
   return out.empty() ? "scenario" : out;
 }
 
@@ -139,8 +155,9 @@ ExperimentConfig experiment_config(const ExperimentArgs& a, Scenario scenario) {
 
 ExperimentConfig experiment_config(const ExperimentArgs& a) { return experiment_config(a, load_scenario(a.scenario, limits_from(a.memory_limit))); }
 
-// Runs the experiment the options describe into its folder; its summary once every episode is done
-// (nullopt for a shard, or when interrupted: then `status` is the exit status).
+// Runs the experiment the options describe into its folder and writes its summary there (under the
+// results file's lock) once every episode is done; returns it (nullopt for a shard, or when
+// interrupted: then `status` is the exit status).
 ExperimentRun experiment_run(const ExperimentArgs& a, const ExperimentConfig& cfg, const fs::path& dir) {
   ExperimentRun run;
   run.config = cfg;
@@ -170,7 +187,9 @@ std::optional<ExperimentSummary> run_into_folder(const ExperimentArgs& a, const 
               << "\njoin the shards with: hublab merge " << dir.string() << " --out <dir>\n";
     return std::nullopt;
   }
-  return summarize_experiment(cfg, std::move(out.records));
+  ExperimentSummary summary = summarize_experiment(cfg, std::move(out.records));
+  write_summary(cfg, summary, dir);
+  return summary;
 }
 
 // The unknown-teachers study (--suite unknown-teachers): the experiment with
@@ -211,7 +230,6 @@ int teacher_study(const ExperimentArgs& a) {
     int status = 0;
     auto summary = run_into_folder(a, configs[i], folder, status);
     if (!summary) return status;  // interrupted (--resume continues the study), or a shard
-    write_summary(configs[i], *summary, folder);
     study.variants[i].summary = std::move(*summary);
   }
   std::ostringstream md;
@@ -229,7 +247,7 @@ int experiment(const ExperimentArgs& a) {
   const ExperimentConfig cfg = experiment_config(a);  // everything is checked before anything is written
   const fs::path dir = a.out.empty() ? fs::path("results") / folder_name(cfg.scenario.name) : fs::path(a.out);
   int status = 0;
-  if (const auto summary = run_into_folder(a, cfg, dir, status)) write_summary(cfg, *summary, dir);
+  run_into_folder(a, cfg, dir, status);
   return status;
 }
 
@@ -241,7 +259,7 @@ struct MergeArgs {
 
 int merge(const MergeArgs& a) {
   const fs::path dir(a.out);
-  MergedResults merged = merge_results(a.inputs, dir / "episodes.jsonl", a.force);
+  MergedResults merged = merge_results(a.inputs, dir / "episodes.jsonl", a.force);  // holds the merged file's lock
   std::cerr << "hublab: merged " << merged.files << " files, " << merged.records.size() << " episodes into " << (dir / "episodes.jsonl").string() << "\n";
   write_summary(merged.config, summarize_experiment(merged.config, std::move(merged.records)), dir);
   return 0;
@@ -263,6 +281,11 @@ int cost_sweep(CostSweepArgs a) {
   std::vector<double> sorted = a.multipliers;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) throw ScenarioError("--multipliers", "a multiplier is listed twice");
+  for (std::size_t i = 0; i < a.multipliers.size(); ++i)  // one folder each
+    for (std::size_t j = 0; j < i; ++j)
+      if (multiplier_label(a.multipliers[i]) == multiplier_label(a.multipliers[j]))
+        throw ScenarioError("--multipliers", format_number(a.multipliers[j]) + " and " + format_number(a.multipliers[i]) + " would share the folder " +
+                                                 multiplier_label(a.multipliers[i]) + ": give multipliers that differ in their first 6 digits");
   const Scenario sc = load_scenario(a.base.scenario, limits_from(a.base.memory_limit));
   if (a.base.costs.empty())  // Appendix C: teacher m costs m (1, 2, 3 for the three professors)
     for (int m = 0; m < sc.num_teachers(); ++m) a.base.costs.push_back(m + 1.0);
@@ -282,7 +305,6 @@ int cost_sweep(CostSweepArgs a) {
     int status = 0;
     auto summary = run_into_folder(a.base, configs[i], folder, status);
     if (!summary) return status;  // interrupted: --resume continues the sweep
-    write_summary(configs[i], *summary, folder);
     sweep.summaries.push_back(std::move(*summary));
   }
   std::ostringstream md;
@@ -295,10 +317,10 @@ int cost_sweep(CostSweepArgs a) {
 void add_run_options(CLI::App& cmd, ExperimentArgs& a, const std::string& out_help) {
   cmd.add_option("scenario", a.scenario, "Preset name or scenario file")->required();
   cmd.add_option("-t,--tasks", a.tasks, "Tasks: all, task names, 1-based state indices, or prior:N (N distinct states drawn from the scenario's prior with the master seed, named by index)")->capture_default_str();
-  cmd.add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->check(CLI::Range(1, kMaxRuns));
-  cmd.add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->check(CLI::Range(1, ValidationLimits::kMaxSteps));
-  cmd.add_option("-s,--seed", a.seed, "Master seed: with the task and run it fixes each episode")->capture_default_str()->check(seed_up_to());
-  cmd.add_option("-j,--jobs", a.jobs, "Worker threads (default: all cores)")->check(CLI::Range(1, 4096));
+  cmd.add_option("-r,--runs", a.runs, "Runs per task")->capture_default_str()->transform(integer_in(1, kMaxRuns));
+  cmd.add_option("-n,--steps", a.steps, "Steps per episode (default: the scenario's)")->transform(integer_in(1, ValidationLimits::kMaxSteps));
+  cmd.add_option("-s,--seed", a.seed, "Master seed: with the task and run it fixes each episode")->capture_default_str()->transform(seed_up_to());
+  cmd.add_option("-j,--jobs", a.jobs, "Worker threads (default: all cores)")->transform(integer_in(1, 4096));
   cmd.add_option("-o,--out", a.out, out_help);
   cmd.add_flag("--resume", a.resume, "Continue an interrupted run from its results files");
   cmd.add_flag("--force", a.force, "Start over, replacing existing results files");
@@ -327,7 +349,8 @@ void add_experiment_commands(CLI::App& app, Action& action) {
   cmd->add_option("--hide-betas", a.hidden_betas,
                   "Hide every teacher's beta among these candidates (uniform prior; each true beta must be one): the agents "
                   "learn who is an expert. Results go to results/<scenario>-hidden-betas")
-      ->expected(2, 64);
+      ->expected(2, 64)
+      ->check(number_in(0.0, kLargestDouble));
   cmd->add_flag("--choose-questions", a.choose_questions,
                 "The agent chooses each query's pair among the query profile's (query_choice \"agent\")");
   cmd->add_option("--shard", a.shard, "Run only part i of n (1-based) of the episodes")->capture_default_str();
@@ -339,8 +362,8 @@ void add_experiment_commands(CLI::App& app, Action& action) {
   static CostSweepArgs c;
   auto* cs = app.add_subcommand("cost-sweep", "Appendix C: the experiment at each multiple of the teachers' costs, one folder each, and their sweep");
   add_run_options(*cs, c.base, "Results folder (default: results/<scenario name>-cost-sweep)");
-  cs->add_option("--multipliers", c.multipliers, "Cost multipliers")->capture_default_str()->expected(1, 64);
-  cs->add_option("--costs", c.base.costs, "The teachers' costs before the multiplier (default: 1, 2, ..: teacher m costs m)")->expected(1, 64);
+  cs->add_option("--multipliers", c.multipliers, "Cost multipliers")->capture_default_str()->expected(1, 64)->check(number_in(0.0, kLargestDouble));
+  cs->add_option("--costs", c.base.costs, "The teachers' costs before the multiplier (default: 1, 2, ..: teacher m costs m)")->expected(1, 64)->check(number_in(0.0, kLargestDouble));
   std::string policies;
   for (const auto& p : kCostSweepPolicies) policies += (policies.empty() ? "" : " ") + p;
   cs->add_option("-p,--policies", c.base.policies, "Policy specifications (default: " + policies + ")");

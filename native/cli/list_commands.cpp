@@ -77,8 +77,8 @@ void add_list_commands(CLI::App& app, Action& action) {
   validate->add_option("files", files, "Scenario files or preset names")->required();
   add_memory_limit_option(*validate, validate_limit);
   validate->add_option("-p,--policy", validate_policies, "Also check these policies and print the memory a run of them needs");
-  validate->add_option("-n,--steps", validate_steps, "Steps of that run (default: the scenario's)")->check(CLI::Range(1, ValidationLimits::kMaxSteps));
-  validate->add_option("-j,--jobs", validate_jobs, "Episodes at once in that run")->capture_default_str()->check(CLI::Range(1, 4096));
+  validate->add_option("-n,--steps", validate_steps, "Steps of that run (default: the scenario's)")->transform(integer_in(1, ValidationLimits::kMaxSteps));
+  validate->add_option("-j,--jobs", validate_jobs, "Episodes at once in that run")->capture_default_str()->transform(integer_in(1, 4096));
   validate->callback([&action] {
     action = [] {
       for (const auto& f : files) {

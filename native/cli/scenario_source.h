@@ -10,6 +10,5 @@ namespace hublab::cli {
 
 // Throws ScenarioError: unknown preset, unreadable file, or invalid content.
 Scenario load_scenario(const std::string& name_or_path, const ValidationLimits& limits);
-std::string read_text_file(const std::string& path, const std::string& field);
 
 }  // namespace hublab::cli

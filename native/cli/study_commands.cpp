@@ -93,20 +93,20 @@ void add_study_commands(CLI::App& app, Action& action) {
   static BoundsArgs b;
   auto* bcmd = app.add_subcommand("bounds", "Theorems 3.2 and 3.3 (query complexity) for a scenario, beside exact and simulated quantiles");
   bcmd->add_option("scenario", b.scenario, "Preset name or scenario file")->required();
-  bcmd->add_option("-k,--confidence", b.confidence, "Confidence kappa, in (0, 1)")->capture_default_str()->check(CLI::Range(1e-9, 1.0 - 1e-9));
-  bcmd->add_option("-r,--correct", b.r, "Correct answers needed (Theorem 3.2's r; default: one per pair)")->check(CLI::Range(1, 1'000'000));
-  bcmd->add_option("--trials", b.trials, "Simulated trials per quantile")->capture_default_str()->check(CLI::Range(1, 10'000'000));
-  bcmd->add_option("-s,--seed", b.seed, "Seed of the simulation")->capture_default_str()->check(seed_up_to(~std::uint64_t(0)));
+  bcmd->add_option("-k,--confidence", b.confidence, "Confidence kappa, in (0, 1)")->capture_default_str()->check(number_in(1e-9, 1.0 - 1e-9));
+  bcmd->add_option("-r,--correct", b.r, "Correct answers needed (Theorem 3.2's r; default: one per pair)")->transform(integer_in(1, 1'000'000));
+  bcmd->add_option("--trials", b.trials, "Simulated trials per quantile")->capture_default_str()->transform(integer_in(1, 10'000'000));
+  bcmd->add_option("-s,--seed", b.seed, "Seed of the simulation")->capture_default_str()->transform(seed_up_to(~std::uint64_t(0)));
   add_memory_limit_option(*bcmd, b.memory_limit);
   bcmd->callback([&action] { action = [] { return bounds(b); }; });
 
   static RationalityArgs a;
   auto* cmd = app.add_subcommand("rationality", "The paper's teacher-rationality estimation (section 4.2) against the rationality posterior");
   cmd->add_option("--betas", a.betas, "The teachers' true betas (the largest must be above 0)")->capture_default_str()->expected(1, 16)
-      ->check(CLI::Range(0.0, 1e6));
-  cmd->add_option("-n,--steps", a.steps, "Steps per run")->capture_default_str()->check(CLI::Range(1, ValidationLimits::kMaxSteps));
-  cmd->add_option("-r,--runs", a.runs, "Runs (episodes) per setting")->capture_default_str()->check(CLI::Range(1, kMaxRuns));
-  cmd->add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->check(seed_up_to(~std::uint64_t(0)));
+      ->check(number_in(0.0, 1e6));
+  cmd->add_option("-n,--steps", a.steps, "Steps per run")->capture_default_str()->transform(integer_in(1, ValidationLimits::kMaxSteps));
+  cmd->add_option("-r,--runs", a.runs, "Runs (episodes) per setting")->capture_default_str()->transform(integer_in(1, kMaxRuns));
+  cmd->add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->transform(seed_up_to(~std::uint64_t(0)));
   cmd->add_flag("--sweep", a.sweep, "Also run beta pairs 0.01/1, 0.1/1, 0.5/2, 1/5 and 0/0.5/2 at 100, 300 and 1000 steps");
   cmd->add_option("-o,--out", a.out, "Results folder")->capture_default_str();
   cmd->add_flag("-q,--quiet", a.quiet, "No progress output");

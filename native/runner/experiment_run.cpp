@@ -11,7 +11,9 @@
 #include "runner/interrupt.h"
 #include "runner/parallel_episodes.h"
 #include "runner/progress.h"
+#include "runner/checked_paths.h"
 #include "runner/results_file.h"
+#include "runner/results_lock.h"
 #include "scenario/scenario_error.h"
 
 namespace hublab::cli {
@@ -32,6 +34,23 @@ std::vector<PolicyFactory> factories_for(const ExperimentConfig& cfg) {
 }  // namespace
 
 namespace {
+
+// Removes a folder that a refused run created (with the lock file it made there), unless kept.
+class FolderCleanup {
+ public:
+  FolderCleanup(fs::path created, std::string lock_file) : created_(std::move(created)), lock_file_(std::move(lock_file)) {}
+  ~FolderCleanup() {
+    if (created_.empty()) return;
+    std::error_code ec;
+    fs::remove(lock_file_, ec);
+    fs::remove(created_, ec);  // only when empty
+  }
+  void keep() { created_.clear(); }
+
+ private:
+  fs::path created_;
+  std::string lock_file_;
+};
 
 int jobs_of(const ExperimentRun& run) { return run.jobs > 0 ? run.jobs : std::max(1u, std::thread::hardware_concurrency()); }
 
@@ -65,10 +84,22 @@ ExperimentOutcome run_experiment(const ExperimentRun& run) {
   const fs::path& file = run.results;
 
   ExperimentOutcome out;
+  // The folder and the results file's lock before the file is looked at: a second writer is refused
+  // before it reads, truncates or removes anything. A refused run leaves no folder it created.
+  const fs::path dir = file.parent_path();
+  FolderCleanup cleanup(create_output_folder(dir, "--out") ? dir : fs::path(), ResultsLock::lock_path(file.string()));
+  out.lock = std::make_shared<ResultsLock>(file.string());
+
   std::uintmax_t keep = 0;
-  const bool exists = fs::exists(file);
+  std::error_code ec;
+  const bool link = fs::is_symlink(file, ec);
+  const bool exists = link || fs::exists(file, ec);
   if (exists && !run.resume && !run.force)
     throw ScenarioError("--out", file.string() + " exists: pass --resume to continue it or --force to start over");
+  if (exists && run.resume && link)
+    throw ScenarioError("--resume", file.string() + " is a symbolic link: results files are regular files (start over with --force)");
+  if (exists && run.force && !link && !fs::is_regular_file(file, ec))
+    throw ScenarioError("--force", file.string() + " is not a regular file: remove it yourself if it is to go");
   if (exists && run.resume) {
     ResultsContents old = read_results(file.string());
     if (old.config.contains("scenario")) old.config["scenario"].erase("description");  // files written by earlier builds kept it
@@ -92,9 +123,10 @@ ExperimentOutcome run_experiment(const ExperimentRun& run) {
 
   const int jobs = jobs_of(run);
   check_memory(run, factories, todo.size(), out.in_shard);
+  cleanup.keep();
 
-  const fs::path dir = file.parent_path();
-  if (!dir.empty()) fs::create_directories(dir);
+  // --force replaces a link with a file of its own, never writes through it.
+  if (link) fs::remove(file);
   // Starting over (or anew): a summary of other episodes must not stay beside the new results.
   if (!run.resume)
     for (const char* stale : {"summary.json", "table.md", "report.html"}) fs::remove(dir / stale);
@@ -139,9 +171,9 @@ MergedResults merge_results(const std::vector<std::string>& inputs, const fs::pa
     }
   }
   for (const auto& f : files)
-    if (fs::exists(merged_path) && fs::equivalent(f, merged_path))
+    if (std::error_code ec; fs::exists(merged_path, ec) && fs::equivalent(f, merged_path, ec))
       throw ScenarioError("--out", "an input is the merged output file itself; choose another --out");
-  if (fs::exists(merged_path) && !force) throw ScenarioError("--out", merged_path.string() + " exists: pass --force to replace it");
+  if (std::error_code ec; fs::exists(merged_path, ec) && !force) throw ScenarioError("--out", merged_path.string() + " exists: pass --force to replace it");
 
   nlohmann::json config;
   std::map<Key, EpisodeRecord> by_key;
@@ -172,7 +204,8 @@ MergedResults merge_results(const std::vector<std::string>& inputs, const fs::pa
 
   for (auto& [k, r] : by_key) out.records.push_back(std::move(r));
   sort_in_plan_order(cfg, out.records);
-  if (!merged_path.parent_path().empty()) fs::create_directories(merged_path.parent_path());
+  create_output_folder(merged_path.parent_path(), "--out");
+  out.lock = std::make_shared<ResultsLock>(merged_path.string());
   AtomicOutputFile file(merged_path.string());
   file.stream() << nlohmann::json{{"hublab_results", 1}, {"shard", "1/1"}, {"config", config}}.dump() << '\n';
   for (const auto& r : out.records) file.stream() << record_to_line(r) << '\n';

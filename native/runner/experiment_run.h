@@ -11,10 +11,12 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "experiment/plan.h"
+#include "runner/results_lock.h"
 #include "experiment/summary.h"
 #include "scenario/validate.h"
 
@@ -35,6 +37,7 @@ struct ExperimentOutcome {
   std::vector<EpisodeRecord> records;  // every record of the shard: those resumed and those run
   std::size_t in_shard = 0;            // the shard's episodes
   int interrupted = 0;                 // the signal that stopped the run (records hold what finished), or 0
+  std::shared_ptr<ResultsLock> lock;   // the results file's, held while the outcome lives (its summary is written under it)
 };
 
 // Throws ScenarioError (exit 2) for what run_experiment would refuse before
@@ -57,6 +60,7 @@ struct MergedResults {
   ExperimentConfig config;
   std::vector<EpisodeRecord> records;  // in plan order
   std::size_t files = 0;
+  std::shared_ptr<ResultsLock> lock;  // the merged file's, held while the result lives
 };
 MergedResults merge_results(const std::vector<std::string>& inputs, const std::filesystem::path& merged, bool force);
 

@@ -1,15 +1,24 @@
 #include "runner/results_file.h"
 
 #include <filesystem>
+#include <limits>
+#include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include "experiment/plan.h"
+#include "runner/checked_paths.h"
+#include "scenario/scenario_error.h"
+#include "scenario/strict_json.h"
 
 namespace hublab::cli {
 
 ResultsContents read_results(const std::string& path) {
+  const std::string file = "results file \"" + path + "\"";
+  require_regular_input(path, file, std::numeric_limits<std::uintmax_t>::max());
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read results file \"" + path + "\"");
+  if (!in) throw ScenarioError(file, "cannot be read");
+  std::set<std::tuple<std::string, std::string, int>> keys;
   ResultsContents out;
   std::string line;
   std::uintmax_t offset = 0;
@@ -22,8 +31,9 @@ ResultsContents read_results(const std::string& path) {
       out.partial_tail = !line.empty();
       break;
     }
+    const std::string where = file + " line " + std::to_string(line_no);
     try {
-      const auto doc = nlohmann::json::parse(line);
+      const auto doc = parse_strict_json(line, header ? "header" : "record", header ? "header" : "record");
       if (header) {
         if (!doc.contains("hublab_results")) throw std::runtime_error("no hublab_results header");
         out.config = doc.at("config");
@@ -31,14 +41,20 @@ ResultsContents read_results(const std::string& path) {
         header = false;
       } else {
         out.records.push_back(record_from_json(doc));
+        const auto& r = out.records.back();
+        if (!keys.emplace(r.policy, r.task, r.run).second)
+          throw ScenarioError("record", "a second record of policy " + r.policy + ", task " + r.task + ", run " + std::to_string(r.run) +
+                                            " (one episode, one record: remove the copy, or start over with --force)");
       }
-    } catch (const std::exception& e) {
-      throw std::runtime_error("results file \"" + path + "\" line " + std::to_string(line_no) + ": " + e.what());
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(where, e.what());
+    } catch (const std::exception& e) {  // the library's own (a header's types)
+      throw ScenarioError(where, e.what());
     }
     offset += line.size() + 1;
     out.complete_bytes = offset;
   }
-  if (header) throw std::runtime_error("results file \"" + path + "\" has no complete header line");
+  if (header) throw ScenarioError(file, "has no complete header line (an empty or damaged file: not one that hublab wrote)");
   return out;
 }
 

@@ -22,8 +22,10 @@ struct ResultsContents {
   bool partial_tail = false;          // a partial last line was found (and ignored)
 };
 
-// Reads a results file. Throws std::runtime_error on a missing or malformed
-// header or a malformed complete line.
+// Reads a results file. Throws ScenarioError (exit 2) naming the file and line
+// for what is not a regular file, a missing or malformed header, a malformed
+// complete line (syntax, types, ranges: strict JSON, so 1e999 or a NUL byte is
+// refused too) and a second record of one episode.
 ResultsContents read_results(const std::string& path);
 
 // Appends records, one line each, from any thread.

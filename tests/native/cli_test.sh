@@ -5,18 +5,6 @@
 # shellcheck source=harness.sh
 . "$(dirname "$0")/harness.sh"
 
-# expect_error CODE PATTERN -- command...: exit code and a stderr line matching PATTERN.
-expect_error() {
-  local code=$1 pattern=$2
-  shift 3
-  "$@" >"$work/out" 2>"$work/err"
-  local got=$?
-  if [ "$got" -ne "$code" ]; then fail "$* exited $got, expected $code"; cat "$work/err"; return; fi
-  if ! grep -q -- "$pattern" "$work/err"; then fail "$*: stderr lacks '$pattern':"; cat "$work/err"; return; fi
-  ok
-}
-expect_same() { if cmp -s "$1" "$2"; then ok; else fail "$3: $1 and $2 differ"; fi; }
-
 # --- listing and showing
 "$hublab" list | grep -q "paper-recommendation" && ok || fail "list shows the presets"
 "$hublab" show fruit >fruit.json && "$hublab" validate fruit.json | grep -q "ok" && ok || fail "show output validates"
@@ -150,7 +138,7 @@ sed 's/"steps": 200/"steps": 200, "steps": 5/' fruit.json >twice.json
 expect_error 2 "twice.json: steps: duplicate key" -- "$hublab" validate twice.json
 # a directory is not a scenario file
 mkdir -p a_folder.json
-expect_error 2 "is a directory, not a file" -- "$hublab" validate a_folder.json
+expect_error 2 "is a directory, not a regular file" -- "$hublab" validate a_folder.json
 # scenario names never lead the default results folder out of results/
 for name in '../../escaped' '/tmp/absolute-'"$$" '' '...'; do
   sed "s#\"name\": \"fruit\"#\"name\": \"$name\"#" fruit.json >named.json
@@ -204,7 +192,8 @@ expect_error 2 "betas: the largest must be above 0" -- "$hublab" rationality --b
 "$hublab" bounds paper-recommendation --trials 2000 >bounds.out && grep -q "| Professor 3 | 50 | 1 | 0 | 3 | 3 | 3 |" bounds.out && ok || fail "hublab bounds prints the bounds beside the quantiles"
 expect_error 2 "confidence" -- "$hublab" bounds fruit -k 1.5
 # the cost sweep (issue 10 section 4): bad multipliers or costs are refused before anything runs
-expect_error 2 "multipliers: each must be finite and >= 0" -- "$hublab" cost-sweep fruit --multipliers 1 -1 -o no_sweep -q
+expect_error 2 "multipliers: must be a number in \[0, " -- "$hublab" cost-sweep fruit --multipliers 1 -1 -o no_sweep -q
+expect_error 2 "multipliers: 1 and 1.0000001 would share the folder x1" -- "$hublab" cost-sweep fruit --multipliers 1 1.0000001 -o no_sweep -q
 expect_error 2 "costs: 1 values for 2 teachers" -- "$hublab" cost-sweep fruit --costs 1 -o no_sweep -q
 [ ! -e no_sweep ] && ok || fail "a refused sweep writes nothing"
 # a grid too large is rejected from its counts at once (it once built 6.9 M distributions first: 18 s, 2.2 GB)
@@ -222,10 +211,13 @@ expect_error 2 "policy: the run needs about .* (8 episodes at once)" -- \
 [ ! -e big_exp ] && ok || fail "a refused experiment creates no folder"
 "$hublab" validate big_grid.json -p "ats-posterior:max_nodes=100" -n 10 | grep -q "memory: about .* MiB ([0-9]* bytes) for 10 steps" && ok ||
   fail "validate -p prints a run's memory"
-# a full disk (Linux's /dev/full) fails the command, with the reason
-if [ -w /dev/full ]; then
-  expect_error 1 "writing standard output failed: No space left on device" -- sh -c "'$hublab' run fruit -n 10 >/dev/full"
-  expect_error 1 "writing standard output failed" -- sh -c "'$hublab' show fruit >/dev/full"
+# a full disk (a copy of Linux's /dev/full made here) fails the command, with the reason
+if mknod full c 1 7 2>/dev/null; then
+  expect_error 1 "writing standard output failed: No space left on device" -- sh -c "'$hublab' run fruit -n 10 >full"
+  expect_error 1 "writing standard output failed" -- sh -c "'$hublab' show fruit >full"
+  expect_error 1 'writing "full" failed' -- "$hublab" run fruit -n 10 -o full
+else
+  echo "SKIPPED: a full device (mknod needs root)"
 fi
 # myopic's long episodes (the NaN that once ended them at about 4,900 steps)
 "$hublab" run fruit -p myopic -t 1 -n 20000 >/dev/null && ok || fail "myopic runs 20000 steps on fruit state 1"
