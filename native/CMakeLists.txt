@@ -2,20 +2,30 @@
 # live here, not in core/) and its benchmarks.
 # The self-contained report.html that `hublab experiment` writes is the web
 # report page with its scripts inlined, uPlot included (from web/node_modules:
-# scripts/setup.sh runs npm ci).
+# scripts/setup.sh runs npm ci). Without web/node_modules (a native-only
+# install, a cluster node without npm) the CLI is built all the same and writes
+# no report.html, saying why where its path would be printed.
 set(HUBLAB_WEB_DIR "${PROJECT_SOURCE_DIR}/web")
 set(report_sources "${HUBLAB_WEB_DIR}/src/report.html" "${HUBLAB_WEB_DIR}/src/report.js" "${HUBLAB_WEB_DIR}/src/explorer.css"
   "${HUBLAB_WEB_DIR}/src/page.css" "${HUBLAB_WEB_DIR}/node_modules/uplot/dist/uPlot.iife.min.js" "${HUBLAB_WEB_DIR}/node_modules/uplot/dist/uPlot.min.css")
+set(HUBLAB_REPORT ON)
 foreach(f ${report_sources})
   if(NOT EXISTS "${f}")
-    message(FATAL_ERROR "hublab: ${f} is missing; run scripts/setup.sh (it runs npm ci in web/) before configuring")
+    set(HUBLAB_REPORT OFF)
+    set(report_missing "${f}")
   endif()
 endforeach()
+if(HUBLAB_REPORT)
+  set(report_depends ${report_sources})
+else()
+  message(WARNING "hublab: ${report_missing} is missing: the CLI will write no report.html (run scripts/setup.sh, which runs npm ci in web/, then configure again)")
+  set(report_depends "")
+endif()
 add_custom_command(
   OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/report_template.cpp
-  COMMAND ${CMAKE_COMMAND} -DWEB=${HUBLAB_WEB_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/report_template.cpp
+  COMMAND ${CMAKE_COMMAND} -DWEB=${HUBLAB_WEB_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/report_template.cpp -DREPORT=${HUBLAB_REPORT}
           -P ${PROJECT_SOURCE_DIR}/cmake/EmbedReport.cmake
-  DEPENDS ${report_sources} ${PROJECT_SOURCE_DIR}/cmake/EmbedReport.cmake
+  DEPENDS ${report_depends} ${PROJECT_SOURCE_DIR}/cmake/EmbedReport.cmake
   COMMENT "Inlining the report page into report_template.cpp")
 
 add_library(hublab_native STATIC
@@ -29,6 +39,7 @@ add_library(hublab_native STATIC
   cli/bench_command.cpp
   cli/experiment_commands.cpp
   cli/study_commands.cpp
+  cli/report_file.cpp
   runner/results_file.cpp
   runner/results_lock.cpp
   runner/progress.cpp

@@ -43,16 +43,19 @@ ProductBelief::ProductBelief(const HubModel& model) : model_(&model) {
   const auto& prior = model.scenario().prior;
   const auto nu = static_cast<Eigen::Index>(grid.num_utility_vectors());
   utility_ = Eigen::VectorXd::Ones(nu);
+  // Each factor normalised before the product: weights of 1e200 per item would overflow it.
   if (!prior.utility.empty())
-    for (Eigen::Index v = 0; v < nu; ++v)
-      for (int i = 0; i < grid.num_items(); ++i)
-        utility_[v] *= prior.utility[static_cast<std::size_t>(i)][static_cast<std::size_t>(grid.level_of(static_cast<std::size_t>(v), i))];
+    for (int i = 0; i < grid.num_items(); ++i) {
+      const Eigen::VectorXd w = prior_factor(prior.utility[static_cast<std::size_t>(i)], static_cast<Eigen::Index>(prior.utility[static_cast<std::size_t>(i)].size()));
+      for (Eigen::Index v = 0; v < nu; ++v) utility_[v] *= w[grid.level_of(static_cast<std::size_t>(v), i)];
+    }
   // Unknown betas: each teacher's prior over its candidates, independent of the utilities.
   const auto& teachers = model.scenario().teachers;
   for (int m = 0; m < model.num_teachers(); ++m) {
     const auto& beta_prior = teachers[static_cast<std::size_t>(m)].beta_prior;
     if (!teachers[static_cast<std::size_t>(m)].beta_unknown() || beta_prior.empty()) continue;
-    for (Eigen::Index v = 0; v < nu; ++v) utility_[v] *= beta_prior[static_cast<std::size_t>(grid.beta_level_of(static_cast<std::size_t>(v), m))];
+    const Eigen::VectorXd w = prior_factor(beta_prior, static_cast<Eigen::Index>(beta_prior.size()));
+    for (Eigen::Index v = 0; v < nu; ++v) utility_[v] *= w[grid.beta_level_of(static_cast<std::size_t>(v), m)];
   }
   utility_ /= utility_.sum();
   const auto nd = static_cast<Eigen::Index>(grid.num_distributions());

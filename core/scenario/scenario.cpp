@@ -60,7 +60,7 @@ Scenario copy_without_generated_list(const Scenario& sc) {
 
 double simplex_grid_size(int num_items, int resolution) {
   double size = 1.0;  // C(r + n - 1, n - 1) as a running product
-  for (int k = 1; k < num_items; ++k) size = size * (resolution + k) / k;
+  for (int k = 1; k < num_items; ++k) size = size * (static_cast<double>(resolution) + k) / k;  // in doubles: r + k overflows int near 2^31
   return size;
 }
 

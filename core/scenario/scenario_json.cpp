@@ -133,9 +133,11 @@ void read_prior(const json& p, Scenario& sc) {
   sc.prior.arms = weights("arms");
 }
 
-void read_query_profile(const json& q, Scenario& sc) {
+void read_query_profile(const json& q, Scenario& sc, const ValidationLimits& limits) {
   if (q.is_string()) {
     if (q != "uniform") throw ScenarioError("query_profile", "must be \"uniform\" or a list of pairs");
+    const double n = static_cast<double>(sc.num_items());
+    check_query_profile_memory(n * (n - 1.0), limits);  // before the N(N-1) pairs are made
     sc.query_profile = uniform_query_profile(sc.num_items());
     return;
   }
@@ -189,7 +191,7 @@ Scenario scenario_from_json(const json& doc, const ValidationLimits& limits) {
   if (doc.contains("discount")) sc.discount = number(doc["discount"], "discount");
   if (doc.contains("steps")) sc.steps = integer(doc["steps"], "steps");
   if (sc.items.size() < 2) throw ScenarioError("items", "needs at least 2 entries");
-  read_query_profile(doc.contains("query_profile") ? doc["query_profile"] : json("uniform"), sc);
+  read_query_profile(doc.contains("query_profile") ? doc["query_profile"] : json("uniform"), sc, limits);
   if (doc.contains("query_choice")) {
     const std::string choice = string(doc["query_choice"], "query_choice");
     if (choice != "profile" && choice != "agent") throw ScenarioError("query_choice", "\"" + choice + "\" is not one of: profile, agent");

@@ -17,6 +17,12 @@ constexpr double kSumTolerance = 1e-9;
 
 std::string at(const std::string& field, std::size_t index) { return field + "[" + std::to_string(index) + "]"; }
 
+// Utilities and costs are rewards: a return adds up to 10^7 of them, and
+// variances square them. Beyond 1e15 sums lose every digit below one and a
+// cost of 1e308 made action values infinite; rescaling changes no decision.
+constexpr double kMaxRewardMagnitude = 1e15;
+const char* const kRewardTooLarge = "must lie within [-1e15, 1e15] (rewards are summed over up to 10^7 steps; rescale the utilities and costs together)";
+
 void require_finite(double x, const std::string& field) {
   if (!std::isfinite(x)) throw ScenarioError(field, "must be a finite number (NaN and infinity are not allowed)");
 }
@@ -51,6 +57,7 @@ double checked_sum(const std::vector<double>& x, std::size_t length, double uppe
 void require_weights(const std::vector<double>& w, std::size_t length, const std::string& field) {
   const double total = checked_sum(w, length, std::numeric_limits<double>::infinity(), "weights", field);
   if (!(total > 0.0)) throw ScenarioError(field, "weights must have a positive sum");
+  if (!std::isfinite(total)) throw ScenarioError(field, "weights sum beyond the range of a double: scale them down (only their ratios matter)");
 }
 
 void require_distribution(const std::vector<double>& p, std::size_t num_items, const std::string& field) {
@@ -72,6 +79,7 @@ void validate_grid(const Scenario& sc, const ValidationLimits& limits) {
     if (lv.empty()) throw ScenarioError(f, "each item needs at least one utility level");
     for (std::size_t l = 0; l < lv.size(); ++l) {
       require_finite(lv[l], at(f, l));
+      if (std::abs(lv[l]) > kMaxRewardMagnitude) throw ScenarioError(at(f, l), kRewardTooLarge);
       if (l > 0 && !(lv[l] > lv[l - 1])) throw ScenarioError(at(f, l), "utility levels must be strictly increasing");
     }
   }
@@ -165,7 +173,7 @@ double belief_memory_bytes(const Scenario& sc) {
   for (const auto& weights : sc.prior.arms) bytes += 2.0 * vector_bytes(static_cast<double>(weights.size()));
   // The model's answer table (model/answer_table.h): per teacher, candidate and pair of distinct utility values.
   bytes += g.teachers * vector_bytes(g.max_beta_candidates * g.utility_values * g.utility_values);
-  return bytes;
+  return bytes + query_profile_bytes(static_cast<double>(sc.query_profile.size()));
 }
 
 std::string human_bytes(double bytes) {
@@ -190,6 +198,15 @@ double belief_memory_bytes(double nu, double nd, double n, double k) {
   return nd * vector_bytes(n) + 8.0 * (nu * n + nd * n) + episode_belief_bytes(nu, nd, n, k);
 }
 
+double query_profile_bytes(double pairs) { return 64.0 * pairs; }
+
+void check_query_profile_memory(double pairs, const ValidationLimits& limits) {
+  const double bytes = query_profile_bytes(pairs);
+  if (bytes > static_cast<double>(limits.memory_bytes))
+    throw ScenarioError("query_profile", std::to_string(static_cast<long long>(pairs)) + " pairs need about " + human_bytes(bytes) + ", more than the memory limit of " +
+                                             human_bytes(static_cast<double>(limits.memory_bytes)) + ": list fewer pairs");
+}
+
 void check_belief_memory(double bytes, const ValidationLimits& limits) {
   if (bytes > static_cast<double>(limits.memory_bytes))
     throw ScenarioError("grid", "the exact belief needs " + human_bytes(bytes) + ", more than the memory limit of " +
@@ -211,6 +228,7 @@ void validate_scenario(const Scenario& sc, const ValidationLimits& limits) {
     validate_beta_candidates(t, f);
     require_finite(t.cost, f + ".cost");
     if (t.cost < 0.0) throw ScenarioError(f + ".cost", "query cost must be >= 0");
+    if (t.cost > kMaxRewardMagnitude) throw ScenarioError(f + ".cost", kRewardTooLarge);
   }
   require_finite(sc.discount, "discount");
   if (!(sc.discount > 0.0 && sc.discount <= 1.0)) throw ScenarioError("discount", "must lie in (0, 1]");
@@ -234,6 +252,7 @@ void validate_scenario(const Scenario& sc, const ValidationLimits& limits) {
   if (!(total > 0.0)) throw ScenarioError("query_profile", "weights must have a positive sum");
 
   validate_grid(sc, limits);
+  check_query_profile_memory(static_cast<double>(sc.query_profile.size()), limits);
   validate_prior(sc);
   validate_tasks(sc);
 }

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "cli/commands.h"
+#include "cli/report_file.h"
 #include "runner/output_file.h"
 #include "cli/scenario_source.h"
 #include "cli/validators.h"
@@ -20,7 +21,6 @@
 #include "experiment/suites.h"
 #include "experiment/summary.h"
 #include "api/version.h"
-#include "report/report_html.h"
 #include "report/summary_table.h"
 #include "report/sweep_report.h"
 #include "report/teacher_study.h"
@@ -93,13 +93,13 @@ void write_summary(const ExperimentConfig& cfg, const ExperimentSummary& summary
   doc["config"] = {{"runs", cfg.runs}, {"seed", cfg.seed}, {"policies", cfg.policies}};
   doc["hublab_version"] = kVersion;
   write_file_atomically((dir / "summary.json").string(), doc.dump(1) + "\n");
-  write_file_atomically((dir / "report.html").string(), report_html(doc));
+  const std::string report = write_report(dir, doc);
   std::ostringstream markdown;
   print_summary_table(markdown, summary, cfg.scenario, TableFormat::Markdown);
   write_file_atomically((dir / "table.md").string(), markdown.str());
   print_summary_table(std::cout, summary, cfg.scenario);
   std::cout << "\nsummary: " << (dir / "summary.json").string() << ", table: " << (dir / "table.md").string()
-            << ", report: " << (dir / "report.html").string() << "\n";
+            << ", report: " << report << "\n";
 }
 
 // What a command of several experiments writes beside their folders, and prints: <stem>.json
@@ -107,9 +107,9 @@ void write_summary(const ExperimentConfig& cfg, const ExperimentSummary& summary
 void write_collection(const fs::path& dir, const std::string& stem, const nlohmann::ordered_json& doc, const std::string& markdown) {
   write_file_atomically((dir / (stem + ".json")).string(), doc.dump(1) + "\n");
   write_file_atomically((dir / (stem + ".md")).string(), markdown);
-  write_file_atomically((dir / "report.html").string(), report_html(nlohmann::json::parse(doc.dump())));
+  const std::string report = write_report(dir, nlohmann::json::parse(doc.dump()));
   std::cout << "\n" << markdown << "\n" << stem << ": " << (dir / (stem + ".json")).string() << ", table: " << (dir / (stem + ".md")).string()
-            << ", report: " << (dir / "report.html").string() << "\n";
+            << ", report: " << report << "\n";
 }
 
 // Sets the teachers' costs to `costs` (if given), times `scale`.
@@ -129,6 +129,13 @@ ExperimentConfig experiment_config(const ExperimentArgs& a, Scenario scenario) {
   ExperimentConfig cfg;
   cfg.scenario = std::move(scenario);
   scale_costs(cfg.scenario, a.costs, a.cost_scale);
+  if (!a.costs.empty() || a.cost_scale != 1.0) {
+    try {  // a scaled cost must be a cost the scenario could hold (1e308 made action values infinite)
+      validate_scenario(cfg.scenario, limits_from(a.memory_limit));
+    } catch (const ScenarioError& e) {
+      throw ScenarioError(a.cost_scale != 1.0 ? "--multipliers" : "--costs", "x" + format_number(a.cost_scale) + ": " + e.field() + ": " + e.reason());
+    }
+  }
   if (!a.hidden_betas.empty()) {
     cfg.scenario = with_hidden_betas(cfg.scenario, a.hidden_betas);
     try {

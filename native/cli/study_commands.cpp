@@ -16,7 +16,7 @@
 #include "cli/validators.h"
 #include "experiment/plan.h"
 #include "experiment/rationality_study.h"
-#include "report/report_html.h"
+#include "cli/report_file.h"
 #include "report/study_tables.h"
 #include "report/table.h"
 #include "runner/output_file.h"
@@ -61,13 +61,13 @@ int rationality(const RationalityArgs& a) {
   }
   std::ostringstream table;
   print_rationality_table(table, results);
-  fs::create_directories(a.out);
+  create_output_folder(a.out, "--out");
   write_file_atomically((fs::path(a.out) / "summary.json").string(), doc.dump(1) + "\n");
   write_file_atomically((fs::path(a.out) / "table.md").string(), table.str());
-  write_file_atomically((fs::path(a.out) / "report.html").string(), report_html(nlohmann::json::parse(doc.dump())));
+  const std::string report = write_report(a.out, nlohmann::json::parse(doc.dump()));
   std::cout << table.str() << "\nThe paper reports MSE 0.061 (the authors' notebook: 0.0616) for betas 0.01, 1 over 100 runs of 1000 steps.\n"
             << "summary: " << (fs::path(a.out) / "summary.json").string() << ", table: " << (fs::path(a.out) / "table.md").string()
-            << ", report: " << (fs::path(a.out) / "report.html").string() << "\n";
+            << ", report: " << report << "\n";
   return 0;
 }
 

@@ -10,8 +10,11 @@
 
 namespace hublab::cli {
 
-// The report page with an empty summary slot (generated at build time by cmake/EmbedReport.cmake).
+// The report page with an empty summary slot (generated at build time by
+// cmake/EmbedReport.cmake); empty when the build had no web/node_modules (uPlot).
 std::string_view report_template();
+// Whether this build has the report page.
+inline bool report_built() { return !report_template().empty(); }
 
 // The page with `summary` (summary.json's document) in its slot.
 std::string report_html(const nlohmann::json& summary);

@@ -129,6 +129,34 @@ expect_error 2 "not valid JSON: a NUL byte at offset" -- "$hublab" validate nul_
 sed 's/"beta": 0.2,/"beta": 0.2, "beta_candidates": [],/' fruit.json >empty_candidates.json
 expect_error 2 'teachers\[0\].beta_candidates: needs at least 2 values' -- "$hublab" validate empty_candidates.json
 
+# --- extreme but finite values: refused at validation, naming the field, before anything runs
+python3 - <<'PY'
+import json
+base = json.load(open("fruit.json"))
+def variant(name, change):
+    s = json.loads(json.dumps(base))
+    change(s)
+    json.dump(s, open(name, "w"))
+variant("resolution.json", lambda s: s["grid"].update({"arm_resolution": 2**31 - 1}))
+def huge_beta_prior(s):
+    for t in s["teachers"]:
+        t["beta_candidates"], t["beta_prior"] = [0.2, 5], [1e308, 1e308]
+variant("beta_prior.json", huge_beta_prior)
+variant("cost.json", lambda s: s["teachers"][0].update({"cost": 1.797e308}))
+variant("utility.json", lambda s: s["grid"]["utility_levels"][0].append(1e300))
+# Large weights whose sums are finite are fine: only their ratios matter (their product overflowed).
+variant("big_weights.json", lambda s: s.update({"prior": {"utility": [[1e200] * 3, [1e200] * 3], "arms": "uniform"}}))
+PY
+"$hublab" run big_weights.json -p myopic -n 30 -o big_weights.csv 2>/dev/null && "$hublab" run fruit -p myopic -n 30 -o uniform.csv 2>/dev/null &&
+  expect_same big_weights.csv uniform.csv "prior weights of 1e200 each are the uniform prior"
+expect_error 2 "grid.arm_resolution: more than 10^7 candidate distributions per arm" -- "$hublab" validate resolution.json
+expect_error 2 "teachers\[0\].beta_prior: weights sum beyond the range of a double" -- "$hublab" validate beta_prior.json
+expect_error 2 "teachers\[0\].cost: must lie within \[-1e15, 1e15\]" -- "$hublab" validate cost.json
+expect_error 2 "grid.utility_levels\[0\]\[3\]: must lie within \[-1e15, 1e15\]" -- "$hublab" validate utility.json
+expect_error 2 "^hublab: error: --multipliers: x1e+308: teachers\[0\].cost: must lie within" -- \
+  "$hublab" cost-sweep fruit --multipliers 1 1e308 -p random -r 1 -n 5 -q -o huge_sweep
+expect_nothing huge_sweep
+
 # --- numbers are decimal: 010 is ten, never octal eight; hex is refused
 "$hublab" run fruit -s 10 -o s10.csv 2>/dev/null && "$hublab" run fruit -s 010 -o s010.csv 2>/dev/null && expect_same s10.csv s010.csv "-s 010 is seed 10"
 "$hublab" run fruit -s 9 -o s9.csv 2>/dev/null && "$hublab" run fruit -s 09 -o s09.csv 2>/dev/null && expect_same s9.csv s09.csv "-s 09 is seed 9"

@@ -181,8 +181,22 @@ TEST_CASE("a grid too large is rejected from its counts, before it is built") {
   limits.memory_bytes = std::uint64_t(600) << 20;
   CHECK_THROWS_WITH(parse_scenario(text, limits), "grid: the exact belief needs 1.49 GiB, more than the memory limit of 600 MiB");
   // The estimate from the counts equals the one from the built scenario, but
-  // for the model's answer table (one teacher: 3 x 3 likelihoods in one vector).
+  // for the model's answer table (one teacher: 3 x 3 likelihoods in one vector)
+  // and the query profile (uniform over 3 items: 6 ordered pairs).
   const Scenario small = parse_scenario(R"({"items": ["a","b","c"], "arms": ["x"], "teachers": [{"beta": 1}],
     "grid": {"utility_levels": [0, 1, 2], "arm_resolution": 4}})", ValidationLimits{});
-  CHECK(belief_memory_bytes(small) == belief_memory_bytes(27.0, 15.0, 3.0, 1.0) + 40.0 + 8.0 * 9.0);
+  CHECK(belief_memory_bytes(small) == belief_memory_bytes(27.0, 15.0, 3.0, 1.0) + 40.0 + 8.0 * 9.0 + query_profile_bytes(6.0));
+}
+
+TEST_CASE("a query profile too large is rejected before its pairs are made") {
+  // 3,000 items, one utility level each: a tiny belief, but "uniform" asks for
+  // 8,997,000 ordered pairs (about 549 MiB of them); they were made first, and
+  // in the browser the module died making them.
+  std::string items;
+  for (int i = 0; i < 3000; ++i) items += (i ? ",\"" : "\"") + std::to_string(i) + "\"";
+  const std::string text = R"({"items": [)" + items + R"(], "arms": ["x"], "teachers": [{"beta": 1}],
+    "grid": {"utility_levels": [0], "arm_resolution": 1}})";
+  ValidationLimits limits;
+  limits.memory_bytes = std::uint64_t(256) << 20;
+  CHECK_THROWS_WITH(parse_scenario(text, limits), "query_profile: 8997000 pairs need about 549 MiB, more than the memory limit of 256 MiB: list fewer pairs");
 }
