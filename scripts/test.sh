@@ -9,7 +9,10 @@
 #      Chromium through playwright-core (tests/web), screenshots in build/web-screens;
 #   5. the libFuzzer targets (tests/fuzz), 20 s each from their seed corpus;
 #   6. examples/define-a-hub against the installed package and via add_subdirectory,
-#      and examples/tiger (a new planner model) against the installed package.
+#      and examples/tiger (a new planner model) against the installed package;
+#   7. sharding on real schedulers: a one-node Slurm cluster (an sbatch --array sweep
+#      with a requeued task) and GNU parallel, each merged result byte-identical to
+#      one process's (scripts/slurm-test.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -46,4 +49,6 @@ rm -rf build/example-tiger
 cmake -S examples/tiger -B build/example-tiger -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=$PWD/build/install" >/dev/null
 cmake --build build/example-tiger
 build/example-tiger/tiger
-echo "== all suites passed (native, asan+ubsan, wasm, wasm module, explorer, fuzz smoke, library example)"
+echo "== sharding on a one-node Slurm cluster and with GNU parallel (scripts/slurm-test.sh)"
+bash scripts/slurm-test.sh build/native/native/hublab
+echo "== all suites passed (native, asan+ubsan, wasm, wasm module, explorer, fuzz smoke, library example, Slurm and GNU parallel sharding)"

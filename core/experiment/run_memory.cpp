@@ -28,9 +28,7 @@ double run_memory_bytes(const Scenario& sc, const std::vector<const PolicyFactor
   // belief_memory_bytes already holds one episode's belief.
   // A stored record: its step codes and the policy's final estimates.
   const double record = 4.0 * steps + 8.0 * (g.items + g.arms) + 256.0;
-  // An experiment (it stores records) keeps the scenario as JSON for its results file's header.
-  const double header = stored_records > 0 ? kHeaderBytesPerPair * static_cast<double>(sc.query_profile.size()) : 0.0;
-  return belief_memory_bytes(sc) + header + std::max(concurrent, 1) * episode + stored_records * record -
+  return belief_memory_bytes(sc) + std::max(concurrent, 1) * episode + stored_records * record -
          episode_belief_bytes(g.utility_vectors, g.distributions, g.items, g.arms);
 }
 

@@ -198,7 +198,7 @@ double belief_memory_bytes(double nu, double nd, double n, double k) {
   return nd * vector_bytes(n) + 8.0 * (nu * n + nd * n) + episode_belief_bytes(nu, nd, n, k);
 }
 
-double query_profile_bytes(double pairs) { return 64.0 * pairs; }
+double query_profile_bytes(double pairs) { return 400.0 * pairs; }
 
 void check_query_profile_memory(double pairs, const ValidationLimits& limits) {
   const double bytes = query_profile_bytes(pairs);

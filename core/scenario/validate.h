@@ -43,12 +43,12 @@ double belief_memory_bytes(double utility_vectors, double distributions, double 
 double episode_belief_bytes(double utility_vectors, double distributions, double items, double arms);
 // Throws ScenarioError("grid", "the exact belief needs ..., more than the memory limit of ...").
 void check_belief_memory(double bytes, const ValidationLimits& limits);
-// Bytes a query profile of `pairs` ordered pairs takes in any run: the
-// scenario's list and the model's pair probabilities, about 64 a pair
-// (included in belief_memory_bytes). Items' "uniform" profile is N(N-1)
-// pairs: 3,000 items make 9 M. An experiment also keeps the scenario as JSON
-// for its results file's header: kHeaderBytesPerPair more (run_memory.h).
-constexpr double kHeaderBytesPerPair = 340.0;
+// Bytes a query profile of `pairs` ordered pairs can take in a run: the
+// scenario's list and the model's pair probabilities (about 64 a pair), and the
+// scenario as JSON, which every front end makes (a results file's header,
+// `hublab show`, the module's scenario check: about 340 a pair); included in
+// belief_memory_bytes. Items' "uniform" profile is N(N-1) pairs: 3,000 items
+// make 9 M (3.4 GiB), which took the module to a 2.1 GB heap and an abort.
 double query_profile_bytes(double pairs);
 // Throws ScenarioError("query_profile", ...) when they exceed the limit.
 void check_query_profile_memory(double pairs, const ValidationLimits& limits);

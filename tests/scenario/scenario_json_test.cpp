@@ -190,13 +190,14 @@ TEST_CASE("a grid too large is rejected from its counts, before it is built") {
 
 TEST_CASE("a query profile too large is rejected before its pairs are made") {
   // 3,000 items, one utility level each: a tiny belief, but "uniform" asks for
-  // 8,997,000 ordered pairs (about 549 MiB of them); they were made first, and
-  // in the browser the module died making them.
+  // 8,997,000 ordered pairs (about 3.35 GiB with their JSON copies); they were
+  // made first, and in the browser the module died making them.
   std::string items;
   for (int i = 0; i < 3000; ++i) items += (i ? ",\"" : "\"") + std::to_string(i) + "\"";
   const std::string text = R"({"items": [)" + items + R"(], "arms": ["x"], "teachers": [{"beta": 1}],
     "grid": {"utility_levels": [0], "arm_resolution": 1}})";
   ValidationLimits limits;
-  limits.memory_bytes = std::uint64_t(256) << 20;
-  CHECK_THROWS_WITH(parse_scenario(text, limits), "query_profile: 8997000 pairs need about 549 MiB, more than the memory limit of 256 MiB: list fewer pairs");
+  ValidationLimits browser;
+  browser.memory_bytes = ValidationLimits::kBrowserMemoryBytes;
+  CHECK_THROWS_WITH(parse_scenario(text, browser), "query_profile: 8997000 pairs need about 3.35 GiB, more than the memory limit of 1 GiB: list fewer pairs");
 }
