@@ -34,11 +34,29 @@ function unwrap(result) {
 
 const json = (result) => JSON.parse(unwrap(result));
 
+// A value as JSON text for the module, or a HublabError naming `field`: JSON
+// cannot hold a BigInt (TypeError), a cycle (TypeError) or an object nested
+// deeper than the engine's stack (RangeError), and those are bad input too.
+function jsonText(value, field) {
+  try {
+    return JSON.stringify(value);
+  } catch (error) {
+    throw new HublabError(`${field}: cannot be written as JSON (${error.message})`);
+  }
+}
+
 // A scenario argument: a preset name, or a scenario object or its JSON text.
 function scenarioText(scenario) {
   if (typeof scenario === 'string') return scenario;
-  if (scenario !== null && typeof scenario === 'object') return JSON.stringify(scenario);
+  if (scenario !== null && typeof scenario === 'object') return jsonText(scenario, 'scenario');
   throw new HublabError('scenario: must be a preset name, a scenario object or its JSON text');
+}
+
+// What checkScenario says of a scenario it cannot read: its answer, never an exception.
+function refusal(error) {
+  const message = error instanceof HublabError ? error.message : String(error);
+  const colon = message.indexOf(': ');
+  return { ok: false, field: colon > 0 ? message.slice(0, colon) : 'scenario', reason: colon > 0 ? message.slice(colon + 2) : message, message };
 }
 
 const finalizer = typeof FinalizationRegistry === 'function' ? new FinalizationRegistry((native) => native.delete()) : null;
@@ -103,7 +121,15 @@ export class Hublab {
   // {ok: false, field, reason, message}. Never throws for a bad scenario.
   // The memory limit defaults to the core's for a browser tab (1 GiB).
   checkScenario(scenario, { memoryLimitMiB } = {}) {
-    return json(this.#m.checkScenario(typeof scenario === 'string' ? scenario : JSON.stringify(scenario), memoryLimitMiB));
+    let text;
+    try {
+      if (typeof scenario !== 'string' && (scenario === null || typeof scenario !== 'object'))
+        throw new HublabError('scenario: must be a scenario object or its JSON text');
+      text = typeof scenario === 'string' ? scenario : jsonText(scenario, 'scenario');
+    } catch (error) {
+      return refusal(error);
+    }
+    return json(this.#m.checkScenario(text, memoryLimitMiB));
   }
   // Every policy with its option schema, for a scenario (preset name or object).
   policies(scenario = 'fruit') { return json(this.#m.policies(scenarioText(scenario))); }
@@ -116,7 +142,7 @@ export class Hublab {
   // A policy specification by the core's grammar: {ok: true, name, options: [{key, value}], text}
   // or {ok: false, field, reason, message}; formatSpec({name, options}) writes one back ({ok, text}).
   parseSpec(text) { return json(this.#m.parseSpec(text)); }
-  formatSpec(spec) { return json(this.#m.formatSpec(JSON.stringify(spec))); }
+  formatSpec(spec) { return json(this.#m.formatSpec(jsonText(spec, 'spec'))); }
   // Per column of a row-major table (Float64Array of rows x width values): the
   // mean and its level-confidence Student-t interval, {mean, lo, hi} Float64Arrays
   // (exact t quantiles; one row gives lo = hi = mean).
@@ -131,7 +157,7 @@ export class Hublab {
     if (config === null || typeof config !== 'object') throw new HublabError('config: must be an object');
     const native = new this.#m.Session();
     try {
-      unwrap(native.open(JSON.stringify(config)));
+      unwrap(native.open(jsonText(config, 'config')));
     } catch (error) {
       native.delete();
       throw error;

@@ -5,7 +5,7 @@
 namespace hublab {
 
 std::vector<SuiteInfo> list_suites() {
-  return {{"main", "every algorithm of the paper, ats-posterior, myopic, oracle"},
+  return {{"main", "every algorithm of the paper (ATS as its text describes it and as its code ran), ats-posterior, myopic, oracle"},
           {"baselines", "the baselines, with the original code's naive estimator and pooling"},
           {"selection", "specific vs general teacher selection (section 5.2)"},
           {"rollouts", "the rollout policies of Appendix B"},
@@ -17,8 +17,8 @@ std::vector<std::string> suite_policies(const Scenario& sc, const std::string& s
   const bool paper = sc.name == "paper-recommendation";
   const std::string t = paper ? ",teacher=2" : "";
   if (suite == "main") {
-    if (paper)
-      return {"ats", "ats-general", "naive:T=50,teacher=2", "naive:T=100,teacher=2", "naive:T=200,teacher=2", "random",
+    if (paper)  // ats as the paper's text describes it, and as its code ran (the clairvoyant rollout on its particle filter)
+      return {"ats", "ats:rollout=best-arm-particle,belief=particles", "ats-general", "naive:T=50,teacher=2", "naive:T=100,teacher=2", "naive:T=200,teacher=2", "random",
               "random-arms", "ats-posterior", "myopic", "oracle"};
     return {"ats", "ats-general", "naive", "random", "random-arms", "ats-posterior", "myopic", "oracle"};
   }

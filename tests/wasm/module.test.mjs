@@ -30,7 +30,7 @@ test('presets, policies with option schemas, suites and series names come out as
   // The schema is computed for the scenario given, as an object too.
   const clinic = JSON.parse(fs.readFileSync(fixture('clinic.json'), 'utf8'));
   assert.deepEqual(hub.policies(clinic).find((p) => p.name === 'naive').options[1].choices, ['survey', 'antigen', 'pcr']);
-  assert.equal(hub.suites('paper-recommendation')[0].policies.length, 10);
+  assert.equal(hub.suites('paper-recommendation')[0].policies.length, 11);  // ats as the paper's text and as its code ran (issue 21)
   assert.ok(hub.seriesNames().includes('arm_best_probability'));
 });
 
@@ -157,6 +157,37 @@ test("a grid beyond the module's memory is an Error, not an abort, and the modul
   const before = hub.heapBytesInUse();
   assert.throws(() => hub.openEpisode({ scenario: big, task: 1, memory_limit_mib: 1 << 20 }), /^HublabError: memory: out of memory/);
   assert.ok(hub.heapBytesInUse() - before <= 4096, 'the failed allocation left nothing behind');
+  assert.equal(hub.withEpisode({ scenario: 'fruit', steps: 3 }, (ep) => ep.advance(3)), 3);
+});
+
+test('values JSON cannot hold are HublabErrors, and checkScenario answers instead of throwing (issue 22)', () => {
+  // Each was a TypeError or RangeError from JSON.stringify, thrown past the wrapper.
+  let deep = {};
+  for (let i = 0; i < 50000; ++i) deep = { x: deep };
+  const cyclic = { items: ['a', 'b'] };
+  cyclic.self = cyclic;
+  for (const [scenario, pattern] of [[undefined, /must be a scenario object or its JSON text/], [42, /must be a scenario object/],
+    [{ items: ['a', 'b'], steps: 10n }, /cannot be written as JSON/], [deep, /cannot be written as JSON/], [cyclic, /cannot be written as JSON/]]) {
+    const checked = hub.checkScenario(scenario);
+    assert.equal(checked.ok, false);
+    assert.equal(checked.field, 'scenario');
+    assert.match(checked.message, pattern);
+  }
+  assert.throws(() => hub.openEpisode({ scenario: 'fruit', seed: 1n }), (e) => e instanceof HublabError && /^config: cannot be written as JSON/.test(e.message));
+  assert.throws(() => hub.openEpisode({ scenario: deep }), HublabError);
+  assert.throws(() => hub.policies(cyclic), HublabError);
+  assert.throws(() => hub.formatSpec({ name: 'naive', options: [{ key: 'T', value: 5n }] }), HublabError);
+  hub.withEpisode({ scenario: 'fruit', steps: 3 }, (ep) => {
+    assert.throws(() => ep.advance(1n), /steps: must be a number/);
+    assert.throws(() => ep.series('reward', 0n, 1), /from: must be a number/);
+  });
+  // 3,000 items: a "uniform" profile of 8,997,000 pairs is refused from its count, before it is made
+  // (it took 12.7 s and a 2.1 GB heap, then printed Aborted() and left the module dead).
+  const items = Array.from({ length: 3000 }, (_, i) => `i${i}`);
+  const many = hub.checkScenario({ items, arms: ['x'], teachers: [{ beta: 1 }], grid: { utility_levels: [0], arm_resolution: 1 } });
+  assert.equal(many.ok, false);
+  assert.equal(many.field, 'query_profile');
+  assert.match(many.reason, /^8997000 pairs need about 3\.35 GiB, more than the memory limit of 1 GiB/);
   assert.equal(hub.withEpisode({ scenario: 'fruit', steps: 3 }, (ep) => ep.advance(3)), 3);
 });
 
