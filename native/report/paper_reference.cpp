@@ -1,5 +1,8 @@
 #include "report/paper_reference.h"
 
+#include "scenario/presets.h"
+#include "scenario/scenario_json.h"
+
 namespace hublab::cli {
 
 std::optional<PaperNumbers> paper_numbers_for(const PolicySpec& spec) {
@@ -44,6 +47,21 @@ std::optional<PaperNumbers> paper_numbers_for(const PolicySpec& spec) {
     return logged ? PaperNumbers{"Naive[200] logged", 182.5239, 30.187, 0.5879, 0.704, 0.1002, 0.4952}
                   : PaperNumbers{"Naive[200] per-run", 173.441, 29.662, 0.3872, 0.498, 0.1002, 0.4952};
   return std::nullopt;
+}
+
+bool paper_figures_apply(const Scenario& scenario, const std::vector<std::string>& tasks, int steps) {
+  if (scenario.name != "paper-recommendation") return false;
+  static const Scenario paper = load_preset("paper-recommendation");
+  static const nlohmann::json paper_json = [] {
+    nlohmann::json doc = scenario_to_json(paper);
+    doc.erase("description");
+    return doc;
+  }();
+  nlohmann::json doc = scenario_to_json(scenario);
+  doc.erase("description");
+  std::vector<std::string> paper_tasks;
+  for (const auto& t : paper.tasks) paper_tasks.push_back(t.name);
+  return doc == paper_json && tasks == paper_tasks && steps == paper.steps;
 }
 
 }  // namespace hublab::cli

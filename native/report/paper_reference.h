@@ -7,8 +7,10 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "policy/policy_options.h"
+#include "scenario/scenario.h"
 
 namespace hublab::cli {
 
@@ -25,5 +27,12 @@ struct PaperNumbers {
 // random, random-arms, oracle, naive:T=50|100|200 with teacher 2 (the per-run
 // figure; with pool=1,estimator=original the figure the paper logged).
 std::optional<PaperNumbers> paper_numbers_for(const PolicySpec& spec);
+
+// Whether the paper's figures describe this experiment: the paper-recommendation
+// preset exactly (its teachers' betas and zero costs, its profile, discount and
+// grid), its 20 tasks in order and its 1000 steps. A cost sweep's x2 folder, a
+// prior:N task draw or a shorter episode has the preset's name but not the
+// paper's figures: no "paper" column there.
+bool paper_figures_apply(const Scenario& scenario, const std::vector<std::string>& tasks, int steps);
 
 }  // namespace hublab::cli

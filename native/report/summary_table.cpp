@@ -32,13 +32,15 @@ TableRows table_rows(const ExperimentSummary& s, bool paper) {
                     cell("%.3f", p.metric("return_over_max").mean), cell("%.3f", p.metric("best_arm_frac_last100").mean),
                     cell("%.3f/%.3f", p.metric("query_frac").mean, p.metric("query_frac_first100").mean), split});
   }
+  if (!paper)  // a "paper" column only where the paper has the figures (paper_figures_apply)
+    for (auto& row : rows) row.erase(row.begin() + 2);
   return rows;
 }
 
 }  // namespace
 
 void print_summary_table(std::ostream& out, const ExperimentSummary& s, const Scenario& sc, TableFormat f) {
-  const bool paper = sc.name == "paper-recommendation";
+  const bool paper = paper_figures_apply(sc, s.tasks, s.steps);
   const std::size_t runs = s.policies.empty() || s.tasks.empty() ? 0 : s.policies[0].episodes / s.tasks.size();
   out << "scenario " << sc.name << ": " << s.tasks.size() << " tasks x " << runs << " runs x " << s.steps
       << " steps; discounted return mean +- SE over task means" << (paper ? "; paper: PROTOCOL.md section 3" : "")

@@ -196,6 +196,12 @@ expect_error 2 "multipliers: must be a number in \[0, " -- "$hublab" cost-sweep 
 expect_error 2 "multipliers: 1 and 1.0000001 would share the folder x1" -- "$hublab" cost-sweep fruit --multipliers 1 1.0000001 -o no_sweep -q
 expect_error 2 "costs: 1 values for 2 teachers" -- "$hublab" cost-sweep fruit --costs 1 -o no_sweep -q
 [ ! -e no_sweep ] && ok || fail "a refused sweep writes nothing"
+# A "paper" column only where the paper has the figures: the zero-cost folder, not x2 (issue 21).
+"$hublab" cost-sweep paper-recommendation --multipliers 0 2 -p random -r 1 -q -o paper_sweep >/dev/null &&
+  grep -q "| policy | discounted | paper |" paper_sweep/x0/table.md && ! grep -q "| paper |\|PROTOCOL.md" paper_sweep/x2/table.md && ok ||
+  fail "the paper column is printed only beside the paper's own setting"
+"$hublab" experiment paper-recommendation -p random -r 1 -n 500 -q -o paper_short >/dev/null &&
+  ! grep -q "| paper |" paper_short/table.md && ok || fail "no paper column for 500-step episodes"
 # a grid too large is rejected from its counts at once (it once built 6.9 M distributions first: 18 s, 2.2 GB)
 sed 's/"items": \[/"items": ["c3", "c4", "c5", "c6", "c7", "c8", "c9", "c10", /; s/"arm_resolution": 4/"arm_resolution": 19/' fruit.json | tr -d '\n' >huge_grid.json
 expect_error 2 "grid: the exact belief needs 1.49 GiB, more than the memory limit of 600 MiB" -- "$hublab" validate huge_grid.json --memory-limit 600
