@@ -54,4 +54,32 @@ std::int64_t negative_binomial_quantile(int r, double p, double kappa);
 // kappa-quantile (the smallest t covering a kappa share of the trials).
 std::int64_t simulated_quantile(int r, double p, double kappa, int trials, Rng& rng);
 
+// What a learner can observe (unlike the theorems' correct answers): the
+// queries until the exact posterior names the better item of one pair with
+// probability at least kappa. One pair at the worst gap, so each answer is
+// right with probability p >= 1/2 and the pair's order is the only unknown
+// (equal prior): the posterior log-odds of the true order move by
+// +-log(p / (1 - p)) per answer, and reach log(kappa / (1 - kappa)) once the
+// right answers lead the wrong ones by
+//   m = max(1, ceil(log(kappa / (1 - kappa)) / log(p / (1 - p)))).
+// The queries N until then are the first passage of a simple random walk to
+// +m: E[N] = m / (2p - 1) (Wald), Pr(N = n) = (m / n) C(n, (n + m) / 2)
+// p^((n + m) / 2) (1 - p)^((n - m) / 2) for n = m, m + 2, ... (the ballot
+// theorem). For p = 1/2 (beta 0) the posterior never moves: never.
+
+// m, the lead needed; -1 when p = 1/2 (never).
+std::int64_t identification_lead(double p, double kappa);
+// E[N]; +infinity when p = 1/2.
+double identification_mean(double p, double kappa);
+// The smallest n with Pr(N <= n) >= level; -1 when p = 1/2.
+std::int64_t identification_quantile(double p, double kappa, double level);
+// Simulated by the posterior itself (Bayes' rule on the two orders, answer by
+// answer), `trials` times: the mean and the empirical level-quantile of N; -1
+// and +infinity when p = 1/2. Each trial stops after 2^32 answers at most.
+struct SimulatedIdentification {
+  double mean = 0.0;
+  std::int64_t quantile = 0;
+};
+SimulatedIdentification simulated_identification(double p, double kappa, double level, int trials, Rng& rng);
+
 }  // namespace hublab

@@ -1,5 +1,6 @@
 #include "report/study_tables.h"
 
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -45,7 +46,8 @@ void print_bounds_table(std::ostream& out, const Scenario& sc, double kappa, int
   out << "scenario " << sc.name << ": " << sc.num_items() << " items (" << pairs << " pairs), confidence " << kappa << ", r = " << r
             << (r_given > 0 ? "" : " (one correct answer per pair)") << ", " << trials << " simulated trials per quantile\n\n";
   TableRows rows = {{"teacher", "beta", "worst accuracy p", "Thm 3.2 as printed", "corrected upper", "exact quantile (r)", "simulated (r)",
-                     "Thm 3.3 as printed", "corrected lower", "exact quantile (pairs)", "simulated (pairs)"}};
+                     "Thm 3.3 as printed", "corrected lower", "exact quantile (pairs)", "simulated (pairs)",
+                     "posterior names a pair: mean", "its quantile", "simulated mean / quantile"}};
   const auto num = [](double x) {
     std::ostringstream s;
     s << std::setprecision(4) << x;
@@ -57,15 +59,23 @@ void print_bounds_table(std::ostream& out, const Scenario& sc, double kappa, int
     // One draw per statement: the simulated quantiles take the generator in this order.
     const double simulated_r = simulated_quantile(r, p, kappa, trials, rng);
     const double simulated_pairs = simulated_quantile(pairs, p, kappa, trials, rng);
+    const SimulatedIdentification simulated_posterior = simulated_identification(p, kappa, kappa, trials, rng);
+    const auto never_or = [&](double x) { return x < 0 || std::isinf(x) ? std::string("never") : num(x); };
     rows.push_back({t.name, num(t.beta), num(p), num(paper_upper_bound(r, p, kappa)), num(markov_upper_bound(r, p, kappa)),
                     num(negative_binomial_quantile(r, p, kappa)), num(simulated_r), num(paper_lower_bound(sc.num_items(), p, kappa)),
-                    num(markov_lower_bound(pairs, p, kappa)), num(negative_binomial_quantile(pairs, p, kappa)), num(simulated_pairs)});
+                    num(markov_lower_bound(pairs, p, kappa)), num(negative_binomial_quantile(pairs, p, kappa)), num(simulated_pairs),
+                    never_or(identification_mean(p, kappa)), never_or(static_cast<double>(identification_quantile(p, kappa, kappa))),
+                    simulated_posterior.quantile < 0 ? "never" : num(simulated_posterior.mean) + " / " + num(static_cast<double>(simulated_posterior.quantile))});
   }
   render_table(out, rows, TableFormat::Markdown);
   out << "\nAn upper bound must be at least the quantile beside it, a lower bound at most. Theorem 3.2 as printed,\n"
                "r (1 - p) / (p kappa), falls as the confidence rises and is below the quantile; Theorem 3.3 as printed is\n"
                "negative once the confidence exceeds p. Corrected (Markov's inequality used the right way round):\n"
-               "upper r + r (1 - p) / (p (1 - kappa)), lower kappa n / p for n pairs (docs/REPRODUCTION.md).\n";
+               "upper r + r (1 - p) / (p (1 - kappa)), lower kappa n / p for n pairs (docs/REPRODUCTION.md).\n"
+               "Both count queries until r answers are *correct*, which no learner can see. The last three columns count\n"
+               "what it can: queries until the exact posterior names the better item of one pair (at the worst gap)\n"
+               "with probability kappa, their mean (Wald, m / (2p - 1)) and kappa-quantile (the ballot theorem), and the\n"
+               "same simulated answer by answer; never for a teacher right half the time (beta 0).\n";
 }
 
 }  // namespace hublab::cli

@@ -128,7 +128,7 @@ TEST_CASE("the catalog reports presets, checks scenarios without throwing, and l
   REQUIRE(naive != policies.end());
   CHECK((*naive)["options"][0]["key"] == "T");
   CHECK((*naive)["options"][0]["max"] == 100'000'000);
-  CHECK(suites_json(sc)[0]["policies"].size() == 10);
+  CHECK(suites_json(sc)[0]["policies"].size() == 11);
 }
 
 TEST_CASE("a session's trace, rebuilt from its columns, equals the trace of the episode it drove") {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "scenario/presets.h"
+#include "scenario/scenario_error.h"
 
 using namespace hublab;
 
@@ -58,4 +59,41 @@ TEST_CASE("the simulated quantile agrees with the exact one") {
     // 200,000 trials put the empirical 95% quantile within one query of the exact one.
     CHECK(std::llabs(sim - exact) <= 1);
   }
+}
+
+TEST_CASE("queries until the posterior names the better item: by hand, never for beta 0, one for an exact teacher") {
+  // p = 3/4, kappa = 0.95: log(19) / log(3) = 2.68, so a lead of 3 right answers; E[N] = 3 / 0.5 = 6.
+  CHECK(identification_lead(0.75, 0.95) == 3);
+  CHECK(identification_mean(0.75, 0.95) == Approx(6.0));
+  // Pr(N = 3) = p^3 = 0.421875, Pr(N = 5) = (3/5) C(5, 4) p^4 q = 0.2373: the median is 5.
+  CHECK(identification_quantile(0.75, 0.95, 0.42) == 3);
+  CHECK(identification_quantile(0.75, 0.95, 0.5) == 5);
+  CHECK(identification_quantile(0.75, 0.95, 0.9) == 11);  // cdf(9) = 0.8705, cdf(11) = 0.9175
+  // A coin-flipping teacher (beta 0) never moves the posterior, whatever the confidence.
+  CHECK(identification_lead(0.5, 0.6) == -1);
+  CHECK(std::isinf(identification_mean(0.5, 0.95)));
+  CHECK(identification_quantile(0.5, 0.95, 0.95) == -1);
+  // An exact teacher (p = 1 in doubles: beta 50 at a gap of 5) settles the pair in one answer.
+  CHECK(identification_lead(1.0, 0.999) == 1);
+  CHECK(identification_quantile(1.0, 0.999, 0.99) == 1);
+  CHECK_THROWS_AS(identification_lead(0.4, 0.95), ScenarioError);
+}
+
+TEST_CASE("the posterior, simulated answer by answer, agrees with the random walk's closed forms") {
+  Rng rng(12);
+  const int trials = 20000;
+  for (const auto& [p, kappa] : {std::pair{0.75, 0.95}, std::pair{0.6, 0.99}, std::pair{0.9, 0.9}}) {
+    const auto m = static_cast<double>(identification_lead(p, kappa));
+    const double mean = identification_mean(p, kappa);
+    // First passage to +m of a +-1 walk with drift 2p - 1: Var(N) = 4 m p (1 - p) / (2p - 1)^3.
+    const double se = std::sqrt(4.0 * m * p * (1.0 - p) / std::pow(2.0 * p - 1.0, 3) / trials);
+    const SimulatedIdentification sim = simulated_identification(p, kappa, 0.9, trials, rng);
+    INFO("p " << p << " kappa " << kappa << " m " << m);
+    CHECK(std::abs(sim.mean - mean) < 4.0 * se);
+  }
+  // The 90% quantile at p = 3/4: cdf(9) and cdf(11) lie 0.03 and 0.02 from 0.9, beyond 4 SE (0.0085) of an empirical cdf.
+  CHECK(simulated_identification(0.75, 0.95, 0.9, trials, rng).quantile == 11);
+  const SimulatedIdentification never = simulated_identification(0.5, 0.95, 0.9, trials, rng);
+  CHECK(never.quantile == -1);
+  CHECK(std::isinf(never.mean));
 }
