@@ -62,7 +62,12 @@ struct Accumulator {
   }
 };
 
-double squared_error(const std::vector<double>& estimate, const std::vector<double>& truth) {
+// Mean squared error over teachers; with `sorted`, of the two lists each sorted (the notebook's).
+double squared_error(std::vector<double> estimate, std::vector<double> truth, bool sorted) {
+  if (sorted) {
+    std::sort(estimate.begin(), estimate.end());
+    std::sort(truth.begin(), truth.end());
+  }
   double e = 0.0;
   for (std::size_t m = 0; m < truth.size(); ++m) e += (estimate[m] - truth[m]) * (estimate[m] - truth[m]);
   return e / static_cast<double>(truth.size());
@@ -100,13 +105,22 @@ RationalityStudyResult run_rationality_study(const RationalityStudySettings& s) 
   std::vector<double> truth_scaled = s.betas;
   for (double& b : truth_scaled) b /= top;
 
+  if (!s.world_utility.empty()) {
+    if (s.world_utility.size() != sc.items.size())
+      throw ScenarioError("world", "expected " + std::to_string(sc.items.size()) + " utilities, one per item");
+    for (double u : s.world_utility)
+      if (std::find(sc.utility_levels[0].begin(), sc.utility_levels[0].end(), u) == sc.utility_levels[0].end())
+        throw ScenarioError("world", "each utility must be one of the grid's 0, 2, 4, 6, 8, 10");
+  }
+
   RationalityStudyResult r;
   r.settings = s;
   Accumulator paper, paper_tied, paper_untied, posterior_same, posterior_all, posterior_abs, queries;
   for (int run = 0; run < s.runs; ++run) {
     Rng pick(derive_seed(s.seed, {0x7a5c, static_cast<std::uint64_t>(run)}));  // the run's world
     const auto index = 1 + pick.below(static_cast<std::uint64_t>(model->grid().joint_size()));
-    const Task task = model->grid().task_of(model->grid().state_from_index(index), std::to_string(index));
+    Task task = model->grid().task_of(model->grid().state_from_index(index), std::to_string(index));
+    if (!s.world_utility.empty()) task.utility = s.world_utility;  // the notebook's one world (the arms still drawn)
     Episode episode(model, random, task, s.seed, run, s.steps);
     AnswerCounts counts(sc.num_items(), sc.num_teachers());
     int answers = 0;
@@ -117,24 +131,39 @@ RationalityStudyResult run_rationality_study(const RationalityStudySettings& s) 
     }
     queries.add(answers);
     const auto post = rationality_posterior(counts, model->grid(), utility_prior, s.candidates);
-    const double post_scaled = squared_error(scaled_to_largest(post.mean), truth_scaled);
+    const double post_scaled = squared_error(scaled_to_largest(post.mean), truth_scaled, s.sorted);
     posterior_all.add(post_scaled);
-    posterior_abs.add(squared_error(post.mean, s.betas));
+    const double post_absolute = squared_error(post.mean, s.betas, s.sorted);
+    posterior_abs.add(post_absolute);
     const auto e = estimate_rationality_paper(counts);
     const bool defined = std::all_of(e.teachers.begin(), e.teachers.end(), [](const PaperTeacherEstimate& t) { return t.defined; });
+    RationalityRun record;
+    record.run = run;
+    record.utility = task.utility;
+    record.item_a = e.item_a;
+    record.item_b = e.item_b;
+    record.better = e.better;
+    // The estimator assumes the pair's items differ in utility; where they do not, it measures noise.
+    record.pair_tied = e.item_a >= 0 && task.utility[static_cast<std::size_t>(e.item_a)] == task.utility[static_cast<std::size_t>(e.item_b)];
+    record.paper_defined = defined;
+    for (const auto& t : e.teachers) {
+      record.wrong_fraction.push_back(t.answers > 0 ? t.wrong_fraction : std::nan(""));
+      record.paper_scaled.push_back(t.defined ? t.scaled : std::nan(""));
+    }
+    record.posterior_mean = post.mean;
+    record.posterior_scaled_error = post_scaled;
+    record.posterior_absolute_error = post_absolute;
+    record.answers = answers;
+    record.paper_error = defined ? squared_error(record.paper_scaled, truth_scaled, s.sorted) : std::nan("");
+    r.runs.push_back(record);
     if (!defined) {
       ++r.paper_undefined;
       ++r.undefined_reasons[undefined_reason(e)];
       continue;
     }
-    std::vector<double> scaled;
-    for (const auto& t : e.teachers) scaled.push_back(t.scaled);
-    const double error = squared_error(scaled, truth_scaled);
-    paper.add(error);
+    paper.add(record.paper_error);
     posterior_same.add(post_scaled);
-    // The estimator assumes the pair's items differ in utility; where they do not, it measures noise.
-    const bool tied = task.utility[static_cast<std::size_t>(e.item_a)] == task.utility[static_cast<std::size_t>(e.item_b)];
-    (tied ? paper_tied : paper_untied).add(error);
+    (record.pair_tied ? paper_tied : paper_untied).add(record.paper_error);
   }
   r.paper_scaled = paper.result();
   r.paper_scaled_tied_pair = paper_tied.result();
@@ -151,6 +180,8 @@ nlohmann::ordered_json rationality_study_to_json(const RationalityStudyResult& r
   nlohmann::ordered_json reasons = nlohmann::ordered_json::object();
   for (const auto& [why, n] : r.undefined_reasons) reasons[why] = n;
   return {{"betas", r.settings.betas},
+          {"world", r.settings.world_utility.empty() ? nlohmann::ordered_json("drawn per run") : nlohmann::ordered_json(r.settings.world_utility)},
+          {"comparison", r.settings.sorted ? "sorted (the notebook's)" : "teacher by teacher"},
           {"steps", r.settings.steps},
           {"runs", r.settings.runs},
           {"seed", r.settings.seed},
@@ -164,6 +195,28 @@ nlohmann::ordered_json rationality_study_to_json(const RationalityStudyResult& r
           {"posterior_absolute_mse", me(r.posterior_absolute)},
           {"paper_undefined_runs", r.paper_undefined},
           {"paper_undefined_reasons", reasons}};
+}
+
+nlohmann::ordered_json rationality_run_to_json(const RationalityRun& run, std::size_t setting) {
+  const auto numbers = [](const std::vector<double>& v) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (double x : v) a.push_back(std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json());
+    return a;
+  };
+  const auto number = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
+  return {{"setting", setting},
+          {"run", run.run},
+          {"utility", run.utility},
+          {"pair", {run.item_a, run.item_b}},
+          {"better", run.better},
+          {"pair_tied", run.pair_tied},
+          {"answers", run.answers},
+          {"wrong_fraction", numbers(run.wrong_fraction)},
+          {"paper_scaled", numbers(run.paper_scaled)},
+          {"paper_error", number(run.paper_error)},
+          {"posterior_mean", run.posterior_mean},
+          {"posterior_scaled_error", run.posterior_scaled_error},
+          {"posterior_absolute_error", run.posterior_absolute_error}};
 }
 
 }  // namespace hublab

@@ -34,6 +34,9 @@ struct RationalityArgs {
   bool sweep = false;
   std::string out = "results/rationality";
   bool quiet = false;
+  std::vector<double> world;  // the notebook's one world (its utilities), or drawn per run
+  bool sorted = false;        // the notebook's sorted comparison
+  bool notebook = false;      // both: the notebook's protocol, u = 8, 8, 6 and sorted
 };
 
 int rationality(const RationalityArgs& a) {
@@ -44,6 +47,8 @@ int rationality(const RationalityArgs& a) {
     s.steps = steps;
     s.runs = a.runs;
     s.seed = a.seed;
+    s.world_utility = a.notebook && a.world.empty() ? std::vector<double>{8.0, 8.0, 6.0} : a.world;
+    s.sorted = a.sorted || a.notebook;
     settings.push_back(s);
   };
   add(a.betas, a.steps);  // the paper's setting unless told otherwise
@@ -65,9 +70,14 @@ int rationality(const RationalityArgs& a) {
   write_file_atomically((fs::path(a.out) / "summary.json").string(), doc.dump(1) + "\n");
   write_file_atomically((fs::path(a.out) / "table.md").string(), table.str());
   const std::string report = write_report(a.out, nlohmann::json::parse(doc.dump()));
+  // Every run: its world, the pair, P, the estimates and errors (the outside check recomputed from these).
+  std::ostringstream lines;
+  for (std::size_t k = 0; k < results.size(); ++k)
+    for (const auto& run : results[k].runs) lines << rationality_run_to_json(run, k).dump() << "\n";
+  write_file_atomically((fs::path(a.out) / "runs.jsonl").string(), lines.str());
   std::cout << table.str() << "\nThe paper reports MSE 0.061 (the authors' notebook: 0.0616) for betas 0.01, 1 over 100 runs of 1000 steps.\n"
             << "summary: " << (fs::path(a.out) / "summary.json").string() << ", table: " << (fs::path(a.out) / "table.md").string()
-            << ", report: " << report << "\n";
+            << ", report: " << report << ", runs: " << (fs::path(a.out) / "runs.jsonl").string() << "\n";
   return 0;
 }
 
@@ -108,7 +118,11 @@ void add_study_commands(CLI::App& app, Action& action) {
   cmd->add_option("-r,--runs", a.runs, "Runs (episodes) per setting")->capture_default_str()->transform(integer_in(1, kMaxRuns));
   cmd->add_option("-s,--seed", a.seed, "Master seed")->capture_default_str()->transform(seed_up_to(~std::uint64_t(0)));
   cmd->add_flag("--sweep", a.sweep, "Also run beta pairs 0.01/1, 0.1/1, 0.5/2, 1/5 and 0/0.5/2 at 100, 300 and 1000 steps");
-  cmd->add_option("-o,--out", a.out, "Results folder")->capture_default_str();
+  cmd->add_option("--world", a.world, "Every run in one world of these utilities (one per item, each 0, 2, .., 10), as the authors' notebook (8 8 6); default: a world drawn per run")
+      ->expected(1, 64)->check(number_in(0.0, 10.0));
+  cmd->add_flag("--sorted", a.sorted, "Compare sorted estimates with sorted true betas, as the notebook does (it matches estimates to teachers after the fact)");
+  cmd->add_flag("--notebook", a.notebook, "The notebook's protocol: --world 8 8 6 --sorted");
+  cmd->add_option("-o,--out", a.out, "Results folder (summary.json, table.md, report.html, runs.jsonl: one line per run)")->capture_default_str();
   cmd->add_flag("-q,--quiet", a.quiet, "No progress output");
   cmd->callback([&action] { action = [] { return rationality(a); }; });
 }

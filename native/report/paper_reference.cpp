@@ -13,11 +13,13 @@ std::optional<PaperNumbers> paper_numbers_for(const PolicySpec& spec) {
   if (spec.name == "random" && spec.options.empty()) return PaperNumbers{"Random", 143.8489, 25.804, 0.1344, 0.1696, 0.5016, 0.4996};
   if (spec.name == "random-arms" && spec.options.empty()) return PaperNumbers{"Random arms", 289.1881, 51.8, 0.2716, 0.326, 0.0, 0.0};
   if (spec.name == "oracle" && spec.options.empty()) return PaperNumbers{"Oracle", 495.0, 0.0, 1.0, 1.0, 0.0, 0.0};
-  // ATS: the paper's rows came from the original code (rollout=best-arm-particle);
-  // our default best-arm reading is matched to the same row for comparison.
+  // ATS: the paper's rows came from the original code (rollout=best-arm-particle on
+  // its particle filter, belief=particles); our default best-arm reading on the exact
+  // belief is matched to the same row for comparison.
   if (spec.name == "ats" || spec.name == "ats-general") {
     for (const auto& [key, value] : spec.options)
-      if (!(key == "gamma" && value == "1") && !(key == "rollout" && (value == "best-arm" || value == "best-arm-particle")))
+      if (!(key == "gamma" && value == "1") && !(key == "rollout" && (value == "best-arm" || value == "best-arm-particle")) &&
+          !(key == "belief" && (value == "exact" || value == "particles")))
         return std::nullopt;
     const bool finite = opt("gamma") == "1";
     if (spec.name == "ats")

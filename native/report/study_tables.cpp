@@ -27,14 +27,16 @@ std::string tied_split(const RationalityStudyResult& r) {
 }  // namespace
 
 void print_rationality_table(std::ostream& out, const std::vector<RationalityStudyResult>& results) {
-  TableRows rows = {{"betas", "steps", "runs", "answers per run", "paper's estimator: MSE, scaled", "(its pair tied in truth / not)",
+  TableRows rows = {{"betas", "world / comparison", "steps", "runs", "answers per run", "paper's estimator: MSE, scaled", "(its pair tied in truth / not)",
                      "posterior means: MSE, scaled (same runs)", "posterior means: MSE, absolute", "runs without a paper estimate"}};
   for (const auto& r : results) {
     std::string undefined = std::to_string(r.paper_undefined);
     for (const auto& [why, n] : r.undefined_reasons) undefined += " (" + std::to_string(n) + " " + why + ")";
     std::ostringstream answers;
     answers << std::fixed << std::setprecision(1) << r.mean_queries;
-    rows.push_back({number_list(r.settings.betas), std::to_string(r.settings.steps), std::to_string(r.settings.runs), answers.str(), mean_se(r.paper_scaled),
+    const std::string protocol = (r.settings.world_utility.empty() ? std::string("drawn") : "u = " + number_list(r.settings.world_utility)) + " / " +
+                                 (r.settings.sorted ? "sorted" : "per teacher");
+    rows.push_back({number_list(r.settings.betas), protocol, std::to_string(r.settings.steps), std::to_string(r.settings.runs), answers.str(), mean_se(r.paper_scaled),
                     tied_split(r), mean_se(r.posterior_scaled), mean_se(r.posterior_absolute), undefined});
   }
   render_table(out, rows, TableFormat::Markdown);

@@ -2,7 +2,9 @@
 // and bad settings refused by name.
 #include "experiment/rationality_study.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "scenario/scenario_error.h"
 
@@ -41,4 +43,42 @@ TEST_CASE("the rationality study refuses settings it cannot score") {
   s.betas = {1.0};
   s.runs = 0;
   CHECK_THROWS_AS(run_rationality_study(s), ScenarioError);
+}
+
+TEST_CASE("the notebook's protocol: one world, sorted comparison, every run recorded") {
+  RationalityStudySettings s;
+  s.runs = 1000;
+  s.world_utility = {8.0, 8.0, 6.0};
+  s.sorted = true;
+  const auto r = run_rationality_study(s);
+  REQUIRE(r.runs.size() == 1000);
+  double sum = 0.0;
+  int defined = 0;
+  for (const auto& run : r.runs) {
+    CHECK(run.utility == s.world_utility);
+    // The error as scored is the sorted one, recomputed here from the run's own record.
+    if (!run.paper_defined) continue;
+    std::vector<double> estimate = run.paper_scaled, truth{0.01, 1.0};
+    std::sort(estimate.begin(), estimate.end());
+    const double e = ((estimate[0] - truth[0]) * (estimate[0] - truth[0]) + (estimate[1] - truth[1]) * (estimate[1] - truth[1])) / 2.0;
+    CHECK(run.paper_error == Approx(e).margin(1e-15));
+    CHECK(run.pair_tied == (run.utility[static_cast<std::size_t>(run.item_a)] == run.utility[static_cast<std::size_t>(run.item_b)]));
+    sum += run.paper_error;
+    ++defined;
+  }
+  CHECK(defined == r.paper_scaled.n);
+  CHECK(sum / defined == Approx(r.paper_scaled.mean).epsilon(1e-12));
+  // An outside reviewer's independent simulation of the notebook's protocol: MSE 0.046 to 0.051 (SE
+  // 0.002 each). Ours within 4 combined standard errors of their middle, 0.0485.
+  const double se = std::sqrt(r.paper_scaled.se * r.paper_scaled.se + 0.002 * 0.002);
+  CHECK(std::abs(r.paper_scaled.mean - 0.0485) < 4.0 * se);
+  // Without the sort (the reviewer: 0.206) the same world scores far worse: the sort is what keeps it low.
+  s.sorted = false;
+  const auto unsorted = run_rationality_study(s);
+  CHECK(unsorted.paper_scaled.mean > 3.0 * r.paper_scaled.mean);
+  // A world off the grid, or of the wrong size, is refused by name.
+  s.world_utility = {8.0, 7.0, 6.0};
+  CHECK_THROWS_WITH(run_rationality_study(s), Catch::StartsWith("world: each utility must be one of"));
+  s.world_utility = {8.0, 8.0};
+  CHECK_THROWS_WITH(run_rationality_study(s), Catch::StartsWith("world: expected 3 utilities"));
 }

@@ -196,6 +196,11 @@ expect_error 2 "multipliers: must be a number in \[0, " -- "$hublab" cost-sweep 
 expect_error 2 "multipliers: 1 and 1.0000001 would share the folder x1" -- "$hublab" cost-sweep fruit --multipliers 1 1.0000001 -o no_sweep -q
 expect_error 2 "costs: 1 values for 2 teachers" -- "$hublab" cost-sweep fruit --costs 1 -o no_sweep -q
 [ ! -e no_sweep ] && ok || fail "a refused sweep writes nothing"
+# The notebook's rationality protocol beside ours, every run in runs.jsonl (issue 21).
+"$hublab" rationality --notebook -r 30 -n 200 -q -o rat_notebook >/dev/null &&
+  [ "$(wc -l <rat_notebook/runs.jsonl)" -eq 30 ] && grep -q '"utility":\[8.0,8.0,6.0\]' rat_notebook/runs.jsonl &&
+  grep -q "u = 8, 8, 6 / sorted" rat_notebook/table.md && ok || fail "rationality --notebook: one world, sorted, 30 runs recorded"
+expect_error 2 "world: each utility must be one of" -- "$hublab" rationality --world 8 7 6 -r 2 -q -o rat_bad
 # A "paper" column only where the paper has the figures: the zero-cost folder, not x2 (issue 21).
 "$hublab" cost-sweep paper-recommendation --multipliers 0 2 -p random -r 1 -q -o paper_sweep >/dev/null &&
   grep -q "| policy | discounted | paper |" paper_sweep/x0/table.md && ! grep -q "| paper |\|PROTOCOL.md" paper_sweep/x2/table.md && ok ||

@@ -179,7 +179,8 @@ test('hublab rationality writes a report that plots both estimators\' errors', a
   await page.waitForFunction(() => /settings\./.test(document.getElementById('report-status').textContent));
   const rows = await page.$$eval('#report-tables > :first-child tbody tr', (t) => t.map((tr) => [...tr.children].map((c) => c.textContent)));
   assert.equal(rows.length, summary.settings.length, 'one row per setting');
-  assert.equal(rows[0][3].split(' ')[0], summary.settings[0].paper_scaled_mse.mean.toFixed(4));
+  assert.equal(rows[0][4].split(' ')[0], summary.settings[0].paper_scaled_mse.mean.toFixed(4));
+  assert.equal(rows[0][1], 'drawn / teacher by teacher', 'each setting names its protocol (the notebook\'s is u = 8, 8, 6 / sorted)');
   // The sweep has five beta settings, each at three step counts: one line plot each.
   assert.equal(await page.$$eval('#report-figures canvas', (c) => c.length), 5);
   await page.screenshot({ path: shot('report-rationality.png'), fullPage: true });

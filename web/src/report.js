@@ -197,14 +197,16 @@
   // The teacher-rationality study (hublab rationality, section 4.2): the paper's estimator against the posterior.
   function renderRationality(s, source) {
     $('#report-title').textContent = 'Teacher rationality estimation (the paper\'s section 4.2)';
-    $('#report-meta').textContent = `${s.settings.length} setting${s.settings.length === 1 ? '' : 's'}: worlds drawn from the grid, the random policy, ` +
+    $('#report-meta').textContent = `${s.settings.length} setting${s.settings.length === 1 ? '' : 's'}: the random policy, ` +
       `mean squared error of each estimate over teachers, +- SE over runs${s.hublab_version ? `; hublab ${s.hublab_version}` : ''}. From ${source}. ` +
       'The paper reports 0.061 for betas 0.01, 1 over 100 runs of 1000 steps.';
     $('#report-smooth').parentElement.hidden = true;
     const me = (m) => `${num(m.mean, 4)} +- ${num(m.se, 4)}`;
     table('Mean squared error of the scaled estimates (largest beta = 1), and of the posterior means in absolute terms',
-      ['betas', 'steps', 'runs', "paper's estimator", 'posterior, same runs', 'posterior, absolute', 'runs without a paper estimate'],
-      s.settings.map((r) => [r.betas.join(', '), String(r.steps), String(r.runs), me(r.paper_scaled_mse), me(r.posterior_scaled_mse_same_runs),
+      ['betas', 'world / comparison', 'steps', 'runs', "paper's estimator", 'posterior, same runs', 'posterior, absolute', 'runs without a paper estimate'],
+      // The world (drawn per run, or the notebook's one world) and the comparison (per teacher, or sorted as the notebook did).
+      s.settings.map((r) => [r.betas.join(', '), `${Array.isArray(r.world) ? `u = ${r.world.join(', ')}` : 'drawn'} / ${r.comparison ?? 'teacher by teacher'}`,
+        String(r.steps), String(r.runs), me(r.paper_scaled_mse), me(r.posterior_scaled_mse_same_runs),
         me(r.posterior_absolute_mse ?? { mean: NaN, se: NaN }), String(r.paper_undefined_runs ?? 0)]));
     // One figure per beta setting: error against steps (a bar pair where there is one step count).
     const groups = new Map();
