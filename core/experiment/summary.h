@@ -29,7 +29,13 @@ struct Stat {
   double se_episode = 0.0;
   int n_tasks = 0;
   int n_episodes = 0;
+  // The "+-" tables print: the SE over task means (the paper's), or, with one
+  // task, where that is 0 by construction, the SE over its runs (episodes).
+  double reported_se() const { return n_tasks > 1 ? se_task : se_episode; }
 };
+
+// What reported_se() is, for a table's caption.
+inline const char* reported_se_name(std::size_t tasks) { return tasks > 1 ? "SE over task means" : "SE over runs (one task)"; }
 
 struct Spread {
   double mean = 0.0, median = 0.0, q25 = 0.0, q75 = 0.0;

@@ -28,7 +28,7 @@ TableRows table_rows(const ExperimentSummary& s, bool paper) {
     if (paper)
       if (auto n = paper_numbers_for(parse_policy_spec(p.label))) ref = cell("%.1f", n->discounted);
     const double o = oracle ? oracle->metric("discounted_return").mean : 0.0;
-    rows.push_back({p.label, cell("%.1f +- %.1f", d.mean, d.se_task), ref, o > 0 ? cell("%.3f", d.mean / o) : "",
+    rows.push_back({p.label, cell("%.1f +- %.1f", d.mean, d.reported_se()), ref, o > 0 ? cell("%.3f", d.mean / o) : "",
                     cell("%.3f", p.metric("return_over_max").mean), cell("%.3f", p.metric("best_arm_frac_last100").mean),
                     cell("%.3f/%.3f", p.metric("query_frac").mean, p.metric("query_frac_first100").mean), split});
   }
@@ -43,7 +43,7 @@ void print_summary_table(std::ostream& out, const ExperimentSummary& s, const Sc
   const bool paper = paper_figures_apply(sc, s.tasks, s.steps);
   const std::size_t runs = s.policies.empty() || s.tasks.empty() ? 0 : s.policies[0].episodes / s.tasks.size();
   out << "scenario " << sc.name << ": " << s.tasks.size() << " tasks x " << runs << " runs x " << s.steps
-      << " steps; discounted return mean +- SE over task means" << (paper ? "; paper: PROTOCOL.md section 3" : "")
+      << " steps; discounted return mean +- " << reported_se_name(s.tasks.size()) << (paper ? "; paper: PROTOCOL.md section 3" : "")
       << "\n\n";
   render_table(out, table_rows(s, paper), f);
   const char* bullet = f == TableFormat::Markdown ? "- " : "  ";

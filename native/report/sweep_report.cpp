@@ -31,7 +31,7 @@ nlohmann::ordered_json sweep_json(const CostSweep& w) {
       const PolicySummary* ps = s.find(p);
       const Stat& d = ps->metric("discounted_return");
       row["discounted_return"].push_back(d.mean);
-      row["se"].push_back(d.se_task);
+      row["se"].push_back(d.reported_se());
       row["queries_per_episode"].push_back(ps->metric("query_frac").mean * static_cast<double>(s.steps));
       row["best_arm_frac"].push_back(ps->metric("best_arm_frac").mean);
       row["teacher_share"].push_back(ps->teacher_share);
@@ -45,7 +45,8 @@ nlohmann::ordered_json sweep_json(const CostSweep& w) {
 void print_sweep_table(std::ostream& out, const CostSweep& w) {
   out << "Cost sweep on " << w.scenario->name << ": teacher costs";
   for (double c : w.base_costs) out << " " << c;
-  out << " times the multiplier; mean discounted return +- SE over tasks, and queries per episode\n\n";
+  const std::size_t tasks = w.summaries.empty() ? 0 : w.summaries.front().tasks.size();
+  out << " times the multiplier; mean discounted return +- " << reported_se_name(tasks) << ", and queries per episode\n\n";
   TableRows rows(1, {"policy"});
   for (double m : w.multipliers) rows[0].push_back(multiplier_label(m));
   for (const auto& p : w.policies) {
@@ -53,7 +54,7 @@ void print_sweep_table(std::ostream& out, const CostSweep& w) {
     for (const auto& s : w.summaries) {
       const PolicySummary* ps = s.find(p);
       const Stat& d = ps->metric("discounted_return");
-      rows.back().push_back(cell("%.1f +- %.1f", d.mean, d.se_task) + cell(" (%.1f q)", ps->metric("query_frac").mean * static_cast<double>(s.steps)));
+      rows.back().push_back(cell("%.1f +- %.1f", d.mean, d.reported_se()) + cell(" (%.1f q)", ps->metric("query_frac").mean * static_cast<double>(s.steps)));
     }
   }
   render_table(out, rows, TableFormat::Markdown);

@@ -88,7 +88,7 @@ nlohmann::ordered_json teacher_study_json(const TeacherStudy& study) {
     for (const auto& label : study.policies) {
       const PolicySummary* p = v.summary.find(label);
       const Stat& d = p->metric("discounted_return");
-      nlohmann::ordered_json j{{"discounted_return", d.mean}, {"se", d.se_task}, {"ratio_to_reference", number_or_null(d.mean / reference_return)},
+      nlohmann::ordered_json j{{"discounted_return", d.mean}, {"se", d.reported_se()}, {"ratio_to_reference", number_or_null(d.mean / reference_return)},
                                {"queries_per_episode", p->metric("query_frac").mean * v.summary.steps},
                                {"expert_share", number_or_null(p->teacher_share.empty() || p->metric("query_frac").mean == 0.0 ? std::nan("")
                                                                                                    : p->teacher_share[static_cast<std::size_t>(v.summary.expert_teacher)])},
@@ -122,7 +122,7 @@ void print_teacher_study_table(std::ostream& out, const TeacherStudy& study) {
   const nlohmann::ordered_json doc = teacher_study_json(study);
   out << "Unknown teachers on " << study.scenario->name << ": " << doc["tasks"].get<std::size_t>() << " tasks x " << study.runs << " runs x "
       << doc["steps"].get<int>() << " steps; hidden betas among " << number_list(study.candidates) << "; expert "
-      << doc["expert_teacher"].get<std::string>() << ". Discounted return +- SE over tasks, its share of " << study.reference
+      << doc["expert_teacher"].get<std::string>() << ". Discounted return +- " << reported_se_name(doc["tasks"].get<std::size_t>()) << ", its share of " << study.reference
       << "'s with betas known and profile questions, queries per episode, and the expert's share of them (all; after step 100)\n\n";
   TableRows rows(1, {"policy"});
   for (const auto& v : study.variants) rows[0].push_back(v.name);

@@ -139,8 +139,8 @@
     $('#report-meta').textContent = `Teacher costs ${s.base_costs.join(', ')} (${s.teachers.join(', ')}) times each multiplier; ` +
       `${tasks} task${tasks === 1 ? '' : 's'} x ${s.runs ?? '?'} runs x ${s.steps ?? '?'} steps per multiplier${s.hublab_version ? `, hublab ${s.hublab_version}` : ''}. From ${source}.`;
     $('#report-smooth').parentElement.hidden = true;  // no per-step rates here
-    table(`Mean discounted return${tasks > 1 ? ' +- SE over task means' : ''}, by cost multiplier`, ['policy', ...x.map((m) => `x${m}`)],
-      names.map((p) => [p, ...x.map((_, i) => `${num(s.policies[p].discounted_return[i], 1)}${tasks > 1 ? ` +- ${num(s.policies[p].se[i], 1)}` : ''}`)]));
+    table(`Mean discounted return +- ${tasks > 1 ? 'SE over task means' : 'SE over runs (one task)'}, by cost multiplier`, ['policy', ...x.map((m) => `x${m}`)],
+      names.map((p) => [p, ...x.map((_, i) => `${num(s.policies[p].discounted_return[i], 1)} +- ${num(s.policies[p].se[i], 1)}`)]));
     table('Queries per episode, by cost multiplier', ['policy', ...x.map((m) => `x${m}`)],
       names.map((p) => [p, ...x.map((_, i) => num(s.policies[p].queries_per_episode[i], 1))]));
     linePlot(figure('Discounted return against the cost multiplier', 'plot-sweep-return'), x,
@@ -168,7 +168,7 @@
       `hidden betas among ${s.candidates.join(', ')}; the expert is ${s.expert_teacher}${s.hublab_version ? `; hublab ${s.hublab_version}` : ''}. From ${source}.`;
     $('#report-smooth').parentElement.hidden = true;
     const head = ['policy', ...variants.map((v) => v.name)];
-    table(`Mean discounted return +- SE over task means, and its share of ${s.reference}'s with betas known and questions drawn`, head,
+    table(`Mean discounted return +- ${s.tasks > 1 ? 'SE over task means' : 'SE over runs (one task)'}, and its share of ${s.reference}'s with betas known and questions drawn`, head,
       names.map((p) => [p, ...variants.map((v) => {
         const x = v.policies[p];
         return `${num(x.discounted_return, 1)} +- ${num(x.se, 1)}${x.ratio_to_reference === null ? '' : ` (${num(x.ratio_to_reference)})`}`;
@@ -257,9 +257,10 @@
       `${s.hublab_version ? `, hublab ${s.hublab_version}` : ''}. From ${source}. ${curvesInWords(s)}`;
     const teachers = s.step_codes.filter((c) => c.startsWith('ask ')).map((c) => c.slice(4));
     const m = (p, key) => s.policies[p].metrics[key] ?? {};
-    table('Per policy: mean discounted return +- SE over task means (and the other metrics of the paper\'s Table 1)',
+    table(`Per policy: mean discounted return +- ${tasks > 1 ? 'SE over task means' : 'SE over runs (one task)'} (and the other metrics of the paper's Table 1)`,
       ['policy', 'discounted', '/oracle', 'ret/max', 'best arm, last 100', 'queries', 'queries, first 100', 'utility L2', 'arm value L2'],
-      names.map((p) => [p, `${num(m(p, 'discounted_return').mean, 1)}${m(p, 'discounted_return').n_tasks > 1 ? ` +- ${num(m(p, 'discounted_return').se_task, 1)}` : ''}`,
+      // +- the SE over task means, or with one task the SE over its runs (as the CLI's tables).
+      names.map((p) => [p, `${num(m(p, 'discounted_return').mean, 1)} +- ${num(m(p, 'discounted_return').n_tasks > 1 ? m(p, 'discounted_return').se_task : m(p, 'discounted_return').se_episode, 1)}`,
         oracle ? num(m(p, 'discounted_return').mean / oracle) : '', num(m(p, 'return_over_max').mean), num(m(p, 'best_arm_frac_last100').mean),
         num(m(p, 'query_frac').mean), num(m(p, 'query_frac_first100').mean), num(m(p, 'utility_l2').mean), num(m(p, 'arm_value_l2').mean)]));
     table('Teacher split: share of each policy\'s queries that went to each teacher (%), and what its queries cost per episode', ['policy', ...teachers, 'query cost'],
