@@ -26,7 +26,9 @@ async function checkReport(page, summary) {
   const rows = await page.$$eval('#report-tables > :first-child tbody tr', (r) => r.map((tr) => [...tr.children].map((c) => c.textContent)));
   assert.deepEqual(rows.map((r) => r[0]), summary.config.policies, 'one row per policy, in the experiment\'s order');
   const myopic = summary.policies.myopic.metrics.discounted_return;
-  assert.equal(rows[0][1], myopic.mean.toFixed(1), 'one task: the mean alone, no SE');
+  // One task: the SE over its runs (the SE over task means would be 0), and the caption says so.
+  assert.equal(rows[0][1], `${myopic.mean.toFixed(1)} +- ${myopic.se_episode.toFixed(1)}`, 'one task: +- the SE over its runs');
+  assert.match(await page.locator('#report-tables > :first-child .hx-table-caption').textContent(), /SE over runs \(one task\)/);
   assert.ok(await page.$$eval('#report-figures canvas', (c) => c.length) >= 5, 'return, best arm, queries, teachers, L2');
   // Plain words, not the summary's field names; bars measured from zero.
   assert.doesNotMatch(await page.locator('#report-meta').textContent(), /curve_bin|curve_t|discounted_cumulative/);

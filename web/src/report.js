@@ -207,7 +207,7 @@
       // The world (drawn per run, or the notebook's one world) and the comparison (per teacher, or sorted as the notebook did).
       s.settings.map((r) => [r.betas.join(', '), `${Array.isArray(r.world) ? `u = ${r.world.join(', ')}` : 'drawn'} / ${r.comparison ?? 'teacher by teacher'}`,
         String(r.steps), String(r.runs), me(r.paper_scaled_mse), me(r.posterior_scaled_mse_same_runs),
-        me(r.posterior_absolute_mse ?? { mean: NaN, se: NaN }), String(r.paper_undefined_runs ?? 0)]));
+        me(r.posterior_absolute_mse ?? { mean: NaN, se: NaN }), String(r.paper_undefined_runs ?? 0)]), 2);
     // One figure per beta setting: error against steps (a bar pair where there is one step count).
     const groups = new Map();
     for (const r of s.settings) {
