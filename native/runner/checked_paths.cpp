@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include "scenario/scenario_error.h"
+#include "scenario/validate.h"
 
 namespace hublab::cli {
 namespace {
@@ -41,8 +42,6 @@ Found stat_followed(const std::string& path, struct stat& st, std::string& why) 
   return Found::Broken;
 }
 
-std::string size_text(std::uintmax_t bytes) { return std::to_string(bytes >> 20) + " MiB"; }
-
 }  // namespace
 
 void require_regular_input(const std::string& path, const std::string& field, std::uintmax_t max_bytes) {
@@ -53,8 +52,8 @@ void require_regular_input(const std::string& path, const std::string& field, st
   if (found == Found::Broken) throw ScenarioError(field, "cannot read " + quoted(path) + ": it " + why);
   if (!S_ISREG(st.st_mode)) throw ScenarioError(field, quoted(path) + " is " + kind_of(st.st_mode) + ", not a regular file");
   if (static_cast<std::uintmax_t>(st.st_size) > max_bytes)
-    throw ScenarioError(field, quoted(path) + " is " + size_text(static_cast<std::uintmax_t>(st.st_size)) + ", larger than the " +
-                                   size_text(max_bytes) + " such a file may be");
+    throw ScenarioError(field, quoted(path) + " is " + human_bytes(static_cast<double>(st.st_size)) + ", larger than the " +
+                                   human_bytes(static_cast<double>(max_bytes)) + " such a file may be");
 }
 
 std::string read_regular_file(const std::string& path, const std::string& field, std::uintmax_t max_bytes) {

@@ -46,9 +46,7 @@ ResultsContents read_results(const std::string& path) {
           throw ScenarioError("record", "a second record of policy " + r.policy + ", task " + r.task + ", run " + std::to_string(r.run) +
                                             " (one episode, one record: remove the copy, or start over with --force)");
       }
-    } catch (const ScenarioError& e) {
-      throw ScenarioError(where, e.what());
-    } catch (const std::exception& e) {  // the library's own (a header's types)
+    } catch (const std::exception& e) {  // ours (field: reason) and the JSON library's (a header's types)
       throw ScenarioError(where, e.what());
     }
     offset += line.size() + 1;
