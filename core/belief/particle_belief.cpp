@@ -5,6 +5,7 @@
 
 #include "belief/product_belief.h"
 #include "random/cumulative_draw.h"
+#include "random/guided_cumulative.h"
 
 namespace hublab {
 namespace {
@@ -49,17 +50,19 @@ double ParticleBelief::likelihood(std::size_t i, int action, const Observation& 
 
 void ParticleBelief::update(int action, const Observation& obs) {
   const std::size_t n = utility_.size(), k = static_cast<std::size_t>(arms_per_state_);
-  cdf_.resize(n);
-  double total = 0.0;
-  for (std::size_t i = 0; i < n; ++i) cdf_[i] = total += likelihood(i, action, obs);
-  if (!(total > 0.0)) {
+  likelihoods_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) likelihoods_[i] = likelihood(i, action, obs);
+  // As many draws as particles from one table: a guided one finds each in
+  // about one probe, with draw_cumulative's index for the same uniform draw.
+  table_.assign(likelihoods_);
+  if (!(table_.cdf().back() > 0.0)) {
     ++collapses_;
     return;
   }
   next_utility_.resize(n);
   next_arms_.resize(n * k);
   for (std::size_t j = 0; j < n; ++j) {
-    const std::size_t i = draw_cumulative(cdf_.data(), n, rng_);
+    const std::size_t i = table_.draw(rng_);
     next_utility_[j] = utility_[i];
     std::copy_n(arms_.begin() + static_cast<std::ptrdiff_t>(i * k), k, next_arms_.begin() + static_cast<std::ptrdiff_t>(j * k));
   }

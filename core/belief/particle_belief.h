@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "model/hub_model.h"
+#include "random/guided_cumulative.h"
 #include "random/rng.h"
 
 namespace hublab {
@@ -47,7 +48,8 @@ class ParticleBelief {
   Rng rng_;
   std::vector<std::uint32_t> utility_, arms_;
   std::vector<std::uint32_t> next_utility_, next_arms_;  // resampling scratch
-  std::vector<double> cdf_;
+  std::vector<double> likelihoods_;  // the step's, per particle
+  GuidedCumulative table_;            // their running sum, for the resampling draws
   int collapses_ = 0;
 };
 
