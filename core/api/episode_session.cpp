@@ -30,7 +30,7 @@ EpisodeSession::EpisodeSession(const EpisodeRequest& request) {
 
 void EpisodeSession::remember(const StepTrace* s) {
   const PolicyInsight insight = episode_->inspect();
-  const BeliefSummary belief = summarize_belief(episode_->belief());
+  const BeliefSummary belief = summarize_belief(episode_->belief(), layout_->value_order());
   layout_->fill(StepView{*episode_, s, belief, insight}, row_);
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     const auto from = row_.begin() + static_cast<std::ptrdiff_t>(layout_->offset(i));

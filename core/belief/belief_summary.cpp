@@ -5,7 +5,7 @@
 
 namespace hublab {
 
-BeliefSummary summarize_belief(const ProductBelief& b) {
+BeliefSummary summarize_belief(const ProductBelief& b, const ValueOrder* order) {
   const auto& grid = b.model().grid();
   BeliefSummary s;
   s.entropy = b.entropy();
@@ -25,7 +25,7 @@ BeliefSummary summarize_belief(const ProductBelief& b) {
     s.arm_value_mean[k] = b.arm_value_mean(k);
     s.arm_value_sd[k] = b.arm_value_sd(k);
   }
-  s.arm_best_probability = b.best_arm_probabilities();
+  s.arm_best_probability = b.best_arm_probabilities(order);
   return s;
 }
 

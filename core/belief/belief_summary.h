@@ -21,6 +21,7 @@ struct BeliefSummary {
   Eigen::VectorXd arm_best_probability; // per arm: ProductBelief::best_arm_probabilities
 };
 
-BeliefSummary summarize_belief(const ProductBelief& belief);
+// `order`: the grid's ValueOrder if the caller keeps one (the same numbers, faster).
+BeliefSummary summarize_belief(const ProductBelief& belief, const ValueOrder* order = nullptr);
 
 }  // namespace hublab

@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include <cmath>
+#include <cstdint>
+#include <span>
 #include <stdexcept>
 
 namespace hublab {
@@ -159,96 +161,177 @@ double ProductBelief::arm_value_sd(int arm) const {
 
 namespace {
 
-// For each utility hypothesis u of positive weight: visit(u, values, order)
-// with the candidate distributions' values under u and their order,
-// ascending. Under one u the arms' values are independent draws from these
-// values (each arm by its own weights): the sweeps below rest on that.
-template <class Visit>
-void for_each_sorted_values(const HypothesisGrid& grid, const Eigen::VectorXd& utility, Visit&& visit) {
-  const auto nd = static_cast<Eigen::Index>(grid.num_distributions());
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(nd));
-  Eigen::VectorXd values(nd);
-  for (Eigen::Index u = 0; u < utility.size(); ++u) {
-    if (utility[u] == 0.0) continue;
-    values.noalias() = grid.distributions() * grid.utilities().row(u).transpose();
-    for (Eigen::Index d = 0; d < nd; ++d) order[static_cast<std::size_t>(d)] = d;
-    std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return values[a] < values[b]; });
-    visit(u, values, order);
+// The sweep of best_arm_probabilities for one utility vector at a time, with
+// its scratch. Under one vector the arms' values are independent draws from
+// the candidates' values, each arm by its own weights: going up the sorted
+// values, `below` holds each arm's chance of a value under the current group,
+// and an arm is best at the group's value with the chance that it takes it,
+// every other arm is below it or ties, shared among the ties.
+class BestArmSweep {
+ public:
+  explicit BestArmSweep(const std::vector<Eigen::VectorXd>& arms, std::size_t distributions) : arms_(arms.size()) {
+    weights_.resize(static_cast<Eigen::Index>(distributions), static_cast<Eigen::Index>(arms_));
+    for (std::size_t k = 0; k < arms_; ++k) weights_.col(static_cast<Eigen::Index>(k)) = arms[k];
+    for (auto* v : {&below_, &equal_, &reciprocal_, &scale_, &inverse_, &carry_, &share_}) v->resize(arms_);
+    poly_.resize(arms_ + 1);
+    for (std::size_t i = 0; i < arms_; ++i) reciprocal_[i] = 1.0 / static_cast<double>(i + 1);
+    forward_.reserve(arms_);
+    backward_.reserve(arms_);
   }
-}
+
+  // Adds `weight` times each arm's chance of being best under one utility
+  // vector, given its distributions in ascending value (`order`) cut into
+  // tie groups of `sizes`, to `out`.
+  template <class Index, class Size>
+  void add(std::span<const Index> order, std::span<const Size> sizes, double weight, Eigen::VectorXd& out) {
+    std::fill(below_.begin(), below_.end(), 0.0);
+    std::size_t g = 0;
+    for (const Size size : sizes) {
+      const std::size_t end = g + size;
+      std::fill(equal_.begin(), equal_.end(), 0.0);
+      for (std::size_t i = g; i < end; ++i) {
+        const double* row = weights_.row(static_cast<Eigen::Index>(order[i])).data();
+        for (std::size_t k = 0; k < arms_; ++k) equal_[k] += row[k];
+      }
+      add_group(weight, out);
+      for (std::size_t k = 0; k < arms_; ++k) below_[k] += equal_[k];
+      g = end;
+    }
+  }
+
+ private:
+  void add_group(double weight, Eigen::VectorXd& out) {
+    // An arm is active when it can take the group's value (equal > 0). Only
+    // active arms gain, and an inactive arm that cannot be below the value
+    // either leaves no chance of any arm being best here.
+    bool any_active = false;
+    for (std::size_t k = 0; k < arms_; ++k) {
+      if (equal_[k] == 0.0 && below_[k] == 0.0) return;
+      any_active = any_active || equal_[k] != 0.0;
+    }
+    if (!any_active) return;
+    // poly(x) = prod_j (below_j + equal_j x): coefficient i is the chance that
+    // i arms tie at this value and every other arm is below it. Its degree is
+    // the count of active arms (the coefficients above it stay 0).
+    std::fill(poly_.begin(), poly_.end(), 0.0);
+    poly_[0] = 1.0;
+    std::size_t degree = 0;
+    for (std::size_t j = 0; j < arms_; ++j) {
+      const double l = below_[j], e = equal_[j];
+      if (e != 0.0) {
+        for (std::size_t i = degree + 1; i >= 1; --i) poly_[i] = poly_[i] * l + poly_[i - 1] * e;
+        ++degree;
+      } else {
+        for (std::size_t i = 1; i <= degree; ++i) poly_[i] *= l;
+      }
+      poly_[0] *= l;
+    }
+    // Each active arm's share: the others' polynomial q = poly / (l + e x),
+    // of degree `degree` - 1, divided in the stable direction (from the low
+    // coefficients when l >= e, else from the high ones), and then
+    // E[1 / (1 + ties among the others)] = sum_i q_i / (i + 1). The arms'
+    // divisions are independent chains, run side by side.
+    forward_.clear();
+    backward_.clear();
+    for (std::size_t k = 0; k < arms_; ++k)
+      if (equal_[k] != 0.0) (below_[k] >= equal_[k] ? forward_ : backward_).push_back(k);
+    divide(forward_, below_, equal_, degree, false);
+    for (std::size_t f = 0; f < forward_.size(); ++f) out[static_cast<Eigen::Index>(forward_[f])] += weight * equal_[forward_[f]] * share_[f];
+    divide(backward_, equal_, below_, degree, true);
+    for (std::size_t b = 0; b < backward_.size(); ++b) out[static_cast<Eigen::Index>(backward_[b])] += weight * equal_[backward_[b]] * share_[b];
+  }
+
+  // share_[a] for arms[a]: q_i = (p_i - other * q_(i-1)) / by, from the low end
+  // (p_0 first) or, `from_top`, q_(i-1) = (p_i - other * q_i) / by from p_degree down.
+  void divide(const std::vector<std::size_t>& arms, const std::vector<double>& by, const std::vector<double>& other, std::size_t degree,
+              bool from_top) {
+    const std::size_t n = arms.size();
+    for (std::size_t a = 0; a < n; ++a) {
+      scale_[a] = other[arms[a]];
+      inverse_[a] = 1.0 / by[arms[a]];
+      carry_[a] = share_[a] = 0.0;
+    }
+    for (std::size_t step = 0; step < degree; ++step) {
+      const std::size_t i = from_top ? degree - 1 - step : step;  // the coefficient of q formed
+      const double p = poly_[from_top ? i + 1 : i], r = reciprocal_[i];
+      for (std::size_t a = 0; a < n; ++a) {
+        const double q = (p - scale_[a] * carry_[a]) * inverse_[a];
+        share_[a] += q * r;
+        carry_[a] = q;
+      }
+    }
+  }
+
+  std::size_t arms_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weights_;  // [distribution][arm]
+  std::vector<double> below_, equal_, poly_, reciprocal_;
+  std::vector<double> scale_, inverse_, carry_, share_;  // per arm being divided out
+  std::vector<std::size_t> forward_, backward_;          // the active arms, by the division's direction
+};
 
 }  // namespace
 
-Eigen::VectorXd ProductBelief::best_arm_probabilities() const {
-  const int k_arms = model_->grid().num_arms();
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(k_arms);
-  std::vector<double> below(static_cast<std::size_t>(k_arms)), equal(static_cast<std::size_t>(k_arms));
-  std::vector<double> poly(static_cast<std::size_t>(k_arms) + 1), quotient(static_cast<std::size_t>(k_arms));
-  for_each_sorted_values(model_->grid(), utility_, [&](Eigen::Index u, const Eigen::VectorXd& values, const std::vector<Eigen::Index>& order) {
-    std::fill(below.begin(), below.end(), 0.0);
-    for (std::size_t g = 0; g < order.size();) {
-      // One group of tied values: [g, end).
-      std::size_t end = g + 1;
-      const double v0 = values[order[g]];
-      while (end < order.size() && values[order[end]] - v0 <= kValueTieTolerance * (1.0 + std::abs(v0))) ++end;
-      for (int k = 0; k < k_arms; ++k) {
-        double e = 0.0;
-        for (std::size_t i = g; i < end; ++i) e += arms_[static_cast<std::size_t>(k)][order[i]];
-        equal[static_cast<std::size_t>(k)] = e;
-      }
-      // poly(x) = prod_j (below_j + equal_j x): coefficient i is the chance
-      // that i arms tie at this value and every other arm is below it.
-      std::fill(poly.begin(), poly.end(), 0.0);
-      poly[0] = 1.0;
-      for (int j = 0; j < k_arms; ++j) {
-        const double l = below[static_cast<std::size_t>(j)], e = equal[static_cast<std::size_t>(j)];
-        for (int i = j + 1; i >= 1; --i) poly[static_cast<std::size_t>(i)] = poly[static_cast<std::size_t>(i)] * l + poly[static_cast<std::size_t>(i - 1)] * e;
-        poly[0] *= l;
-      }
-      for (int k = 0; k < k_arms; ++k) {
-        const double l = below[static_cast<std::size_t>(k)], e = equal[static_cast<std::size_t>(k)];
-        if (e == 0.0) continue;
-        // The others' polynomial, poly / (l + e x), divided in the stable direction.
-        if (l >= e) {
-          double carry = 0.0;
-          for (int i = 0; i < k_arms; ++i) {
-            quotient[static_cast<std::size_t>(i)] = (poly[static_cast<std::size_t>(i)] - e * carry) / l;
-            carry = quotient[static_cast<std::size_t>(i)];
-          }
-        } else {
-          double carry = 0.0;
-          for (int i = k_arms; i >= 1; --i) {
-            quotient[static_cast<std::size_t>(i - 1)] = (poly[static_cast<std::size_t>(i)] - l * carry) / e;
-            carry = quotient[static_cast<std::size_t>(i - 1)];
-          }
-        }
-        // E[1 / (1 + ties among the others)] = sum_i q_i / (i + 1).
-        double share = 0.0;
-        for (int i = 0; i < k_arms; ++i) share += quotient[static_cast<std::size_t>(i)] / (i + 1);
-        out[k] += utility_[u] * e * share;
-      }
-      for (int k = 0; k < k_arms; ++k) below[static_cast<std::size_t>(k)] += equal[static_cast<std::size_t>(k)];
-      g = end;
+Eigen::VectorXd ProductBelief::plain_utility_weights() const {
+  const std::size_t plain = model_->grid().num_plain_utility_vectors();
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(plain));
+  for (Eigen::Index h = 0; h < utility_.size(); ++h) w[static_cast<Eigen::Index>(static_cast<std::size_t>(h) % plain)] += utility_[h];
+  return w;
+}
+
+Eigen::VectorXd ProductBelief::best_arm_probabilities(const ValueOrder* cache) const {
+  const HypothesisGrid& grid = model_->grid();
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(grid.num_arms());
+  BestArmSweep sweep(arms_, grid.num_distributions());
+  // The chance depends on a hypothesis only through its utility vector.
+  const Eigen::VectorXd w = grid.has_unknown_betas() ? plain_utility_weights() : utility_;
+  Eigen::VectorXd values;
+  std::vector<std::uint32_t> order, sizes;
+  for (Eigen::Index p = 0; p < w.size(); ++p) {
+    if (w[p] == 0.0) continue;
+    const auto plain = static_cast<std::size_t>(p);
+    if (cache) {
+      sweep.add(cache->order(plain), cache->group_sizes(plain), w[p], out);
+    } else {
+      sort_into_tie_groups(grid, plain, values, order, sizes);
+      sweep.add(std::span<const std::uint32_t>(order), std::span<const std::uint32_t>(sizes), w[p], out);
     }
-  });
+  }
   return out;
 }
 
-double ProductBelief::expected_best_value() const {
-  std::vector<double> below(static_cast<std::size_t>(model_->grid().num_arms()));
+double ProductBelief::expected_best_value(const ValueOrder* cache) const {
+  const HypothesisGrid& grid = model_->grid();
+  std::vector<double> below(static_cast<std::size_t>(grid.num_arms()));
+  const Eigen::VectorXd w = grid.has_unknown_betas() ? plain_utility_weights() : utility_;
+  Eigen::VectorXd values;
+  std::vector<std::uint32_t> order, sizes;
   double total = 0.0;
-  for_each_sorted_values(model_->grid(), utility_, [&](Eigen::Index u, const Eigen::VectorXd& values, const std::vector<Eigen::Index>& order) {
+  const auto sweep = [&](std::size_t plain, auto order, auto sizes) {
     std::fill(below.begin(), below.end(), 0.0);
-    double cdf_before = 0.0, mean = 0.0;  // P(max <= the last value passed), and E[max] so far
-    for (Eigen::Index d : order) {
-      for (std::size_t k = 0; k < below.size(); ++k) below[k] += arms_[k][d];
+    const auto u = grid.utilities().row(static_cast<Eigen::Index>(plain));
+    double cdf_before = 0.0, mean = 0.0;  // P(max <= the last group's value), and E[max] so far
+    std::size_t g = 0;
+    for (const auto size : sizes) {
+      for (std::size_t i = g; i < g + size; ++i)
+        for (std::size_t k = 0; k < below.size(); ++k) below[k] += arms_[k][static_cast<Eigen::Index>(order[i])];
       double cdf = 1.0;
       for (double b : below) cdf *= b;
-      mean += values[d] * (cdf - cdf_before);
+      mean += grid.distributions().row(static_cast<Eigen::Index>(order[g])).dot(u) * (cdf - cdf_before);
       cdf_before = cdf;
+      g += size;
     }
-    total += utility_[u] * mean;
-  });
+    return mean;
+  };
+  for (Eigen::Index p = 0; p < w.size(); ++p) {
+    if (w[p] == 0.0) continue;
+    const auto plain = static_cast<std::size_t>(p);
+    if (cache) {
+      total += w[p] * sweep(plain, cache->order(plain), cache->group_sizes(plain));
+    } else {
+      sort_into_tie_groups(grid, plain, values, order, sizes);
+      total += w[p] * sweep(plain, std::span<const std::uint32_t>(order), std::span<const std::uint32_t>(sizes));
+    }
+  }
   return total;
 }
 

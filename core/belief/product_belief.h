@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "belief/value_order.h"
 #include "model/hub_model.h"
 #include "random/rng.h"
 
@@ -67,20 +68,26 @@ class ProductBelief {
   // (arms of equal value, within kValueTieTolerance relative) share and the
   // probabilities sum to 1. Exact: for each utility vector the arms' values
   // are independent, and the tie count's generating function is a product of
-  // one linear factor per arm. Time |U| * D * (log D + K^2).
-  Eigen::VectorXd best_arm_probabilities() const;
-  static constexpr double kValueTieTolerance = 1e-9;
-  // The inner steps of one best_arm_probabilities(): |U| * D * K^2 (the log D
+  // one linear factor per arm. Time |U| * D * (log D + K) plus K^2 per group
+  // of tied values, |U| counting utility vectors (hypotheses that differ
+  // only in betas are summed first). `order`, the grid's ValueOrder, saves
+  // the sort (the same result, bit for bit); null: sorted here.
+  Eigen::VectorXd best_arm_probabilities(const ValueOrder* order = nullptr) const;
+  static constexpr double kValueTieTolerance = hublab::kValueTieTolerance;
+  // The inner steps of one best_arm_probabilities(): |U| * D * K^2 at most (the log D
   // sort aside); about 1.5 ns each natively (K = 10,000 arms, |U| = 8, D = 3: 7.5 s).
   static double best_arm_probabilities_work(const HypothesisGrid& grid) {
     const double k = grid.num_arms();
-    return static_cast<double>(grid.num_utility_vectors()) * static_cast<double>(grid.num_distributions()) * k * k;
+    return static_cast<double>(grid.num_plain_utility_vectors()) * static_cast<double>(grid.num_distributions()) * k * k;
   }
+  // Each utility vector's posterior probability (summed over the betas of hypotheses that share it).
+  Eigen::VectorXd plain_utility_weights() const;
   // E[max_k v_k]: the posterior mean of the best arm's value (what an agent
   // that knew the state would earn per step). Exact: for each utility vector
   // the arms' values are independent, so P(max <= x) = prod_k P(v_k <= x).
-  // Time |U| * D * (log D + K).
-  double expected_best_value() const;
+  // Time |U| * D * (log D + K), |U| counting utility vectors; `order` as for
+  // best_arm_probabilities.
+  double expected_best_value(const ValueOrder* order = nullptr) const;
 
   // Joint probability of one grid state.
   double probability(const HubState& s) const;

@@ -1,6 +1,7 @@
 #include "experiment/open_episode.h"
 
 #include "experiment/run_memory.h"
+#include "experiment/series.h"
 #include "scenario/scenario_error.h"
 #include "scenario/task_select.h"
 
@@ -25,7 +26,8 @@ OpenedEpisode open_episode(const EpisodeRequest& r) {
   const PolicyFactory factory(parse_policy_spec(r.policy), r.scenario);
   const Task task = task_of(r);
   const int steps = r.steps > 0 ? r.steps : r.scenario.steps;
-  check_run_memory(r.scenario, {&factory}, steps, 1, 0, r.limits);
+  // Every front end that opens an episode records its steps through a SeriesLayout.
+  check_run_memory(r.scenario, {&factory}, steps, 1, 0, r.limits, SeriesLayout::memory_bytes(grid_counts(r.scenario)));
   OpenedEpisode out;
   out.model = std::make_shared<const HubModel>(r.scenario, factory.selection());
   out.episode = std::make_unique<Episode>(out.model, factory, task, r.seed, r.run, steps, r.clock);

@@ -20,7 +20,7 @@ std::pair<double, const PolicyFactory*> most_demanding(const std::vector<const P
 }  // namespace
 
 double run_memory_bytes(const Scenario& sc, const std::vector<const PolicyFactory*>& policies, int steps, int concurrent,
-                        double stored_records) {
+                        double stored_records, double front_end_bytes) {
   const GridCounts g = grid_counts(sc);
   const double episode = episode_belief_bytes(g.utility_vectors, g.distributions, g.items, g.arms) +
                          most_demanding(policies, steps).first +
@@ -28,13 +28,13 @@ double run_memory_bytes(const Scenario& sc, const std::vector<const PolicyFactor
   // belief_memory_bytes already holds one episode's belief.
   // A stored record: its step codes and the policy's final estimates.
   const double record = 4.0 * steps + 8.0 * (g.items + g.arms) + 256.0;
-  return belief_memory_bytes(sc) + std::max(concurrent, 1) * episode + stored_records * record -
+  return belief_memory_bytes(sc) + front_end_bytes + std::max(concurrent, 1) * episode + stored_records * record -
          episode_belief_bytes(g.utility_vectors, g.distributions, g.items, g.arms);
 }
 
 void check_run_memory(const Scenario& sc, const std::vector<const PolicyFactory*>& policies, int steps, int concurrent,
-                      double stored_records, const ValidationLimits& limits) {
-  const double bytes = run_memory_bytes(sc, policies, steps, concurrent, stored_records);
+                      double stored_records, const ValidationLimits& limits, double front_end_bytes) {
+  const double bytes = run_memory_bytes(sc, policies, steps, concurrent, stored_records, front_end_bytes);
   if (bytes <= static_cast<double>(limits.memory_bytes)) return;
   const auto [policy_bytes, policy] = most_demanding(policies, steps);
   std::string what = "the run needs about " + human_bytes(bytes);

@@ -22,12 +22,14 @@ namespace hublab {
 // Bytes for `concurrent` episodes of `steps` steps at once, each of the most
 // demanding of `policies`, with `stored_records` finished episodes' records
 // kept for the summary (an experiment keeps them all).
+// `front_end_bytes`: what the caller keeps besides, once (a trace's or session's
+// SeriesLayout::memory_bytes).
 double run_memory_bytes(const Scenario& scenario, const std::vector<const PolicyFactory*>& policies, int steps, int concurrent,
-                        double stored_records = 0);
+                        double stored_records = 0, double front_end_bytes = 0);
 
 // Throws ScenarioError("policy", ...) naming the most demanding policy when
 // run_memory_bytes exceeds the limit (the grid alone was checked on loading).
 void check_run_memory(const Scenario& scenario, const std::vector<const PolicyFactory*>& policies, int steps, int concurrent,
-                      double stored_records, const ValidationLimits& limits);
+                      double stored_records, const ValidationLimits& limits, double front_end_bytes = 0);
 
 }  // namespace hublab

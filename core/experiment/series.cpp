@@ -116,6 +116,8 @@ SeriesLayout::SeriesLayout(const HubModel& model) : model_(model) {
                                     scientific(work) + " inner steps (utility vectors x distributions x arms^2; at most " +
                                     scientific(kMaxSeriesStepWork) + ", about a second); run it as an experiment (hublab experiment: no per-step "
                                     "trace), or with fewer arms or a coarser grid");
+  // Every row sweeps the distributions in each utility vector's value order: sorted once here when it fits.
+  if (ValueOrder::fits(grid, ValueOrder::kDefaultBudgetBytes)) value_order_ = std::make_shared<const ValueOrder>(grid);
   int levels = 0;
   for (int i = 0; i < grid.num_items(); ++i) levels += static_cast<int>(grid.levels(i).size());
   for (const auto& s : kSeries) {
@@ -157,7 +159,7 @@ std::string SeriesLayout::element_name(std::size_t series, int j) const {
 }
 
 void SeriesLayout::fill(const Episode& episode, const StepTrace* step, std::vector<double>& row) const {
-  const BeliefSummary belief = summarize_belief(episode.belief());
+  const BeliefSummary belief = summarize_belief(episode.belief(), value_order_.get());
   const PolicyInsight insight = episode.inspect();
   fill(StepView{episode, step, belief, insight}, row);
 }

@@ -14,6 +14,7 @@
 // Adding a series is one row below and the code that computes it.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -82,6 +83,8 @@ class SeriesLayout {
  public:
   // Throws ScenarioError("arms", ...) when a row's best-arm probabilities would take more than kMaxSeriesStepWork.
   explicit SeriesLayout(const HubModel& model);
+  // The most memory a layout keeps (its ValueOrder), before the model is built.
+  static double memory_bytes(const GridCounts& grid) { return ValueOrder::kept_bytes(grid, ValueOrder::kDefaultBudgetBytes); }
 
   std::size_t size() const { return offsets_.size(); }  // = series_table().size()
   int width(std::size_t series) const { return widths_[series]; }
@@ -93,6 +96,9 @@ class SeriesLayout {
   // A name for element j of a series: the item, arm or teacher, or "item=level".
   std::string element_name(std::size_t series, int j) const;
   const HubModel& model() const { return model_; }
+  // The grid's value order, which the rows' best-arm probabilities sweep (null
+  // when it would take more than ValueOrder::kDefaultBudgetBytes: sorted each row).
+  const ValueOrder* value_order() const { return value_order_.get(); }
 
   // The row of every series after the episode's last step (`step`, null at
   // t = 0): row_width() numbers, each series at its offset.
@@ -109,6 +115,7 @@ class SeriesLayout {
   std::vector<int> widths_;
   std::vector<std::size_t> offsets_;
   std::size_t row_width_ = 0;
+  std::shared_ptr<const ValueOrder> value_order_;  // shared by copies of the layout
 };
 
 }  // namespace hublab

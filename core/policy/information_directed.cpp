@@ -17,10 +17,12 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "belief/history_posteriors.h"
+#include "belief/value_order.h"
 #include "policy/policy.h"
 #include "policy/policy_entry.h"
 #include "random/rng.h"
@@ -57,12 +59,15 @@ std::pair<double, double> best_mix(double da, double db, double ga, double gb) {
 
 class InformationDirectedPolicy : public Policy {
  public:
-  explicit InformationDirectedPolicy(const PolicyContext& ctx) : model_(ctx.model), posteriors_(ctx.model), rng_(ctx.seed) {}
+  explicit InformationDirectedPolicy(const PolicyContext& ctx) : model_(ctx.model), posteriors_(ctx.model), rng_(ctx.seed) {
+    if (ValueOrder::fits(ctx.model.grid(), ValueOrder::kDefaultBudgetBytes)) order_.emplace(ctx.model.grid());
+  }
 
   int act(const ProductBelief& belief) override {
     const int n = model_.num_actions();
-    const double best_value = belief.expected_best_value();
-    const double h_now = entropy(belief.best_arm_probabilities());
+    const ValueOrder* order = order_ ? &*order_ : nullptr;
+    const double best_value = belief.expected_best_value(order);
+    const double h_now = entropy(belief.best_arm_probabilities(order));
     posteriors_.reset(0, belief);
     regret_.assign(static_cast<std::size_t>(n), 0.0);
     gain_.assign(static_cast<std::size_t>(n), 0.0);
@@ -78,7 +83,7 @@ class InformationDirectedPolicy : public Policy {
         if (!(p > 0.0)) continue;
         ProductBelief next = belief;
         next.update(a, o);
-        h_after += p * entropy(next.best_arm_probabilities());
+        h_after += p * entropy(next.best_arm_probabilities(order));
       }
       gain_[static_cast<std::size_t>(a)] = std::max(0.0, h_now - h_after);  // >= 0 up to rounding
     }
@@ -126,6 +131,7 @@ class InformationDirectedPolicy : public Policy {
  private:
   const HubModel& model_;
   HistoryPosteriors posteriors_;  // slot 0 the belief, slot 1 each outcome's posterior in turn (predictive probabilities)
+  std::optional<ValueOrder> order_;  // the best-arm sweeps' sorted values, when within its budget
   Rng rng_;
   std::vector<double> regret_, gain_, probability_;
   std::vector<Observation> outcomes_;
@@ -139,8 +145,11 @@ PolicyEntry ids_policy_entry() {
   return {"ids", "information-directed sampling on the exact belief: the mix of least regret squared per unit of information about the best arm (Russo and Van Roy 2014)",
           [](PolicyOptions&, const Scenario& sc) {
             PolicyRecipe r{[](const PolicyContext& ctx) { return std::make_unique<InformationDirectedPolicy>(ctx); }};
-            // Two posterior slots, and one belief copied per outcome.
-            r.memory_bytes = [g = grid_counts(sc)](int) { return HistoryPosteriors::memory_bytes(g, 2, 0) + 8.0 * (g.utility_vectors + g.arms * g.distributions); };
+            // Two posterior slots, one belief copied per outcome, and the sorted values.
+            r.memory_bytes = [g = grid_counts(sc)](int) {
+              return HistoryPosteriors::memory_bytes(g, 2, 0) + 8.0 * (g.utility_vectors + g.arms * g.distributions) +
+                     ValueOrder::kept_bytes(g, ValueOrder::kDefaultBudgetBytes);
+            };
             return r;
           }};
 }

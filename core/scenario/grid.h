@@ -50,6 +50,9 @@ class HypothesisGrid {
   int num_teachers() const { return static_cast<int>(beta_values_.size()); }
   // The number of utility hypotheses |U|: utility vectors times beta profiles.
   std::size_t num_utility_vectors() const { return static_cast<std::size_t>(utilities_.rows()); }
+  // The number of distinct utility vectors: hypothesis h's is row h mod this one
+  // (the items' levels come first in the mixed radix).
+  std::size_t num_plain_utility_vectors() const { return plain_utility_vectors_; }
   // The number of beta profiles B (1 when every teacher's beta is known).
   std::size_t num_beta_profiles() const { return num_utility_vectors() / plain_utility_vectors_; }
   bool has_unknown_betas() const { return num_beta_profiles() > 1; }

@@ -122,7 +122,8 @@ double beta_profile_count(const std::vector<Teacher>& teachers) {
 
 GridCounts grid_counts(const Scenario& sc) {
   GridCounts g;
-  g.utility_vectors = utility_vector_count(sc.utility_levels) * beta_profile_count(sc.teachers);
+  g.beta_profiles = beta_profile_count(sc.teachers);
+  g.utility_vectors = utility_vector_count(sc.utility_levels) * g.beta_profiles;
   g.distributions = sc.arm_resolution > 0 ? simplex_grid_size(sc.num_items(), sc.arm_resolution) : static_cast<double>(sc.arm_distributions.size());
   g.items = sc.num_items();
   g.arms = sc.num_arms();

@@ -141,6 +141,7 @@ struct GridCounts {
   double utility_vectors = 0, distributions = 0, items = 0, arms = 0, teachers = 0, pairs = 0;
   double max_levels = 0;  // the most utility levels of any item
   double max_beta_candidates = 1;  // the most candidate betas of any teacher (1: known)
+  double beta_profiles = 1;  // combinations of the hidden betas: utility_vectors / beta_profiles are utility vectors proper
   double utility_values = 0;  // distinct values among the items' levels (distinct_utility_values)
 };
 GridCounts grid_counts(const Scenario& scenario);

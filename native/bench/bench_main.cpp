@@ -8,6 +8,7 @@
 #include <string>
 
 #include "belief/product_belief.h"
+#include "belief/value_order.h"
 #include "experiment/episode.h"
 #include "model/environment.h"
 #include "planner/leaf_estimators.h"
@@ -57,6 +58,24 @@ void belief_updates(benchmark::State& state, const Scenario& sc) {
 
 void BM_BeliefUpdatePaper(benchmark::State& state) { belief_updates(state, load_preset("paper-recommendation")); }
 void BM_BeliefUpdateLargeGrid(benchmark::State& state) { belief_updates(state, large_scenario()); }
+
+// One exact best-arm probabilities on the large grid (what every row of a
+// trace computes), after 30 random steps in a fixed world: arg 0 sorts each
+// utility vector's values on the way, arg 1 sweeps a ValueOrder kept (the
+// trace's way; built once, outside the timing).
+void BM_BestArmProbabilitiesLargeGrid(benchmark::State& state) {
+  const Scenario sc = large_scenario();
+  const HubModel m(sc, Selection::Specific);
+  Rng rng(1);
+  ProductBelief b(m);
+  const HubState truth = b.sample(rng);
+  for (int t = 0; t < 30; ++t) {
+    const int a = static_cast<int>(rng.below(static_cast<std::uint64_t>(m.num_actions())));
+    b.update(a, m.sample_observation(truth, a, rng));
+  }
+  const std::unique_ptr<const ValueOrder> order = state.range(0) ? std::make_unique<const ValueOrder>(m.grid()) : nullptr;
+  for (auto _ : state) benchmark::DoNotOptimize(b.best_arm_probabilities(order.get()));
+}
 
 // Whole 1000-step episodes of a baseline on paper task 1217, belief included.
 void episodes(benchmark::State& state, const char* policy) {
@@ -213,6 +232,7 @@ BENCHMARK(BM_AtsPosteriorSearchMidEpisode)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MyopicStep)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BeliefUpdatePaper);
 BENCHMARK(BM_BeliefUpdateLargeGrid);
+BENCHMARK(BM_BestArmProbabilitiesLargeGrid)->Arg(0)->Arg(1)->ArgName("kept_order")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EpisodeRandom)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EpisodeRandomArms)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EpisodeNaive50)->Unit(benchmark::kMicrosecond);

@@ -7,6 +7,7 @@
 #include "cli/validators.h"
 #include "cli/scenario_source.h"
 #include "experiment/run_memory.h"
+#include "experiment/series.h"
 #include "registry/policy_registry.h"
 #include "scenario/grid.h"
 #include "scenario/presets.h"
@@ -91,10 +92,14 @@ void add_list_commands(CLI::App& app, Action& action) {
         for (const auto& p : factories) policies.push_back(&p);
         const int steps = validate_steps > 0 ? validate_steps : sc.steps;
         check_run_memory(sc, policies, steps, validate_jobs, 0, limits_from(validate_limit));
-        // Bytes as an integer too, for scripts (tests/native/cli_test.sh compares them with peak RSS).
+        // Bytes as an integer too, for scripts (tests/native/memory_estimate_test.sh compares them with peak RSS).
         const double bytes = run_memory_bytes(sc, policies, steps, validate_jobs);
         std::cout << "  memory: about " << human_bytes(bytes) << " (" << static_cast<std::uint64_t>(bytes) << " bytes) for " << steps
                   << " steps, " << validate_jobs << " episode(s) at once\n";
+        // A trace (hublab run, a session, the web page) also keeps the grid's sorted values.
+        const double traced = run_memory_bytes(sc, policies, steps, 1, 0, SeriesLayout::memory_bytes(grid_counts(sc)));
+        std::cout << "  traced: about " << human_bytes(traced) << " (" << static_cast<std::uint64_t>(traced)
+                  << " bytes) for one episode with a trace (hublab run)\n";
       }
       return 0;
     };

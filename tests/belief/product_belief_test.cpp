@@ -294,12 +294,20 @@ TEST_CASE("the probability that each arm is best equals brute-force enumeration,
     "grid": {"utility_levels": [[0, 1], [0, 1, 2], [1, 2]], "arm_resolution": 2},
     "truth": {"utility": [1, 0, 2], "arms": [[0.5, 0, 0.5], [0, 1, 0], [1, 0, 0], [0, 0.5, 0.5]]}
   })");
-  for (const Scenario& sc : {four, testing::irregular_scenario()}) {
+  // The same with both teachers' betas hidden: hypotheses that share a utility vector are summed first.
+  const Scenario hidden = parse_scenario(R"({
+    "items": ["a", "b", "c"], "arms": ["w", "x", "y", "z"],
+    "teachers": [{"beta": 1.0, "beta_candidates": [0, 1, 4]}, {"beta": 0.0, "beta_candidates": [0, 1]}],
+    "grid": {"utility_levels": [[0, 1], [0, 1, 2], [1, 2]], "arm_resolution": 2},
+    "truth": {"utility": [1, 0, 2], "arms": [[0.5, 0, 0.5], [0, 1, 0], [1, 0, 0], [0, 0.5, 0.5]]}
+  })");
+  for (const Scenario& sc : {four, hidden, testing::irregular_scenario()}) {
     const HubModel m(sc, Selection::Specific);
     const HubState truth = m.grid().state_of(sc.tasks[0]);
     Environment env(m, truth, 5);
     Rng pick(6);
     ProductBelief b(m);
+    const ValueOrder order(m.grid());
     for (int t = 0; t <= 60; ++t) {
       if (t % 15 == 0) {
         INFO(sc.name << " after " << t << " steps");
@@ -307,6 +315,10 @@ TEST_CASE("the probability that each arm is best equals brute-force enumeration,
         const std::vector<double> want = brute_best_arm(b);
         for (int k = 0; k < m.num_arms(); ++k) CHECK(p[k] == Approx(want[static_cast<std::size_t>(k)]).margin(1e-12));
         CHECK(p.sum() == Approx(1.0).margin(1e-12));
+        // The sorted order kept gives the same numbers bit for bit.
+        const Eigen::VectorXd cached = b.best_arm_probabilities(&order);
+        for (int k = 0; k < m.num_arms(); ++k) CHECK(cached[k] == p[k]);
+        CHECK(b.expected_best_value(&order) == b.expected_best_value());
       }
       const int a = static_cast<int>(pick.below(static_cast<std::uint64_t>(m.num_actions())));
       b.update(a, env.step(a).observation);

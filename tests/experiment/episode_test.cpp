@@ -130,7 +130,7 @@ TEST_CASE("shards partition the plan and configs and records round-trip through 
 }
 
 TEST_CASE("a results record read back is checked, not converted (found by fuzz_results_file)") {
-  const EpisodeRecord good{"random", "figure-1", 0, {0, 1, 2}, 1.5, 2.0, {5.0, 5.0}, {5.0, 5.0}, {}};
+  const EpisodeRecord good{"random", "figure-1", 0, {0, 1, 2}, 1.5, 2.0, {5.0, 5.0}, {5.0, 5.0}, {}, std::nullopt};
   nlohmann::json j = record_to_json(good);
   CHECK(record_to_json(record_from_json(j)) == j);
   j["run"] = 2.2e45;  // a JSON float read as an int was undefined behaviour

@@ -36,13 +36,15 @@ grid tree 5 4 5 3    # 1,024 x 35: a utility factor is 8 KB
 base=$(($(cat rss) * 1024))
 
 # check LABEL MOST "validate arguments" run command...: the estimate vs the run's peak RSS,
-# at most MOST times the peak.
+# at most MOST times the peak; for `hublab run`, validate's estimate of a traced episode.
 check() {
   local label=$1 most=$2 args=$3
   shift 3
   local estimate
   # shellcheck disable=SC2086  # $args is a list of words
-  estimate=$("$hublab" validate $args | sed -n 's/.*(\([0-9]*\) bytes).*/\1/p')
+  local line=memory
+  [ "$2" = run ] && line=traced
+  estimate=$("$hublab" validate $args | sed -n "s/^  $line: .*(\([0-9]*\) bytes).*/\1/p")
   if ! /usr/bin/time -o rss -f "%M" "$@" >/dev/null 2>run.err; then
     fail "$label: the run failed"; cat run.err; return
   fi
