@@ -38,6 +38,8 @@ add_library(hublab_native STATIC
   cli/run_command.cpp
   cli/bench_command.cpp
   cli/experiment_commands.cpp
+  cli/experiment_folder.cpp
+  cli/sweep_commands.cpp
   cli/study_commands.cpp
   cli/report_file.cpp
   runner/results_file.cpp

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   hublab::cli::add_run_command(app, action);
   hublab::cli::add_bench_command(app, action);
   hublab::cli::add_experiment_commands(app, action);
+  hublab::cli::add_sweep_commands(app, action);
   hublab::cli::add_study_commands(app, action);
   try {
     app.parse(argc, argv);

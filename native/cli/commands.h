@@ -16,6 +16,7 @@ void add_list_commands(CLI::App& app, Action& action);        // list, show, val
 void add_run_command(CLI::App& app, Action& action);          // run
 void add_bench_command(CLI::App& app, Action& action);        // bench
 void add_experiment_commands(CLI::App& app, Action& action);  // experiment, merge
+void add_sweep_commands(CLI::App& app, Action& action);       // cost-sweep, covid-sensitivity
 void add_study_commands(CLI::App& app, Action& action);       // rationality, bounds
 
 // --memory-limit, shared by every command that loads a scenario (MiB); its
