@@ -40,18 +40,30 @@ ParticleBelief::ParticleBelief(const HubModel& model, int particles, std::uint64
   }
 }
 
-double ParticleBelief::likelihood(std::size_t i, int action, const Observation& obs) const {
-  // The state-independent factors (the pair's and the teacher's probability) cancel in the resampling.
+void ParticleBelief::likelihoods(int action, const Observation& obs) {
+  // The state-independent factors (the pair's and the teacher's probability)
+  // cancel in the resampling. A likelihood depends on one index of the state
+  // (the pulled arm's distribution, or the utility hypothesis): each value is
+  // computed once per step and looked up per particle.
   const auto& grid = model_.grid();
-  if (model_.is_arm(action)) return grid.distributions()(static_cast<Eigen::Index>(arms(i)[action]), obs.item);
+  const std::size_t n = utility_.size(), k = static_cast<std::size_t>(arms_per_state_);
+  by_index_.clear();
+  likelihoods_.resize(n);
+  if (model_.is_arm(action)) {
+    for (std::size_t d = 0; d < grid.num_distributions(); ++d)
+      by_index_.push_back(grid.distributions()(static_cast<Eigen::Index>(d), obs.item));
+    for (std::size_t i = 0; i < n; ++i) likelihoods_[i] = by_index_[arms_[i * k + static_cast<std::size_t>(action)]];
+    return;
+  }
   const QueryPair& q = model_.scenario().query_profile[static_cast<std::size_t>(obs.pair)];
-  return model_.answers().original_code_probability(utility_[i], obs.teacher, q.first, q.second, obs.label);
+  for (std::size_t h = 0; h < grid.num_utility_vectors(); ++h)
+    by_index_.push_back(model_.answers().original_code_probability(h, obs.teacher, q.first, q.second, obs.label));
+  for (std::size_t i = 0; i < n; ++i) likelihoods_[i] = by_index_[utility_[i]];
 }
 
 void ParticleBelief::update(int action, const Observation& obs) {
   const std::size_t n = utility_.size(), k = static_cast<std::size_t>(arms_per_state_);
-  likelihoods_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) likelihoods_[i] = likelihood(i, action, obs);
+  likelihoods(action, obs);
   // As many draws as particles from one table: a guided one finds each in
   // about one probe, with draw_cumulative's index for the same uniform draw.
   table_.assign(likelihoods_);
@@ -64,7 +76,8 @@ void ParticleBelief::update(int action, const Observation& obs) {
   for (std::size_t j = 0; j < n; ++j) {
     const std::size_t i = table_.draw(rng_);
     next_utility_[j] = utility_[i];
-    std::copy_n(arms_.begin() + static_cast<std::ptrdiff_t>(i * k), k, next_arms_.begin() + static_cast<std::ptrdiff_t>(j * k));
+    // A few indices: a loop, not a call to memmove per particle.
+    for (std::size_t c = 0; c < k; ++c) next_arms_[j * k + c] = arms_[i * k + c];
   }
   utility_.swap(next_utility_);
   arms_.swap(next_arms_);

@@ -41,7 +41,8 @@ class ParticleBelief {
   int collapses() const { return collapses_; }
 
  private:
-  double likelihood(std::size_t i, int action, const Observation& obs) const;
+  // Fills likelihoods_: each particle's likelihood of `obs` after `action`.
+  void likelihoods(int action, const Observation& obs);
 
   const HubModel& model_;
   int arms_per_state_;
@@ -49,6 +50,7 @@ class ParticleBelief {
   std::vector<std::uint32_t> utility_, arms_;
   std::vector<std::uint32_t> next_utility_, next_arms_;  // resampling scratch
   std::vector<double> likelihoods_;  // the step's, per particle
+  std::vector<double> by_index_;     // the step's, per distribution of the pulled arm or per utility hypothesis
   GuidedCumulative table_;            // their running sum, for the resampling draws
   int collapses_ = 0;
 };
