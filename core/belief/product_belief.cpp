@@ -269,6 +269,30 @@ class BestArmSweep {
   std::vector<std::size_t> forward_, backward_;          // the active arms, by the division's direction
 };
 
+// Calls visit(plain, order, sizes, weight) for every utility vector `plain`
+// of positive posterior weight (summed over the betas of the hypotheses that
+// share it): its distributions in ascending value and its tie groups' sizes,
+// from `kept` or sorted here (the same result).
+template <class Visit>
+void for_each_tie_ordered(const ProductBelief& belief, const ValueOrder* kept, Visit&& visit) {
+  const HypothesisGrid& grid = belief.model().grid();
+  Eigen::VectorXd summed;
+  if (grid.has_unknown_betas()) summed = belief.plain_utility_weights();
+  const Eigen::VectorXd& w = grid.has_unknown_betas() ? summed : belief.utility_weights();
+  Eigen::VectorXd values;
+  std::vector<std::uint32_t> order, sizes;
+  for (Eigen::Index p = 0; p < w.size(); ++p) {
+    if (w[p] == 0.0) continue;
+    const auto plain = static_cast<std::size_t>(p);
+    if (kept) {
+      visit(plain, kept->order(plain), kept->group_sizes(plain), w[p]);
+    } else {
+      sort_into_tie_groups(grid, plain, values, order, sizes);
+      visit(plain, std::span<const std::uint32_t>(order), std::span<const std::uint32_t>(sizes), w[p]);
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::VectorXd ProductBelief::plain_utility_weights() const {
@@ -278,60 +302,34 @@ Eigen::VectorXd ProductBelief::plain_utility_weights() const {
   return w;
 }
 
-Eigen::VectorXd ProductBelief::best_arm_probabilities(const ValueOrder* cache) const {
+Eigen::VectorXd ProductBelief::best_arm_probabilities(const ValueOrder* order) const {
   const HypothesisGrid& grid = model_->grid();
   Eigen::VectorXd out = Eigen::VectorXd::Zero(grid.num_arms());
   BestArmSweep sweep(arms_, grid.num_distributions());
-  // The chance depends on a hypothesis only through its utility vector.
-  const Eigen::VectorXd w = grid.has_unknown_betas() ? plain_utility_weights() : utility_;
-  Eigen::VectorXd values;
-  std::vector<std::uint32_t> order, sizes;
-  for (Eigen::Index p = 0; p < w.size(); ++p) {
-    if (w[p] == 0.0) continue;
-    const auto plain = static_cast<std::size_t>(p);
-    if (cache) {
-      sweep.add(cache->order(plain), cache->group_sizes(plain), w[p], out);
-    } else {
-      sort_into_tie_groups(grid, plain, values, order, sizes);
-      sweep.add(std::span<const std::uint32_t>(order), std::span<const std::uint32_t>(sizes), w[p], out);
-    }
-  }
+  for_each_tie_ordered(*this, order, [&](std::size_t, auto sorted, auto sizes, double weight) { sweep.add(sorted, sizes, weight, out); });
   return out;
 }
 
-double ProductBelief::expected_best_value(const ValueOrder* cache) const {
+double ProductBelief::expected_best_value(const ValueOrder* order) const {
   const HypothesisGrid& grid = model_->grid();
   std::vector<double> below(static_cast<std::size_t>(grid.num_arms()));
-  const Eigen::VectorXd w = grid.has_unknown_betas() ? plain_utility_weights() : utility_;
-  Eigen::VectorXd values;
-  std::vector<std::uint32_t> order, sizes;
   double total = 0.0;
-  const auto sweep = [&](std::size_t plain, auto order, auto sizes) {
+  for_each_tie_ordered(*this, order, [&](std::size_t plain, auto sorted, auto sizes, double weight) {
     std::fill(below.begin(), below.end(), 0.0);
     const auto u = grid.utilities().row(static_cast<Eigen::Index>(plain));
     double cdf_before = 0.0, mean = 0.0;  // P(max <= the last group's value), and E[max] so far
     std::size_t g = 0;
     for (const auto size : sizes) {
       for (std::size_t i = g; i < g + size; ++i)
-        for (std::size_t k = 0; k < below.size(); ++k) below[k] += arms_[k][static_cast<Eigen::Index>(order[i])];
+        for (std::size_t k = 0; k < below.size(); ++k) below[k] += arms_[k][static_cast<Eigen::Index>(sorted[i])];
       double cdf = 1.0;
       for (double b : below) cdf *= b;
-      mean += grid.distributions().row(static_cast<Eigen::Index>(order[g])).dot(u) * (cdf - cdf_before);
+      mean += grid.distributions().row(static_cast<Eigen::Index>(sorted[g])).dot(u) * (cdf - cdf_before);
       cdf_before = cdf;
       g += size;
     }
-    return mean;
-  };
-  for (Eigen::Index p = 0; p < w.size(); ++p) {
-    if (w[p] == 0.0) continue;
-    const auto plain = static_cast<std::size_t>(p);
-    if (cache) {
-      total += w[p] * sweep(plain, cache->order(plain), cache->group_sizes(plain));
-    } else {
-      sort_into_tie_groups(grid, plain, values, order, sizes);
-      total += w[p] * sweep(plain, std::span<const std::uint32_t>(order), std::span<const std::uint32_t>(sizes));
-    }
-  }
+    total += weight * mean;
+  });
   return total;
 }
 

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -55,6 +56,10 @@ class ValueOrder {
   static bool fits(const HypothesisGrid& grid, double budget_bytes) { return memory_bytes(grid) <= budget_bytes; }
   // The budget the trace, the session and the policies that keep one give it.
   static constexpr double kDefaultBudgetBytes = 64.0 * 1024 * 1024;
+  // The grid's order when it fits `budget_bytes`, else null (the callers then sort per call).
+  static std::unique_ptr<const ValueOrder> keep(const HypothesisGrid& grid, double budget_bytes = kDefaultBudgetBytes) {
+    return fits(grid, budget_bytes) ? std::make_unique<const ValueOrder>(grid) : nullptr;
+  }
 
   std::size_t num_utility_vectors() const { return group_begin_.size() - 1; }
   // Utility vector `plain`'s distributions in ascending value, and its groups' sizes in that order.

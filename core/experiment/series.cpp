@@ -117,7 +117,7 @@ SeriesLayout::SeriesLayout(const HubModel& model) : model_(model) {
                                     scientific(kMaxSeriesStepWork) + ", about a second); run it as an experiment (hublab experiment: no per-step "
                                     "trace), or with fewer arms or a coarser grid");
   // Every row sweeps the distributions in each utility vector's value order: sorted once here when it fits.
-  if (ValueOrder::fits(grid, ValueOrder::kDefaultBudgetBytes)) value_order_ = std::make_shared<const ValueOrder>(grid);
+  value_order_ = ValueOrder::keep(grid);
   int levels = 0;
   for (int i = 0; i < grid.num_items(); ++i) levels += static_cast<int>(grid.levels(i).size());
   for (const auto& s : kSeries) {

@@ -17,7 +17,6 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,13 +58,12 @@ std::pair<double, double> best_mix(double da, double db, double ga, double gb) {
 
 class InformationDirectedPolicy : public Policy {
  public:
-  explicit InformationDirectedPolicy(const PolicyContext& ctx) : model_(ctx.model), posteriors_(ctx.model), rng_(ctx.seed) {
-    if (ValueOrder::fits(ctx.model.grid(), ValueOrder::kDefaultBudgetBytes)) order_.emplace(ctx.model.grid());
-  }
+  explicit InformationDirectedPolicy(const PolicyContext& ctx)
+      : model_(ctx.model), posteriors_(ctx.model), order_(ValueOrder::keep(ctx.model.grid())), rng_(ctx.seed) {}
 
   int act(const ProductBelief& belief) override {
     const int n = model_.num_actions();
-    const ValueOrder* order = order_ ? &*order_ : nullptr;
+    const ValueOrder* order = order_.get();
     const double best_value = belief.expected_best_value(order);
     const double h_now = entropy(belief.best_arm_probabilities(order));
     posteriors_.reset(0, belief);
@@ -131,7 +129,7 @@ class InformationDirectedPolicy : public Policy {
  private:
   const HubModel& model_;
   HistoryPosteriors posteriors_;  // slot 0 the belief, slot 1 each outcome's posterior in turn (predictive probabilities)
-  std::optional<ValueOrder> order_;  // the best-arm sweeps' sorted values, when within its budget
+  std::unique_ptr<const ValueOrder> order_;  // the best-arm sweeps' sorted values (null: beyond its budget)
   Rng rng_;
   std::vector<double> regret_, gain_, probability_;
   std::vector<Observation> outcomes_;

@@ -11,6 +11,7 @@
 #include "cli/scenario_source.h"
 #include "cli/validators.h"
 #include "experiment/covid_study.h"
+#include "policy/policy_options.h"
 #include "report/covid_study_report.h"
 #include "report/sweep_report.h"
 #include "runner/experiment_run.h"

@@ -57,9 +57,16 @@ TEST_CASE("the value order sorts every utility vector's distributions into tie g
   CHECK(coarse_grid.num_utility_vectors() == 2 * coarse_grid.num_plain_utility_vectors());
   check_groups(coarse_grid);
   check_groups(HypothesisGrid(testing::irregular_scenario()));
-  // Its bound holds the bytes it keeps.
-  CHECK(ValueOrder::memory_bytes(coarse_grid) ==
-        static_cast<double>(coarse_grid.num_plain_utility_vectors()) * (4.0 * static_cast<double>(coarse_grid.num_distributions()) + 8.0));
+  // Its bound holds the bytes it keeps: 2 per order entry and per group size, and a start per vector;
+  // the bound from the scenario's counts (before the grid is built) is the same.
+  const ValueOrder order(coarse_grid);
+  double kept = 8.0 * static_cast<double>(order.num_utility_vectors() + 1);
+  for (std::size_t p = 0; p < order.num_utility_vectors(); ++p) kept += 2.0 * static_cast<double>(order.order(p).size() + order.group_sizes(p).size());
+  CHECK(kept <= ValueOrder::memory_bytes(coarse_grid) + 8.0);
+  CHECK(ValueOrder::memory_bytes(grid_counts(coarse)) == ValueOrder::memory_bytes(coarse_grid));
+  CHECK(ValueOrder::kept_bytes(grid_counts(coarse), 1.0) == 0.0);  // over budget: not kept, so nothing counted
+  CHECK(ValueOrder::keep(coarse_grid, 1.0) == nullptr);
+  CHECK(ValueOrder::keep(coarse_grid) != nullptr);
 }
 
 TEST_CASE("a grid of more than 65,535 distributions has no value order") {
