@@ -74,11 +74,18 @@ class ProductBelief {
   // the sort (the same result, bit for bit); null: sorted here.
   Eigen::VectorXd best_arm_probabilities(const ValueOrder* order = nullptr) const;
   static constexpr double kValueTieTolerance = hublab::kValueTieTolerance;
-  // The inner steps of one best_arm_probabilities(): |U| * D * K^2 at most (the log D
-  // sort aside); about 1.5 ns each natively (K = 10,000 arms, |U| = 8, D = 3: 7.5 s).
-  static double best_arm_probabilities_work(const HypothesisGrid& grid) {
+  // The inner steps of one best_arm_probabilities(): each utility vector adds
+  // its D distributions' weights for K arms, and each tie group forms and
+  // divides a polynomial of up to K factors (K^2), so |U| D K + G K^2 with G
+  // the tie groups of `order` (the log D sort aside), or the worst case
+  // |U| D K^2 (every value distinct) without one. About 0.6 ns each natively
+  // (7,000 arms, |U| = 8, D = 3, 14 groups: 6.9e8 steps, 0.39 s; docs/RELIABILITY.md).
+  static double best_arm_probabilities_work(const HypothesisGrid& grid, const ValueOrder* order = nullptr) {
     const double k = grid.num_arms();
-    return static_cast<double>(grid.num_plain_utility_vectors()) * static_cast<double>(grid.num_distributions()) * k * k;
+    const double vectors = static_cast<double>(grid.num_plain_utility_vectors());
+    const double d = static_cast<double>(grid.num_distributions());
+    const double groups = order ? static_cast<double>(order->num_groups()) : vectors * d;
+    return (order ? vectors * d * k : 0.0) + groups * k * k;
   }
   // Each utility vector's posterior probability (summed over the betas of hypotheses that share it).
   Eigen::VectorXd plain_utility_weights() const;

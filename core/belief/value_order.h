@@ -67,6 +67,8 @@ class ValueOrder {
   std::span<const std::uint16_t> group_sizes(std::size_t plain) const {
     return {sizes_.data() + group_begin_[plain], group_begin_[plain + 1] - group_begin_[plain]};
   }
+  // The tie groups of every utility vector together (at most |U| x D).
+  std::size_t num_groups() const { return sizes_.size(); }
 
  private:
   std::size_t distributions_ = 0;

@@ -108,16 +108,16 @@ std::string scientific(double x) {
 
 SeriesLayout::SeriesLayout(const HubModel& model) : model_(model) {
   const auto& grid = model.grid();
-  // Every row holds the exact best-arm probabilities, whose work grows as K^2: a trace or session whose every
-  // step would take seconds is refused here, before its first step, naming what is too large.
-  const double work = ProductBelief::best_arm_probabilities_work(grid);
-  if (work > kMaxSeriesStepWork)
-    throw ScenarioError("arms", std::to_string(grid.num_arms()) + " arms: each step of a trace would compute the exact best-arm probabilities, " +
-                                    scientific(work) + " inner steps (utility vectors x distributions x arms^2; at most " +
-                                    scientific(kMaxSeriesStepWork) + ", about a second); run it as an experiment (hublab experiment: no per-step "
-                                    "trace), or with fewer arms or a coarser grid");
   // Every row sweeps the distributions in each utility vector's value order: sorted once here when it fits.
   value_order_ = ValueOrder::keep(grid);
+  // Every row holds the exact best-arm probabilities, whose work grows as K^2 per tie group: a trace or session
+  // whose every step would take seconds is refused here, before its first step, naming what is too large.
+  const double work = ProductBelief::best_arm_probabilities_work(grid, value_order_.get());
+  if (work > kMaxSeriesStepWork)
+    throw ScenarioError("arms", std::to_string(grid.num_arms()) + " arms: each step of a trace would compute the exact best-arm probabilities, " +
+                                    scientific(work) + " inner steps (arms^2 for each utility vector's group of tied values; at most " +
+                                    scientific(kMaxSeriesStepWork) + ", about half a second); run it as an experiment (hublab experiment: no per-step "
+                                    "trace), or with fewer arms or a coarser grid");
   int levels = 0;
   for (int i = 0; i < grid.num_items(); ++i) levels += static_cast<int>(grid.levels(i).size());
   for (const auto& s : kSeries) {

@@ -76,7 +76,8 @@ const char* series_type_name(SeriesType type);
 const char* series_shape_name(SeriesShape shape);
 
 // Where each series sits in one row of all of them, for one model.
-// The most work one step's row may take (ProductBelief::best_arm_probabilities_work), about a second natively.
+// The most work one step's row may take (ProductBelief::best_arm_probabilities_work, counted on the
+// layout's ValueOrder when it keeps one), about half a second natively.
 inline constexpr double kMaxSeriesStepWork = 1e9;
 
 class SeriesLayout {

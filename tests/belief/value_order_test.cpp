@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "belief/product_belief.h"
 #include "scenario/scenario_json.h"
 #include "support/small_scenarios.h"
 
@@ -67,6 +68,25 @@ TEST_CASE("the value order sorts every utility vector's distributions into tie g
   CHECK(ValueOrder::kept_bytes(grid_counts(coarse), 1.0) == 0.0);  // over budget: not kept, so nothing counted
   CHECK(ValueOrder::keep(coarse_grid, 1.0) == nullptr);
   CHECK(ValueOrder::keep(coarse_grid) != nullptr);
+}
+
+TEST_CASE("a trace's best-arm work is counted from the tie groups the order holds") {
+  // Three items at levels {0, 1}, arms at resolution 1 (each distribution one item): under
+  // u = (0,0,0) and (1,1,1) the three distributions tie (1 group each), under the six others two
+  // of them tie (2 groups each): 14 groups in all, counted by hand.
+  const Scenario point_masses = parse_scenario(R"({
+    "items": ["a", "b", "c"], "arms": ["x", "y"],
+    "teachers": [{"beta": 1.0}],
+    "grid": {"utility_levels": [0, 1], "arm_resolution": 1}
+  })");
+  const HypothesisGrid grid(point_masses);
+  REQUIRE(grid.num_plain_utility_vectors() == 8);
+  REQUIRE(grid.num_distributions() == 3);
+  const ValueOrder order(grid);
+  CHECK(order.num_groups() == 14);
+  // |U| D K + G K^2 with the order (K = 2 arms), the worst case |U| D K^2 without.
+  CHECK(ProductBelief::best_arm_probabilities_work(grid, &order) == 8 * 3 * 2 + 14 * 4);
+  CHECK(ProductBelief::best_arm_probabilities_work(grid) == 8 * 3 * 4);
 }
 
 TEST_CASE("a grid of more than 65,535 distributions has no value order") {

@@ -249,10 +249,17 @@ expect_error 2 "policy: the run needs about .* GiB, of which ats-posterior:poste
 # refused before the first step, naming the arms, while an experiment (no trace) runs.
 python3 -c 'import json; json.dump({"name": "many-arms", "items": ["a", "b", "c"], "arms": ["arm%d" % i for i in range(10000)],
   "teachers": [{"name": "t", "beta": 1.0, "cost": 0.1}], "grid": {"utility_levels": [0, 1], "arm_resolution": 1}}, open("many_arms.json", "w"))'
-expect_error 2 "^hublab: error: arms: 10000 arms: each step of a trace would compute the exact best-arm probabilities, 2.4e+09 inner steps" -- \
+expect_error 2 "^hublab: error: arms: 10000 arms: each step of a trace would compute the exact best-arm probabilities, 1.4e+09 inner steps" -- \
   "$hublab" run many_arms.json -p random -t 1 -n 3 -o many_trace.csv
 [ ! -e many_trace.csv ] && ok || fail "a refused trace writes nothing"
 "$hublab" experiment many_arms.json -p random -t 1 -r 1 -n 20 -q -o many_exp >/dev/null && ok || fail "an experiment with 10,000 arms runs"
+# The bound counts the tie groups the grid has, not the worst case: 7 items at levels 0-4 and 8 arms at resolution 4
+# (|U| D K^2 = 1.05e9, every value distinct) has at most 17 groups per utility vector and traces at ~0.2 s a step
+# (a header and a row per step).
+python3 -c 'import json; json.dump({"name": "tied-7x5x8", "items": ["i%d" % i for i in range(7)], "arms": ["a%d" % k for k in range(8)],
+  "teachers": [{"name": "t", "beta": 1.0, "cost": 0.1}], "grid": {"utility_levels": [0, 1, 2, 3, 4], "arm_resolution": 4}}, open("tied_grid.json", "w"))'
+"$hublab" run tied_grid.json -p random -t 1 -n 2 -o tied_trace.csv 2>/dev/null && [ "$(wc -l < tied_trace.csv)" -eq 3 ] && ok ||
+  fail "a trace of a large grid of tied values is not refused for the worst case"
 expect_error 2 "policy: the run needs about .* (8 episodes at once)" -- \
   "$hublab" experiment big_grid.json -p myopic -t 1 -t 2 -t 3 -t 4 -t 5 -t 6 -t 7 -t 8 -n 1 -j 8 --memory-limit 100 -o big_exp
 [ ! -e big_exp ] && ok || fail "a refused experiment creates no folder"
