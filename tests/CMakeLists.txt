@@ -22,6 +22,8 @@ if(NOT EMSCRIPTEN)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/native/cli_test.sh $<TARGET_FILE:hublab>)
   add_test(NAME "native: files, devices, paths and writers"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/native/files_test.sh $<TARGET_FILE:hublab>)
+  add_test(NAME "native: scripts/beta-profiles.py (known against hidden betas over every profile)"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/native/beta_profiles_test.sh $<TARGET_FILE:hublab>)
 endif()
 if(NOT EMSCRIPTEN)
   find_package(Python3 COMPONENTS Interpreter REQUIRED)
