@@ -146,6 +146,11 @@ PolicyInsight NaivePolicy::inspect() const {
                  ", asking " + sc.teachers[static_cast<std::size_t>(options_.teacher)].name + " or pulling an arm";
     return in;
   }
+  // T = 0 and no decision yet: the first one estimates (from no data), so there is no arm to name.
+  if (!estimated_) {
+    in.summary = "about to estimate from the " + std::to_string(options_.exploration_steps) + " exploration steps and exploit the best arm";
+    return in;
+  }
   in.summary = "exploiting " + sc.arms[static_cast<std::size_t>(exploit_arm_)] + ", the best arm of Algorithm 1's estimates";
   for (int k = 0; k < model_.num_arms(); ++k) in.actions.push_back({k, estimates_.arm_values[k], -1});
   return in;

@@ -70,6 +70,25 @@ TEST_CASE("naive explores for T steps with its one teacher - then exploits one a
   }
 }
 
+TEST_CASE("naive with no exploration shows its phase before its first decision") {
+  // Found by fuzz_session (naive:T=0): the phase after exploration read estimates not yet made.
+  const Scenario sc = load_preset("paper-recommendation");
+  const HubModel m(sc, Selection::Specific);
+  NaiveOptions o;
+  o.exploration_steps = 0;
+  o.teacher = 2;
+  NaivePolicy p(PolicyContext{m, 3, 0, 0, nullptr, {}}, o);
+  const PolicyInsight before = p.inspect();
+  CHECK(before.summary == "about to estimate from the 0 exploration steps and exploit the best arm");
+  CHECK(before.actions.empty());
+  const ProductBelief b(m);
+  const int a = p.act(b);
+  CHECK(m.is_arm(a));
+  const PolicyInsight after = p.inspect();
+  CHECK(after.summary.rfind("exploiting " + sc.arms[static_cast<std::size_t>(a)], 0) == 0);
+  CHECK(after.actions.size() == 3);
+}
+
 TEST_CASE("naive refuses a beta = 0 teacher and pooling without the truth") {
   const Scenario sc = load_preset("paper-recommendation");
   const HubModel m(sc, Selection::Specific);
