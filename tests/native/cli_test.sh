@@ -254,7 +254,7 @@ expect_error 2 "^hublab: error: arms: 10000 arms: each step of a trace would com
 [ ! -e many_trace.csv ] && ok || fail "a refused trace writes nothing"
 "$hublab" experiment many_arms.json -p random -t 1 -r 1 -n 20 -q -o many_exp >/dev/null && ok || fail "an experiment with 10,000 arms runs"
 # The bound counts the tie groups the grid has, not the worst case: 7 items at levels 0-4 and 8 arms at resolution 4
-# (|U| D K^2 = 1.05e9, every value distinct) has at most 17 groups per utility vector and traces at ~0.2 s a step
+# (|U| D K^2 = 1.05e9, every value distinct) has far fewer tie groups than distributions and traces at ~0.2 s a step
 # (a header and a row per step).
 python3 -c 'import json; json.dump({"name": "tied-7x5x8", "items": ["i%d" % i for i in range(7)], "arms": ["a%d" % k for k in range(8)],
   "teachers": [{"name": "t", "beta": 1.0, "cost": 0.1}], "grid": {"utility_levels": [0, 1, 2, 3, 4], "arm_resolution": 4}}, open("tied_grid.json", "w"))'
