@@ -178,6 +178,26 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discoun
   return bytes;
 }
 
+// One step of an AtsPolicy with options `o` (policy/step_work.h): its
+// simulations, and the exact posteriors of the nodes they create when the
+// leaves or rewards use them. Per simulation, posteriors aside (hublab_bench
+// BM_Scale* on the smallest grid): 0.25 us with sampled backups, 0.4 us with
+// expected ones (every child's probability and leaf value).
+StepWork ats_step_work(const AtsOptions& o, const GridCounts& g, Selection selection, bool chooses_pairs) {
+  const double per_simulation = o.expected_backup ? 0.4e-6 : 0.25e-6;
+  StepWork w = tree_search_work(g, o.search.tree_queries, selection == Selection::General, chooses_pairs, o.search.expand_all_observations,
+                                per_simulation);
+  if (!needs_posteriors(o.leaf) && !o.exact_rewards) {  // rollouts on particles instead
+    const StepWork belief = belief_update_work(g);
+    w.posterior_visits = belief.posterior_visits;
+    w.posteriors = belief.posteriors;
+  }
+  if (std::isfinite(o.search.max_time)) w.budget_seconds = o.search.max_time;
+  if (o.filter_particles > 0) w.unmodelled = "belief=particles";
+  if (o.repeats >= 2) w.unmodelled = "repeats";
+  return w;
+}
+
 PolicyEntry ats_entry(const char* name, const char* summary, const FamilyDefaults& defaults, Selection selection) {
   return {name, summary, [defaults, selection](PolicyOptions& opts, const Scenario& sc) {
             const AtsOptions o = ats_options(opts, defaults);
@@ -192,6 +212,9 @@ PolicyEntry ats_entry(const char* name, const char* summary, const FamilyDefault
                            selection, false};
             r.memory_bytes = [o, g = grid_counts(sc), discount = sc.discount, selection, pairs = sc.query_choice == QueryChoice::Agent](int steps) {
               return ats_memory_bytes(o, g, discount, selection, pairs, steps);
+            };
+            r.step_work = [o, g = grid_counts(sc), selection, pairs = sc.query_choice == QueryChoice::Agent] {
+              return ats_step_work(o, g, selection, pairs);
             };
             return r;
           }};

@@ -142,6 +142,15 @@ PolicyEntry estimate_then_plan_policy_entry() {
             r.memory_bytes = [planner = o.planner.memory_bytes, second = belief_memory_bytes(with_known_betas(sc))](int steps) {
               return second + (planner ? planner(steps) : 0.0);
             };
+            // Once planning: the planner's step on the HUB with the betas known, and the belief update over every beta.
+            PolicyOptions work_options(none);
+            const PolicyRecipe known = inner.configure(work_options, with_known_betas(sc));
+            r.step_work = [planner = known.step_work, belief = belief_update_work(grid_counts(sc))] {
+              StepWork w = planner();
+              w.posterior_visits += belief.posterior_visits;
+              w.posteriors += belief.posteriors;
+              return w;
+            };
             return r;
           }};
 }

@@ -148,6 +148,7 @@ PolicyEntry ids_policy_entry() {
               return HistoryPosteriors::memory_bytes(g, 2, 0) + 8.0 * (g.utility_vectors + g.arms * g.distributions) +
                      ValueOrder::kept_bytes(g, ValueOrder::kDefaultBudgetBytes);
             };
+            r.step_work = [g = grid_counts(sc)] { return one_step_lookahead_work(g, true); };
             return r;
           }};
 }

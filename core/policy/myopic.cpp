@@ -62,6 +62,7 @@ PolicyEntry myopic_policy_entry() {
             PolicyRecipe r{[](const PolicyContext& ctx) { return std::make_unique<MyopicPolicy>(ctx); }};
             // Two posterior slots: the belief and one outcome at a time.
             r.memory_bytes = [g = grid_counts(sc)](int) { return HistoryPosteriors::memory_bytes(g, 2, 0); };
+            r.step_work = [g = grid_counts(sc)] { return one_step_lookahead_work(g, false); };
             return r;
           }};
 }

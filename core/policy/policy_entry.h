@@ -10,6 +10,7 @@
 
 #include "policy/policy.h"
 #include "policy/policy_options.h"
+#include "policy/step_work.h"
 #include "scenario/scenario.h"
 
 namespace hublab {
@@ -23,6 +24,9 @@ struct PolicyRecipe {
   // beyond the model and the agent's belief that every episode has (bytes; a
   // planner's tree, a policy's tables). Empty: a few bytes, not worth counting.
   std::function<double(int steps)> memory_bytes = {};
+  // What one of its steps costs (policy/step_work.h, the cost model). Empty:
+  // the agent's belief update alone (a policy that only reads the belief).
+  std::function<StepWork()> step_work = {};
 };
 
 struct PolicyEntry {

@@ -46,6 +46,10 @@ class PolicyFactory {
   std::unique_ptr<Policy> make(const PolicyContext& ctx) const { return recipe_.make(ctx); }
   // PolicyRecipe::memory_bytes, 0 where the policy does not count it.
   double memory_bytes(int steps) const { return recipe_.memory_bytes ? recipe_.memory_bytes(steps) : 0.0; }
+  // PolicyRecipe::step_work, or the belief update alone where the policy does not count it.
+  StepWork step_work(const Scenario& scenario) const {
+    return recipe_.step_work ? recipe_.step_work() : belief_update_work(grid_counts(scenario));
+  }
 
  private:
   PolicySpec spec_;

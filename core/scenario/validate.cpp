@@ -185,6 +185,16 @@ std::string human_bytes(double bytes) {
   return s.str();
 }
 
+std::string human_seconds(double seconds) {
+  std::ostringstream s;
+  s.precision(3);
+  if (seconds >= 1.0) s << seconds << " s";
+  else if (seconds >= 1e-3) s << seconds * 1e3 << " ms";
+  else if (seconds >= 1e-6) s << seconds * 1e6 << " us";
+  else s << seconds * 1e9 << " ns";
+  return s.str();
+}
+
 double episode_belief_bytes(double nu, double nd, double n, double k) {
   // The utility weights and a scratch vector (nu each), one weight vector per
   // arm; the best-arm probabilities' order and values (nd each), and the

@@ -10,6 +10,7 @@
 #include "belief/product_belief.h"
 #include "belief/value_order.h"
 #include "experiment/episode.h"
+#include "experiment/step_time.h"
 #include "model/environment.h"
 #include "planner/leaf_estimators.h"
 #include "planner/pomcpow.h"
@@ -166,11 +167,16 @@ void BM_TigerPomcp(benchmark::State& state) {
 // The scale sweep of issue 9: grids from 3 items x 3 levels x 3 arms at
 // resolution 2 to 6 x 5 x 8 at resolution 4 (0-3), then 7 and 8 items (4, 5:
 // where the fast policies pass 0.1 s per step) (two teachers, state 1), one
-// policy stepping an episode of the scenario's 30 steps. Each iteration is
-// one step (decision, world, belief update), so the time is per step; the
-// counters give the heap in use at the end (glibc's mallinfo2: everything
-// the run holds) and, for planners, per observation node of the last tree.
-Scenario sweep_grid(int index) {
+// policy stepping an episode of the scenario's 30 steps. The second argument
+// varies the HUB: 0 as above, 1 the agent chooses the pairs it asks
+// (query_choice "agent"), 2 both betas hidden among {0.5, 5} (4x the
+// hypotheses). Each iteration is one step (decision, world, belief update),
+// so the time is per step; the counters give the heap in use at the end
+// (glibc's mallinfo2: everything the run holds), for planners per
+// observation node of the last tree, and model_ms, the cost model's time per
+// step (policy/step_work.h: what `hublab validate -p` prints), to read beside
+// the measured one.
+Scenario sweep_grid(int index, int variant) {
   static const int grids[][4] = {{3, 3, 3, 2}, {4, 3, 4, 3}, {5, 4, 5, 3}, {6, 5, 8, 4}, {7, 5, 8, 4}, {8, 5, 8, 4}};
   const int* g = grids[index];
   nlohmann::json doc = {{"teachers", {{{"name", "noisy"}, {"beta", 0.5}, {"cost", 0.1}}, {{"name", "expert"}, {"beta", 5.0}, {"cost", 0.5}}}},
@@ -185,11 +191,14 @@ Scenario sweep_grid(int index) {
   for (int k = 0; k < g[2]; ++k) doc["arms"].push_back(numbered('a', k));
   for (int l = 0; l < g[1]; ++l) doc["grid"]["utility_levels"].push_back(l);
   doc["grid"]["arm_resolution"] = g[3];
+  if (variant == 1) doc["query_choice"] = "agent";
+  if (variant == 2)
+    for (auto& t : doc["teachers"]) t["beta_candidates"] = {0.5, 5.0};
   return scenario_from_json(doc);
 }
 
 void scale_sweep(benchmark::State& state, const char* policy) {
-  const Scenario sc = sweep_grid(static_cast<int>(state.range(0)));
+  const Scenario sc = sweep_grid(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const PolicyFactory f(parse_policy_spec(policy), sc);
   const auto m = std::make_shared<const HubModel>(sc, f.selection());
   const Task task = select_tasks(sc, {"1"}).front();
@@ -207,6 +216,7 @@ void scale_sweep(benchmark::State& state, const char* policy) {
   const double bytes = static_cast<double>(heap.uordblks + heap.hblkhd);
   const std::size_t nodes = episode ? episode->inspect().observation_nodes : 0;
   state.counters["heap_MiB"] = bytes / (1024.0 * 1024.0);
+  state.counters["model_ms"] = 1e3 * estimate_step_times(sc, {&f}).policies.front().seconds;
   if (nodes > 0) state.counters["bytes_per_node"] = bytes / static_cast<double>(nodes);
   const GridCounts g = grid_counts(sc);
   state.SetLabel(std::to_string(static_cast<long long>(g.utility_vectors)) + " utility vectors x " +
@@ -216,12 +226,22 @@ void scale_sweep(benchmark::State& state, const char* policy) {
 void BM_ScaleMyopic(benchmark::State& s) { scale_sweep(s, "myopic"); }
 void BM_ScaleAts(benchmark::State& s) { scale_sweep(s, "ats"); }
 void BM_ScaleAtsPosterior(benchmark::State& s) { scale_sweep(s, "ats-posterior"); }
+void BM_ScaleAtsGeneral(benchmark::State& s) { scale_sweep(s, "ats-general"); }
+void BM_ScaleAtsParticleRollout(benchmark::State& s) { scale_sweep(s, "ats:rollout=best-arm-particle"); }
+void BM_ScaleRandom(benchmark::State& s) { scale_sweep(s, "random"); }
+void BM_ScaleKg(benchmark::State& s) { scale_sweep(s, "kg"); }
+void BM_ScaleIds(benchmark::State& s) { scale_sweep(s, "ids"); }
 
 }  // namespace
 
-BENCHMARK(BM_ScaleMyopic)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScaleAts)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScaleAtsPosterior)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleMyopic)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0}})->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAts)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0}})->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAtsPosterior)->ArgsProduct({{0, 1, 2, 3, 4}, {0}})->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAtsGeneral)->ArgsProduct({{0, 1, 2, 3, 4}, {0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAtsParticleRollout)->ArgsProduct({{0, 1, 2, 3}, {0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleRandom)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleKg)->ArgsProduct({{0, 1, 2, 3, 4}, {0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleIds)->ArgsProduct({{0, 1, 2}, {0, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TigerPomcp)->ArgsProduct({{1000, 100}, {1, 0}})->ArgNames({"c", "reuse_planner"})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AtsSearchPrior)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtsSearchMidEpisode)->Unit(benchmark::kMicrosecond);

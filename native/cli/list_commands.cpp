@@ -8,12 +8,30 @@
 #include "cli/scenario_source.h"
 #include "experiment/run_memory.h"
 #include "experiment/series.h"
+#include "experiment/step_time.h"
 #include "registry/policy_registry.h"
 #include "scenario/grid.h"
 #include "scenario/presets.h"
 #include "scenario/scenario_json.h"
 
 namespace hublab::cli {
+namespace {
+
+// Each policy's time per step by the cost model, and what a trace adds.
+void print_step_times(const Scenario& sc, const std::vector<const PolicyFactory*>& policies) {
+  const StepTimes times = estimate_step_times(sc, policies);
+  std::cout << "  time per step (cost model, on the reference machine of docs/PERFORMANCE.md; a trace adds up to "
+            << human_seconds(times.trace_seconds) << "):\n";
+  for (const auto& p : times.policies) {
+    std::cout << "    " << p.label << ": ";
+    if (!p.unmodelled.empty())
+      std::cout << "no estimate (" << p.unmodelled << " is beyond the cost model)\n";
+    else
+      std::cout << "about " << human_seconds(p.seconds) << (p.budget ? " (its time budget)" : "") << "\n";
+  }
+}
+
+}  // namespace
 
 void add_memory_limit_option(CLI::App& command, double& mebibytes) {
   command.add_option("--memory-limit", mebibytes, "Largest memory a run may take (its estimate: hublab validate -p), in MiB")
@@ -100,6 +118,7 @@ void add_list_commands(CLI::App& app, Action& action) {
         const double traced = run_memory_bytes(sc, policies, steps, 1, 0, SeriesLayout::memory_bytes(grid_counts(sc)));
         std::cout << "  traced: about " << human_bytes(traced) << " (" << static_cast<std::uint64_t>(traced)
                   << " bytes) for one episode with a trace (hublab run)\n";
+        print_step_times(sc, policies);
       }
       return 0;
     };
