@@ -186,7 +186,7 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discoun
 StepWork ats_step_work(const AtsOptions& o, const GridCounts& g, Selection selection, bool chooses_pairs) {
   const double per_simulation = o.expected_backup ? 0.4e-6 : 0.25e-6;
   StepWork w = tree_search_work(g, o.search.tree_queries, selection == Selection::General, chooses_pairs, o.search.expand_all_observations,
-                                per_simulation);
+                                per_simulation, static_cast<double>(o.search.max_observation_nodes));
   if (!needs_posteriors(o.leaf) && !o.exact_rewards) {  // rollouts on particles instead
     const StepWork belief = belief_update_work(g);
     w.posterior_visits = belief.posterior_visits;

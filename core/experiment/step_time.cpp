@@ -2,21 +2,38 @@
 
 #include <memory>
 
+#include "belief/product_belief.h"
 #include "belief/value_order.h"
+#include "experiment/series.h"
 #include "model/hub_model.h"
 #include "policy/step_work.h"
 
 namespace hublab {
 
 StepTimes estimate_step_times(const Scenario& scenario, const std::vector<const PolicyFactory*>& policies) {
-  const HubModel model(scenario, Selection::Specific);
-  const std::unique_ptr<const ValueOrder> order = ValueOrder::keep(model.grid());
+  const GridCounts g = grid_counts(scenario);
   StepTimes out;
-  out.trace_seconds = best_arm_reference_seconds(model.grid(), order.get());
+  double work = 0.0;
+  if (ValueOrder::kept_bytes(g, ValueOrder::kDefaultBudgetBytes) > 0.0) {  // the tie groups need the grid
+    const HubModel model(scenario, Selection::Specific);
+    const std::unique_ptr<const ValueOrder> order = ValueOrder::keep(model.grid());
+    out.trace_seconds = best_arm_reference_seconds(model.grid(), order.get());
+    work = ProductBelief::best_arm_probabilities_work(model.grid(), order.get());
+  } else {
+    out.trace_seconds = best_arm_reference_seconds_unordered(g);
+    work = g.utility_vectors / g.beta_profiles * g.distributions * g.arms * g.arms;
+  }
+  out.trace_refused = work > kMaxSeriesStepWork;
   for (const PolicyFactory* f : policies) {
-    const StepWork w = f->step_work(scenario);
-    StepTimeEstimate e{f->label(), 0.0, w.budget_seconds > 0.0, w.unmodelled};
-    if (e.unmodelled.empty()) e.seconds = reference_step_seconds(w, out.trace_seconds);
+    StepWork w = f->step_work(scenario);
+    StepTimeEstimate e{f->label(), 0.0, false, w.unmodelled};
+    if (e.unmodelled.empty()) {
+      const double budget = w.budget_seconds;
+      w.budget_seconds = 0.0;
+      const double modelled = reference_step_seconds(w, out.trace_seconds);
+      e.budget = budget > 0.0 && budget < modelled;
+      e.seconds = e.budget ? budget : modelled;
+    }
     out.policies.push_back(e);
   }
   return out;

@@ -8,21 +8,25 @@
 //
 //   an exact posterior after an answer   |H| (N + 1) element visits (its weights, then N means)
 //   an exact posterior after a pull      D (N + 1) + K N
-//   exact best-arm probabilities         |U| D K + G K^2 steps and G tie groups (ProductBelief::
-//                                        best_arm_probabilities_work; each group also forms a polynomial)
+//   exact best-arm probabilities         |U| D K + G K^2 steps and G tie groups with the value order kept
+//                                        (ProductBelief::best_arm_probabilities_work; each group also forms
+//                                        a polynomial); without it |U| D K^2 and a sort, every value a group
 //   a planner's simulation               a per-planner constant (descent, rollout), posteriors aside
 //
 // Each policy counts what it does per step (its PolicyRecipe::step_work):
 // myopic and kg derive one posterior per outcome of every action (2 P T
-// after answers, K N after pulls); ids also sorts out the best arm after each;
-// a tree planner of Q simulations tries a new action in most simulations
-// (kExpansionsPerSimulation*) and creates one node for it (sampled backups)
-// or, with every observation expanded at once (expected backups), one per
-// outcome, the action a query about as often as queries are among the actions. The time per unit was
-// measured on the reference machine (2-core AMD EPYC at 2.1 GHz, GCC 12 -O2)
-// by hublab_bench's BM_Scale* (each prints the model's figure beside the
-// measured one). Counts are exact for the one-step policies and within
-// about 30% for the planners on the grids measured.
+// after answers, K N after pulls); ids also updates a copy of the belief and
+// computes the best-arm probabilities after each; a tree planner of Q
+// simulations creates about one new node per simulation (sampled backups,
+// kExpansionsPerSimulationSampled) or tries a new action in most simulations
+// and creates a node per outcome of it (expected backups with every
+// observation expanded, kExpansionsPerSimulationExpandAll), the action a
+// query about as often as queries are among the actions, and stops at its
+// node budget (max_nodes). The time per unit was measured on the reference
+// machine (2-core AMD EPYC at 2.1 GHz, GCC 12 -O2) by hublab_bench's
+// BM_Scale* (each prints the model's figure beside the measured one), with
+// the planners at their default depth, discount and reuse. From 1,024
+// hypotheses up the model was within 26% of every measured step.
 #pragma once
 
 #include <string>
@@ -37,7 +41,7 @@ struct StepWork {
   double posteriors = 0;        // how many posteriors those were (each has a fixed cost too)
   double best_arm_calls = 0;    // exact best-arm probabilities computed
   double planner_seconds = 0;   // a planner's own work beyond those, on the reference machine
-  // A wall-clock budget per step, when the policy has one: then the step takes that long.
+  // A wall-clock budget per step, when the policy has one: the step stops there if not done before.
   double budget_seconds = 0;
   // Non-empty: the options that make the step's cost beyond this model (the
   // estimate is left out rather than wrong), e.g. "repeat".
@@ -53,7 +57,8 @@ StepWork belief_update_work(const GridCounts& g);
 
 // A one-step lookahead over every action (myopic, kg, ids): one posterior per
 // outcome (2 P T after answers, K N after pulls), plus the belief update;
-// `best_arm_per_outcome` adds best-arm probabilities for the belief and each outcome (ids).
+// `best_arm_per_outcome` adds, for each outcome, a belief updated on it and
+// its best-arm probabilities, and those of the belief (ids).
 StepWork one_step_lookahead_work(const GridCounts& g, bool best_arm_per_outcome);
 
 // A tree search of `simulations` simulations over HubModel's actions
@@ -61,17 +66,20 @@ StepWork one_step_lookahead_work(const GridCounts& g, bool best_arm_per_outcome)
 // `chosen_pairs`: a query action per teacher and pair). `expand_all`: every
 // outcome of a new action expanded at once (expected backups); else one node
 // per simulation. `seconds_per_simulation`: the planner's own cost per
-// simulation on the reference machine.
+// simulation on the reference machine. `max_nodes`: the search stops once it
+// has made that many observation nodes.
 StepWork tree_search_work(const GridCounts& g, double simulations, bool general, bool chosen_pairs, bool expand_all,
-                          double seconds_per_simulation);
+                          double seconds_per_simulation, double max_nodes);
 
 // One exact best-arm computation on `grid` at the prior, on the reference
-// machine, with `order` kept (null: sorted per call, every value its own
+// machine, with `order` kept (null: each call sorts, every value its own
 // group). Less once the belief rules arms out (their groups are skipped).
 double best_arm_reference_seconds(const HypothesisGrid& grid, const ValueOrder* order);
+// The same without the grid, for a grid whose order is not kept (every value its own group).
+double best_arm_reference_seconds_unordered(const GridCounts& g);
 
 // The step's time on the reference machine, with `best_arm_seconds` what one
-// best-arm computation takes (best_arm_reference_seconds).
+// best-arm computation takes (best_arm_reference_seconds); at most a budget.
 double reference_step_seconds(const StepWork& w, double best_arm_seconds);
 
 // The reference machine's time per unit (measured: docs/PERFORMANCE.md).
@@ -79,8 +87,8 @@ inline constexpr double kSecondsPerPosteriorVisit = 0.19e-9;
 inline constexpr double kSecondsPerPosterior = 40e-9;
 inline constexpr double kSecondsPerBestArmStep = 0.5e-9;
 inline constexpr double kSecondsPerBestArmGroup = 85e-9;
-// New action nodes per simulation of ATS's searches (measured over the BM_Scale grids: 0.55-0.86 with every
-// observation expanded, expected backups; 0.71-0.99 with sampled ones).
+// ATS's searches per simulation (measured over the BM_Scale grids): new actions, each expanded into all its
+// outcomes (expected backups: 0.55-0.86), and new observation nodes (sampled backups: 0.71-0.99).
 inline constexpr double kExpansionsPerSimulationExpandAll = 0.6;
 inline constexpr double kExpansionsPerSimulationSampled = 0.8;
 

@@ -188,7 +188,9 @@ std::string human_bytes(double bytes) {
 std::string human_seconds(double seconds) {
   std::ostringstream s;
   s.precision(3);
-  if (seconds >= 1.0) s << seconds << " s";
+  if (seconds >= 3600.0) s << seconds / 3600.0 << " h";
+  else if (seconds >= 60.0) s << seconds / 60.0 << " min";
+  else if (seconds >= 1.0) s << seconds << " s";
   else if (seconds >= 1e-3) s << seconds * 1e3 << " ms";
   else if (seconds >= 1e-6) s << seconds * 1e6 << " us";
   else s << seconds * 1e9 << " ns";

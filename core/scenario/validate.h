@@ -54,7 +54,7 @@ double query_profile_bytes(double pairs);
 void check_query_profile_memory(double pairs, const ValidationLimits& limits);
 // "3.1 GiB", "12.5 MiB", "512 bytes".
 std::string human_bytes(double bytes);
-// "2.5 s", "73.2 ms", "41 us", "60.5 ns" (three significant digits).
+// "1.25 h", "2.5 min", "2.5 s", "73.2 ms", "41 us", "60.5 ns" (three significant digits).
 std::string human_seconds(double seconds);
 
 // Throws ScenarioError on the first problem found.

@@ -166,7 +166,9 @@ void BM_TigerPomcp(benchmark::State& state) {
 
 // The scale sweep of issue 9: grids from 3 items x 3 levels x 3 arms at
 // resolution 2 to 6 x 5 x 8 at resolution 4 (0-3), then 7 and 8 items (4, 5:
-// where the fast policies pass 0.1 s per step) (two teachers, state 1), one
+// where the fast policies pass 0.1 s per step), and 6: issue 23's goal, 10^5
+// utility vectors (5 items x 10 levels, 8 arms at resolution 4: 70
+// distributions) (two teachers, state 1), one
 // policy stepping an episode of the scenario's 30 steps. The second argument
 // varies the HUB: 0 as above, 1 the agent chooses the pairs it asks
 // (query_choice "agent"), 2 both betas hidden among {0.5, 5} (4x the
@@ -177,7 +179,7 @@ void BM_TigerPomcp(benchmark::State& state) {
 // step (policy/step_work.h: what `hublab validate -p` prints), to read beside
 // the measured one.
 Scenario sweep_grid(int index, int variant) {
-  static const int grids[][4] = {{3, 3, 3, 2}, {4, 3, 4, 3}, {5, 4, 5, 3}, {6, 5, 8, 4}, {7, 5, 8, 4}, {8, 5, 8, 4}};
+  static const int grids[][4] = {{3, 3, 3, 2}, {4, 3, 4, 3}, {5, 4, 5, 3}, {6, 5, 8, 4}, {7, 5, 8, 4}, {8, 5, 8, 4}, {5, 10, 8, 4}};
   const int* g = grids[index];
   nlohmann::json doc = {{"teachers", {{{"name", "noisy"}, {"beta", 0.5}, {"cost", 0.1}}, {{"name", "expert"}, {"beta", 5.0}, {"cost", 0.5}}}},
                         {"steps", 30}};
@@ -234,14 +236,14 @@ void BM_ScaleIds(benchmark::State& s) { scale_sweep(s, "ids"); }
 
 }  // namespace
 
-BENCHMARK(BM_ScaleMyopic)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0}})->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScaleAts)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0}})->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScaleAtsPosterior)->ArgsProduct({{0, 1, 2, 3, 4}, {0}})->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleMyopic)->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {0}})->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAts)->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {0}})->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleAtsPosterior)->ArgsProduct({{0, 1, 2, 3, 4, 6}, {0}})->ArgsProduct({{2, 3}, {1, 2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleAtsGeneral)->ArgsProduct({{0, 1, 2, 3, 4}, {0}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleAtsParticleRollout)->ArgsProduct({{0, 1, 2, 3}, {0}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleRandom)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleKg)->ArgsProduct({{0, 1, 2, 3, 4}, {0}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ScaleIds)->ArgsProduct({{0, 1, 2}, {0, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleIds)->ArgsProduct({{0, 1, 2, 3}, {0}})->ArgsProduct({{0, 1, 2}, {2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TigerPomcp)->ArgsProduct({{1000, 100}, {1, 0}})->ArgNames({"c", "reuse_planner"})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AtsSearchPrior)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AtsSearchMidEpisode)->Unit(benchmark::kMicrosecond);

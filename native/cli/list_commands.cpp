@@ -20,14 +20,14 @@ namespace {
 // Each policy's time per step by the cost model, and what a trace adds.
 void print_step_times(const Scenario& sc, const std::vector<const PolicyFactory*>& policies) {
   const StepTimes times = estimate_step_times(sc, policies);
-  std::cout << "  time per step (cost model, on the reference machine of docs/PERFORMANCE.md; a trace adds up to "
-            << human_seconds(times.trace_seconds) << "):\n";
+  std::cout << "  time per step (cost model, on the reference machine of docs/PERFORMANCE.md; "
+            << (times.trace_refused ? "a trace is refused: too many arms" : "a trace adds up to " + human_seconds(times.trace_seconds)) << "):\n";
   for (const auto& p : times.policies) {
     std::cout << "    " << p.label << ": ";
     if (!p.unmodelled.empty())
       std::cout << "no estimate (" << p.unmodelled << " is beyond the cost model)\n";
     else
-      std::cout << "about " << human_seconds(p.seconds) << (p.budget ? " (its time budget)" : "") << "\n";
+      std::cout << "about " << human_seconds(p.seconds) << (p.budget ? " (its time budget stops it)" : "") << "\n";
   }
 }
 

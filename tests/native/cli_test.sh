@@ -265,15 +265,21 @@ expect_error 2 "policy: the run needs about .* (8 episodes at once)" -- \
 [ ! -e big_exp ] && ok || fail "a refused experiment creates no folder"
 "$hublab" validate big_grid.json -p "ats-posterior:max_nodes=100" -n 10 | grep -q "memory: about .* MiB ([0-9]* bytes) for 10 steps" && ok ||
   fail "validate -p prints a run's memory"
-# ... and each policy's time per step by the cost model (policy/step_work.h): a budget is its time, an option
-# beyond the model says so, and a larger grid costs more (myopic's counts are exact: 2 P T + K N posteriors).
-"$hublab" validate paper-recommendation -p myopic -p "ats:time=0.25" -p kg:repeat=8 > times.txt &&
+# ... and each policy's time per step by the cost model (policy/step_work.h): a budget that stops the search is
+# its time (one too long for the search is not), an option beyond the model says so, and a larger grid costs more.
+"$hublab" validate paper-recommendation -p myopic -p "ats:time=1e-5" -p "ats:time=10" -p kg:repeat=8 > times.txt &&
   grep -q "time per step (cost model, .*; a trace adds up to [0-9.]* [nu]s):" times.txt &&
-  grep -q "^    myopic: about [0-9.]* us$" times.txt && grep -q "^    ats:time=0.25: about 250 ms (its time budget)$" times.txt &&
+  grep -q "^    myopic: about [0-9.]* us$" times.txt && grep -q "^    ats:time=1e-5: about 10 us (its time budget stops it)$" times.txt &&
+  grep -q "^    ats:time=10: about [0-9.]* us$" times.txt &&
   grep -q "^    kg:repeat=8: no estimate (repeat is beyond the cost model)$" times.txt && ok || fail "validate -p prints each policy's time per step"
-small_ms=$("$hublab" validate paper-recommendation -p ats-posterior | sed -n 's/^    ats-posterior: about \([0-9.]*\) us$/\1/p')
-big_ms=$("$hublab" validate big_grid.json -p ats-posterior | sed -n 's/^    ats-posterior: about \([0-9.]*\) ms$/\1/p')
-[ -n "$small_ms" ] && [ -n "$big_ms" ] && ok || fail "ats-posterior's step is microseconds on the paper's grid and milliseconds on a large one"
+seconds_of() {  # the time validate prints for policy $2 on scenario $1, in seconds
+  "$hublab" validate "$1" -p "$2" | awk -v p="    $2:" 'index($0, p) == 1 {
+    u = $NF; v = $(NF - 1); f = (u == "ns") ? 1e-9 : (u == "us") ? 1e-6 : (u == "ms") ? 1e-3 : (u == "s") ? 1 : (u == "min") ? 60 : 3600
+    printf "%.12g\n", v * f }'
+}
+small=$(seconds_of paper-recommendation ats-posterior); big=$(seconds_of big_grid.json ats-posterior)
+[ -n "$small" ] && [ -n "$big" ] && python3 -c "import sys; sys.exit(0 if $big > 10 * $small else 1)" && ok ||
+  fail "ats-posterior's step on a 1,024 x 92,378 grid is estimated above ten of the paper's ($small s, $big s)"
 # a full disk (a copy of Linux's /dev/full made here) fails the command, with the reason
 if mknod full c 1 7 2>/dev/null; then
   expect_error 1 "writing standard output failed: No space left on device" -- sh -c "'$hublab' run fruit -n 10 >full"
