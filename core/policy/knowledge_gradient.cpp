@@ -145,9 +145,10 @@ PolicyEntry kg_policy_entry() {
             r.memory_bytes = [g = grid_counts(sc), repeat = o.repeat](int) {
               return HistoryPosteriors::memory_bytes(g, 2, 0) + (repeat > 1 ? RepeatedQueries::memory_bytes(g, repeat) : 0.0);
             };
-            r.step_work = [g = grid_counts(sc), repeat = o.repeat] {
-              StepWork w = one_step_lookahead_work(g, false);
-              if (repeat > 1) w.unmodelled = "repeat";  // the repeated observations' enumeration or samples
+            r.step_work = [g = grid_counts(sc), extra = RepeatedQueries::step_work(sc, o.repeat, o.samples)] {
+              StepWork w = one_step_lookahead_work(g, false);  // and, for repeat > 1, every action's repeated observations
+              w.posterior_visits += extra.posterior_visits;
+              w.posteriors += extra.posteriors;
               return w;
             };
             return r;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <stdexcept>
 
 namespace hublab {
@@ -40,6 +41,47 @@ double RepeatedQueries::memory_bytes(const GridCounts& grid, int max_repeats) {
   const double groups = grid.utility_vectors;  // at most one per hypothesis
   return HistoryPosteriors::memory_bytes(grid, max_repeats + 1.0, max_repeats) + 8.0 * grid.utility_vectors * (grid.arms + 2.0) +
          8.0 * groups * (grid.arms + 2.0 * grid.pairs + max_repeats + 2.0) + 4.0 * groups * grid.max_beta_candidates;
+}
+
+StepWork RepeatedQueries::step_work(const Scenario& sc, int max_repeats, int samples) {
+  const GridCounts g = grid_counts(sc);
+  const std::vector<int> counts = doubling_counts(max_repeats);
+  StepWork w;
+  if (counts.empty()) return w;
+  // `samples` sequences of `deepest` outcomes, `actions` times: per sequence a state drawn (|H| + K D) and the
+  // posteriors reset to the belief (its means: an answer posterior's visits), then per outcome a posterior
+  // whose parent first stores its own changed factor (a second weighing and normalising pass over it).
+  const auto add_sampled = [&](double actions, int deepest, double posterior_visits, double factor) {
+    w.posterior_visits += actions * samples *
+                          (g.utility_vectors + g.arms * g.distributions + answer_posterior_visits(g) + deepest * (posterior_visits + 3.0 * factor));
+    w.posteriors += actions * samples * (deepest + 1.0);
+  };
+  add_sampled(g.arms, counts.back(), pull_posterior_visits(g), g.distributions);  // pulls are always sampled
+  // A query's outcome types: both orders of each pair the profile can ask (outcome_types), or of the pair chosen.
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& q : sc.query_profile) pairs.insert(std::minmax(q.first, q.second));
+  const bool chosen = sc.query_choice == QueryChoice::Agent;
+  const std::size_t types = chosen ? 2 : 2 * pairs.size();
+  const double actions_per_teacher = chosen ? g.pairs : 1.0;
+  const double plain = g.utility_vectors / g.beta_profiles;
+  for (const auto& teacher : sc.teachers) {
+    const double groups = plain * std::max<double>(1.0, static_cast<double>(teacher.beta_candidates.size()));
+    int deepest_exact = 0, deepest_sampled = 0;
+    double at_counts = 0.0;  // multisets of exactly each exact count
+    for (const int c : counts) {
+      if (multisets_up_to(c, types) * groups <= kExactWork) {
+        deepest_exact = c;
+        at_counts += multisets_up_to(c, types) - multisets_up_to(c - 1, types);
+      } else {
+        deepest_sampled = c;
+      }
+    }
+    if (deepest_exact > 0)  // the groups' arm values, a product over the groups per multiset, G K per multiset counted
+      w.posterior_visits += actions_per_teacher * (g.utility_vectors * g.arms * (g.items + 1.0) +
+                                                   multisets_up_to(deepest_exact - 1, types) * groups + at_counts * groups * g.arms);
+    if (deepest_sampled > 0) add_sampled(actions_per_teacher, deepest_sampled, answer_posterior_visits(g), g.utility_vectors);
+  }
+  return w;
 }
 
 std::vector<int> doubling_counts(int max_repeats) {

@@ -38,6 +38,7 @@
 #include "belief/history_posteriors.h"
 #include "belief/product_belief.h"
 #include "model/hub_model.h"
+#include "policy/step_work.h"
 #include "random/rng.h"
 
 namespace hublab {
@@ -53,6 +54,15 @@ class RepeatedQueries {
   // a sampled sequence, and the enumeration's sums (a row of arm values per
   // group, at most the grid's |U|; a weight per group and level).
   static double memory_bytes(const GridCounts& grid, int max_repeats);
+
+  // The work of expected_best_after for every action of `scenario`'s HUB
+  // (specific selection) at the counts doubling_counts(max_repeats) with
+  // `samples` sequences where sampled: KG(*)'s step beyond the one-step
+  // lookahead, for the cost model (policy/step_work.h). Exact counts: the
+  // groups' arm values (|H| K N), then per multiset a product over the
+  // groups and, at each count, G K; sampled ones: per sequence a state drawn
+  // and a posterior per outcome.
+  static StepWork step_work(const Scenario& scenario, int max_repeats, int samples);
 
   // Whether B_m(action) is computed exactly for m answers.
   bool exact(int action, int m) const;

@@ -15,7 +15,8 @@
 //
 // Each policy counts what it does per step (its PolicyRecipe::step_work):
 // myopic and kg derive one posterior per outcome of every action (2 P T
-// after answers, K N after pulls); ids also updates a copy of the belief and
+// after answers, K N after pulls), KG(*) (kg:repeat > 1) also each action's
+// repeated observations (RepeatedQueries::step_work); ids also updates a copy of the belief and
 // computes the best-arm probabilities after each; a tree planner of Q
 // simulations creates about one new node per simulation (sampled backups,
 // kExpansionsPerSimulationSampled) or tries a new action in most simulations
@@ -44,7 +45,7 @@ struct StepWork {
   // A wall-clock budget per step, when the policy has one: the step stops there if not done before.
   double budget_seconds = 0;
   // Non-empty: the options that make the step's cost beyond this model (the
-  // estimate is left out rather than wrong), e.g. "repeat".
+  // estimate is left out rather than wrong), e.g. "repeats".
   std::string unmodelled;
 };
 

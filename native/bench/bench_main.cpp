@@ -233,6 +233,7 @@ void BM_ScaleAtsParticleRollout(benchmark::State& s) { scale_sweep(s, "ats:rollo
 void BM_ScaleRandom(benchmark::State& s) { scale_sweep(s, "random"); }
 void BM_ScaleKg(benchmark::State& s) { scale_sweep(s, "kg"); }
 void BM_ScaleIds(benchmark::State& s) { scale_sweep(s, "ids"); }
+void BM_ScaleKgStar(benchmark::State& s) { scale_sweep(s, "kg:repeat=8"); }
 
 }  // namespace
 
@@ -243,6 +244,7 @@ BENCHMARK(BM_ScaleAtsGeneral)->ArgsProduct({{0, 1, 2, 3, 4}, {0}})->Unit(benchma
 BENCHMARK(BM_ScaleAtsParticleRollout)->ArgsProduct({{0, 1, 2, 3}, {0}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleRandom)->ArgsProduct({{0, 1, 2, 3, 4, 5}, {0}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleKg)->ArgsProduct({{0, 1, 2, 3, 4}, {0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ScaleKgStar)->ArgsProduct({{0, 1, 2, 3}, {0}})->ArgsProduct({{0, 1, 2, 3}, {2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ScaleIds)->ArgsProduct({{0, 1, 2, 3}, {0}})->ArgsProduct({{0, 1, 2}, {2}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TigerPomcp)->ArgsProduct({{1000, 100}, {1, 0}})->ArgNames({"c", "reuse_planner"})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AtsSearchPrior)->Unit(benchmark::kMicrosecond);

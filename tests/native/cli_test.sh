@@ -267,11 +267,11 @@ expect_error 2 "policy: the run needs about .* (8 episodes at once)" -- \
   fail "validate -p prints a run's memory"
 # ... and each policy's time per step by the cost model (policy/step_work.h): a budget that stops the search is
 # its time (one too long for the search is not), an option beyond the model says so, and a larger grid costs more.
-"$hublab" validate paper-recommendation -p myopic -p "ats:time=1e-5" -p "ats:time=10" -p kg:repeat=8 > times.txt &&
+"$hublab" validate paper-recommendation -p myopic -p "ats:time=1e-5" -p "ats:time=10" -p ats-posterior:repeats=4 > times.txt &&
   grep -q "time per step (cost model, .*; a trace adds up to [0-9.]* [nu]s):" times.txt &&
   grep -q "^    myopic: about [0-9.]* us$" times.txt && grep -q "^    ats:time=1e-5: about 10 us (its time budget stops it)$" times.txt &&
   grep -q "^    ats:time=10: about [0-9.]* us$" times.txt &&
-  grep -q "^    kg:repeat=8: no estimate (repeat is beyond the cost model)$" times.txt && ok || fail "validate -p prints each policy's time per step"
+  grep -q "^    ats-posterior:repeats=4: no estimate (repeats is beyond the cost model)$" times.txt && ok || fail "validate -p prints each policy's time per step"
 seconds_of() {  # the time validate prints for policy $2 on scenario $1, in seconds
   "$hublab" validate "$1" -p "$2" | awk -v p="    $2:" 'index($0, p) == 1 {
     u = $NF; v = $(NF - 1); f = (u == "ns") ? 1e-9 : (u == "us") ? 1e-6 : (u == "ms") ? 1e-3 : (u == "s") ? 1 : (u == "min") ? 60 : 3600

@@ -127,7 +127,10 @@ TEST_CASE("step work: every registered policy is timed, in the order of the work
     const StepTimes loose = times_of(sc, {"ats:time=100"});
     CHECK_FALSE(loose.policies.front().budget);
     CHECK(loose.policies.front().seconds == Approx(seconds("ats")));
-    CHECK(PolicyFactory(parse_policy_spec("kg:repeat=8"), sc).step_work(sc).unmodelled == "repeat");
+    // KG(*) adds every action's repeated observations: more than one-step KG, and more for more repeats.
+    CHECK(seconds("kg:repeat=2") > seconds("kg"));
+    CHECK(seconds("kg:repeat=8") > seconds("kg:repeat=2"));
+    CHECK(seconds("kg:repeat=8,samples=128") > seconds("kg:repeat=8"));
     CHECK(PolicyFactory(parse_policy_spec("ats-posterior:repeats=4"), sc).step_work(sc).unmodelled == "repeats");
   }
   // With the betas hidden, estimate-then-plan plans over the utility vectors alone: cheaper than myopic over every beta.
