@@ -21,18 +21,15 @@ StepTimes estimate_step_times(const Scenario& scenario, const std::vector<const 
     work = ProductBelief::best_arm_probabilities_work(model.grid(), order.get());
   } else {
     out.trace_seconds = best_arm_reference_seconds_unordered(g);
-    work = g.utility_vectors / g.beta_profiles * g.distributions * g.arms * g.arms;
+    work = unordered_best_arm_work(g);
   }
   out.trace_refused = work > kMaxSeriesStepWork;
   for (const PolicyFactory* f : policies) {
-    StepWork w = f->step_work(scenario);
+    const StepWork w = f->step_work(scenario);
     StepTimeEstimate e{f->label(), 0.0, false, w.unmodelled};
     if (e.unmodelled.empty()) {
-      const double budget = w.budget_seconds;
-      w.budget_seconds = 0.0;
-      const double modelled = reference_step_seconds(w, out.trace_seconds);
-      e.budget = budget > 0.0 && budget < modelled;
-      e.seconds = e.budget ? budget : modelled;
+      e.seconds = reference_step_seconds(w, out.trace_seconds);  // at most the budget
+      e.budget = w.budget_seconds > 0.0 && e.seconds >= w.budget_seconds;
     }
     out.policies.push_back(e);
   }

@@ -69,9 +69,11 @@ double best_arm_reference_seconds(const HypothesisGrid& grid, const ValueOrder* 
                           order ? static_cast<double>(order->num_groups()) : vectors * d, order == nullptr);
 }
 
+double unordered_best_arm_work(const GridCounts& g) { return g.utility_vectors / g.beta_profiles * g.distributions * g.arms * g.arms; }
+
 double best_arm_reference_seconds_unordered(const GridCounts& g) {
   const double vectors = g.utility_vectors / g.beta_profiles;
-  return best_arm_seconds(vectors, g.distributions, vectors * g.distributions * g.arms * g.arms, vectors * g.distributions, true);
+  return best_arm_seconds(vectors, g.distributions, unordered_best_arm_work(g), vectors * g.distributions, true);
 }
 
 double reference_step_seconds(const StepWork& w, double best_arm_seconds) {

@@ -76,8 +76,10 @@ StepWork tree_search_work(const GridCounts& g, double simulations, bool general,
 // machine, with `order` kept (null: each call sorts, every value its own
 // group). Less once the belief rules arms out (their groups are skipped).
 double best_arm_reference_seconds(const HypothesisGrid& grid, const ValueOrder* order);
-// The same without the grid, for a grid whose order is not kept (every value its own group).
+// The same without the grid, for a grid whose order is not kept (every value its own group), and
+// that computation's inner steps (ProductBelief::best_arm_probabilities_work without an order: |U| D K^2).
 double best_arm_reference_seconds_unordered(const GridCounts& g);
+double unordered_best_arm_work(const GridCounts& g);
 
 // The step's time on the reference machine, with `best_arm_seconds` what one
 // best-arm computation takes (best_arm_reference_seconds); at most a budget.
