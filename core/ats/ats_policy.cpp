@@ -21,12 +21,12 @@ planner::PomcpowOptions seeded(planner::PomcpowOptions o, std::uint64_t seed) {
 AtsPolicy::AtsPolicy(const PolicyContext& ctx, AtsOptions options)
     : model_(ctx.model), options_(std::move(options)),
       planning_(ctx.model, options_.planning_discount < 0 ? ctx.model.discount() : options_.planning_discount),
-      posteriors_(needs_posteriors(options_.leaf) || options_.exact_rewards ? std::make_unique<HistoryPosteriors>(ctx.model, options_.posterior_budget_bytes)
+      posteriors_(needs_posteriors(options_.leaf) || options_.exact_rewards ? std::make_unique<HistoryPosteriors>(ctx.model, options_.posterior_budget_bytes, options_.query_summaries)
                                                                              : nullptr),
       estimator_(planning_, posteriors_.get(), options_.leaf),
       search_(options_.expected_backup ? make_search<planner::ExpectedBackup>(planning_, seeded(options_.search, ctx.seed))
                                        : make_search<planner::SampledBackup>(planning_, seeded(options_.search, ctx.seed))),
-      repeated_(ctx.model), steps_(ctx.steps) {
+      repeated_(options_.repeats >= 2 ? std::make_unique<RepeatedQueries>(ctx.model) : nullptr), steps_(ctx.steps) {
   estimator_.set_exact_rewards(options_.exact_rewards);
   // The filter's own stream, so that the planner's draws do not depend on it.
   if (options_.filter_particles > 0) filter_ = std::make_unique<ParticleBelief>(ctx.model, options_.filter_particles, derive_seed(ctx.seed, {0xf1173e5ULL}));
@@ -41,7 +41,7 @@ int AtsPolicy::act(const ProductBelief& belief) {
   took_plan_ = false;
   if (options_.repeats >= 2) {
     const double gamma = options_.planning_discount < 0 ? model_.discount() : options_.planning_discount;
-    last_plan_ = repeated_.best_plan(belief, steps_ - step_, gamma, options_.repeats);
+    last_plan_ = repeated_->best_plan(belief, steps_ - step_, gamma, options_.repeats);
     double best_q = -std::numeric_limits<double>::infinity();
     for (const auto& r : last_search_.root) best_q = std::max(best_q, r.q);
     if (last_plan_.action >= 0 && last_plan_.value > best_q) {
@@ -148,6 +148,11 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
   o.posterior_budget_bytes = 1024.0 * 1024.0 * opts.get_double("posterior_mb", o.posterior_budget_bytes / (1024.0 * 1024.0), 0.0, 1e7,
                                                                "memory budget: MiB of the tree's stored exact posteriors (past it they "
                                                                "are computed again when needed: the same results, slower)");
+  const std::string summaries = opts.get_choice("summaries", "auto", {"auto", "off", "on"},
+                                                "query outcomes' posteriors from marginals of the parent's weights: auto where that "
+                                                "pays (large grids), off the direct pass over every hypothesis, on wherever the grid "
+                                                "allows; equal up to rounding");
+  o.query_summaries = summaries == "auto" ? QuerySummaries::Auto : summaries == "off" ? QuerySummaries::Never : QuerySummaries::Always;
   if (o.repeats >= 2 && !(o.leaf == LeafKind::Posterior && o.expected_backup))
     throw ScenarioError(opts.field("repeats"), "needs rollout=posterior and backup=expected: the values compared must both be of the whole remaining episode");
   return o;
@@ -156,7 +161,9 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
 // The most memory an AtsPolicy with options `o` takes over `steps` steps:
 // the tree at its largest (planner::tree_size_bound), its particle pool, and
 // one exact posterior per observation node when the leaves or rewards use them.
-double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discount, Selection selection, bool chooses_pairs, int steps) {
+// `summary_bytes`: what its HistoryPosteriors spends on summaries of query outcomes.
+double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double summary_bytes, double discount, Selection selection, bool chooses_pairs,
+                        int steps) {
   const double gamma = o.planning_discount < 0 ? discount : o.planning_discount;
   const double pairs_per_query = chooses_pairs ? g.pairs : 1.0;  // HubModel's actions: a group of queries per teacher (or one), a query per pair
   const int actions = static_cast<int>(g.arms + (selection == Selection::Specific ? g.teachers : 1.0) * pairs_per_query);
@@ -170,7 +177,7 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discoun
   double bytes = tree + HubPlanningModel::memory_bytes(g, t.particles / std::max(1, planner::planning_depth(o.search, gamma)));
   if (needs_posteriors(o.leaf) || o.exact_rewards)  // the posteriors (the tree counts each node's handle and probability)
     bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes, std::min(t.observation_nodes, t.action_nodes), o.posterior_budget_bytes,
-                                             planner::planning_depth(o.search, gamma)) + 16.0 * steps;
+                                             planner::planning_depth(o.search, gamma)) + summary_bytes + 16.0 * steps;
   // The filter: each particle's state twice (resampling), its likelihood, and the guided table's running sum
   // and guide; one likelihood per utility hypothesis or distribution.
   if (o.filter_particles > 0) bytes += o.filter_particles * (2.0 * 4.0 * (1.0 + g.arms) + 8.0 + 12.0) + 8.0 * std::max(g.utility_vectors, g.distributions);
@@ -183,14 +190,15 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double discoun
 // leaves or rewards use them. Per simulation, posteriors aside (hublab_bench
 // BM_Scale* on the smallest grid): 0.25 us with sampled backups, 0.4 us with
 // expected ones (every child's probability and leaf value).
-StepWork ats_step_work(const AtsOptions& o, const GridCounts& g, Selection selection, bool chooses_pairs) {
+StepWork ats_step_work(const AtsOptions& o, const GridCounts& g, const AnswerWork& answers, Selection selection, bool chooses_pairs) {
   const double per_simulation = o.expected_backup ? 0.4e-6 : 0.25e-6;
-  StepWork w = tree_search_work(g, o.search.tree_queries, selection == Selection::General, chooses_pairs, o.search.expand_all_observations,
+  StepWork w = tree_search_work(g, answers, o.search.tree_queries, selection == Selection::General, chooses_pairs, o.search.expand_all_observations,
                                 per_simulation, static_cast<double>(o.search.max_observation_nodes));
   if (!needs_posteriors(o.leaf) && !o.exact_rewards) {  // rollouts on particles instead
     const StepWork belief = belief_update_work(g);
     w.posterior_visits = belief.posterior_visits;
     w.posteriors = belief.posteriors;
+    w.summary_visits = 0.0;
   }
   if (std::isfinite(o.search.max_time)) w.budget_seconds = o.search.max_time;
   if (o.filter_particles > 0) w.unmodelled = "belief=particles";
@@ -210,11 +218,14 @@ PolicyEntry ats_entry(const char* name, const char* summary, const FamilyDefault
                              return std::make_unique<AtsPolicy>(ctx, with_clock);
                            },
                            selection, false};
-            r.memory_bytes = [o, g = grid_counts(sc), discount = sc.discount, selection, pairs = sc.query_choice == QueryChoice::Agent](int steps) {
-              return ats_memory_bytes(o, g, discount, selection, pairs, steps);
-            };
-            r.step_work = [o, g = grid_counts(sc), selection, pairs = sc.query_choice == QueryChoice::Agent] {
-              return ats_step_work(o, g, selection, pairs);
+            const bool pairs = sc.query_choice == QueryChoice::Agent;
+            const GridCounts g = grid_counts(sc);
+            const double outcomes = query_action_outcomes(g, selection == Selection::General, pairs);
+            r.memory_bytes = [o, g, summaries = query_summary_bytes(sc, outcomes, o.query_summaries), discount = sc.discount, selection,
+                              pairs](int steps) { return ats_memory_bytes(o, g, summaries, discount, selection, pairs, steps); };
+            const AnswerWork answers = answer_work(sc, outcomes, o.query_summaries);
+            r.step_work = [o, g, answers, selection, pairs] {
+              return ats_step_work(o, g, answers, selection, pairs);
             };
             return r;
           }};

@@ -42,6 +42,10 @@ struct AtsOptions {
   // The most bytes of stored posterior factors in the tree (belief/history_posteriors.h): past it a node's
   // factor is computed again when needed; every result is the same, only slower. The memory estimate counts it.
   double posterior_budget_bytes = 64.0 * 1024 * 1024;
+  // Query outcomes' posterior means from marginals of the parent's weights
+  // (belief/query_marginals.h): Auto where the grid's cost says they pay,
+  // Never the direct pass; the results agree up to rounding.
+  QuerySummaries query_summaries = QuerySummaries::Auto;
 };
 
 class AtsPolicy : public Policy {
@@ -61,7 +65,7 @@ class AtsPolicy : public Policy {
   std::unique_ptr<ParticleBelief> filter_;  // belief=particles only
   HubLeafEstimator estimator_;
   std::unique_ptr<AtsSearch> search_;  // POMCPOW under the chosen backup rule
-  RepeatedQueries repeated_;  // draws nothing: the plans are valued exactly
+  std::unique_ptr<RepeatedQueries> repeated_;  // with repeats >= 2 only (it holds |U|-sized tables); draws nothing
   RepeatedQueries::Plan last_plan_;  // the last step's best repeated plan (action -1: none, or off)
   bool took_plan_ = false;           // whether the last step took that plan's first query
   int steps_ = 0;

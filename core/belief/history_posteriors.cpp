@@ -40,9 +40,11 @@ double weigh_pass(const double* src, double* dst, std::size_t n, Likelihood like
 
 }  // namespace
 
-HistoryPosteriors::HistoryPosteriors(const HubModel& model, double factor_budget_bytes)
+HistoryPosteriors::HistoryPosteriors(const HubModel& model, double factor_budget_bytes, QuerySummaries summaries)
     : model_(model), nu_(model.grid().num_utility_vectors()), nd_(model.grid().num_distributions()),
-      items_(model.grid().num_items()), arms_(model.num_arms()), factor_budget_bytes_(factor_budget_bytes) {
+      items_(model.grid().num_items()), arms_(model.num_arms()), factor_budget_bytes_(factor_budget_bytes), marginals_(model) {
+  use_summaries_ = summaries == QuerySummaries::Always ? marginals_.available() : summaries == QuerySummaries::Auto && marginals_.worth_it();
+  mean_u_.resize(static_cast<std::size_t>(items_));
   const auto n = static_cast<std::size_t>(items_), k = static_cast<std::size_t>(arms_);
   mean_d_offset_ = n;
   values_offset_ = n + k * n;
@@ -68,6 +70,11 @@ HistoryPosteriors::HistoryPosteriors(const HubModel& model, double factor_budget
     bl.reserve(nu_);
     for (std::size_t v = 0; v < nu_; ++v) bl.push_back(static_cast<std::uint16_t>(grid.beta_level_of(v, m)));
   }
+}
+
+double query_summary_bytes(const Scenario& sc, double outcomes, QuerySummaries summaries) {
+  const QueryMarginals plan(sc);
+  return plan.used(summaries, outcomes) ? plan.memory_bytes(static_cast<double>(HistoryPosteriors::kCachedSummaries)) : 0.0;
 }
 
 double HistoryPosteriors::memory_bytes(const GridCounts& g, double nodes, double parents, double factor_budget_bytes, double depth) {
@@ -97,6 +104,7 @@ void HistoryPosteriors::ensure(int node) {
 
 void HistoryPosteriors::reset(int root, const ProductBelief& belief) {
   for (auto& node : nodes_) node.known = false;
+  summaries_.clear();
   ensure(root);
   utility_blocks_used_ = arm_blocks_used_ = 0;
   utility_blocks_.ensure(1);
@@ -123,6 +131,7 @@ void HistoryPosteriors::compact(const std::vector<int>& new_id) {
   for (std::size_t old = 0; old < new_id.size(); ++old)
     if (new_id[old] == 0) root = old;
   if (root == new_id.size() || !has(static_cast<int>(root))) throw std::logic_error("HistoryPosteriors: the new root has no posterior");
+  summaries_.clear();  // keyed by old node ids
   // The new root loses its parent and its ancestors: every factor it does not store yet is stored first (none
   // could be computed again), past the budget if need be; kept nodes that refer to a dropped ancestor's factor
   // refer to the root's copy of it.
@@ -262,8 +271,12 @@ double HistoryPosteriors::try_derive(int node, int parent, int action, const Obs
   // A parent stores its own changed factor when the budget allows, so that its children refer to a stored block.
   const Node& p = nodes_[static_cast<std::size_t>(parent)];
   if (p.action >= 0 && factor_id(parent, factor_of(p.action)) == -1 && fits(factor_of(p.action))) resolve(parent, factor_of(p.action), 0);
+  // `node` is being overwritten: the marginals of its old utility factor go.
+  for (auto& c : summaries_)
+    if (c.owner == node) c = CachedSummary{};
   const int f = factor_of(action);
-  const double total = weigh(resolve(parent, f, 0), scratch_.data(), action, o);
+  const bool summarised = use_summaries_ && o.is_query();
+  const double total = summarised ? derive_from_summary(parent, o, mean_u_.data()) : weigh(resolve(parent, f, 0), scratch_.data(), action, o);
   Node& n = nodes_[static_cast<std::size_t>(node)];
   if (!(total > 0.0)) {
     n.known = false;
@@ -281,9 +294,32 @@ double HistoryPosteriors::try_derive(int node, int parent, int action, const Obs
   factor_id(node, f) = -1;
   double* stats = stats_[static_cast<std::size_t>(node)];
   std::copy_n(stats_[static_cast<std::size_t>(parent)], stats_.width(), stats);
-  mean_of_factor(f, scratch_.data(), total, stats);  // normalises scratch_ too, as bayes() would
+  if (summarised)
+    std::copy(mean_u_.begin(), mean_u_.end(), stats);
+  else
+    mean_of_factor(f, scratch_.data(), total, stats);  // normalises scratch_ too, as bayes() would
   evaluate(node);
   return total;
+}
+
+double HistoryPosteriors::derive_from_summary(int parent, const Observation& o, double* mean_u) {
+  int owner = parent;
+  while (nodes_[static_cast<std::size_t>(owner)].action >= 0 && model_.is_arm(nodes_[static_cast<std::size_t>(owner)].action))
+    owner = nodes_[static_cast<std::size_t>(owner)].parent;
+  CachedSummary* entry = nullptr;
+  for (auto& c : summaries_)
+    if (c.owner == owner) entry = &c;
+  if (entry == nullptr) {
+    if (summaries_.size() < kCachedSummaries) {
+      entry = &summaries_.emplace_back();
+    } else {
+      entry = &*std::min_element(summaries_.begin(), summaries_.end(), [](const CachedSummary& a, const CachedSummary& b) { return a.used < b.used; });
+    }
+    marginals_.compute(resolve(parent, 0, 0), entry->summary);
+    entry->owner = owner;
+  }
+  entry->used = ++summary_clock_;
+  return marginals_.child(entry->summary, o.teacher, o.pair, o.label, mean_u);
 }
 
 namespace {

@@ -22,6 +22,13 @@
 // names): they are read from the model's AnswerTable, and each utility
 // hypothesis's value indices are stored once (|U| N small integers, plus |U|
 // per unknown teacher), so no table grows with |U| times the pairs.
+//
+// On large grids a query's outcomes take their posterior means from
+// marginals of the parent's utility weights (belief/query_marginals.h),
+// computed once per utility factor and kept for the last few factors used:
+// every answer of every teacher then costs a few thousand products instead
+// of a pass over |U|. The means are the same up to rounding; where the grid
+// is too small for that to pay they are the direct pass's, bit for bit.
 #pragma once
 
 #include <cstdint>
@@ -30,9 +37,15 @@
 
 #include "belief/chunked_slots.h"
 #include "belief/product_belief.h"
+#include "belief/query_marginals.h"
 #include "model/hub_model.h"
 
 namespace hublab {
+
+// The bytes a HistoryPosteriors for `scenario` spends on summaries of query
+// outcomes under `summaries`, its query actions having `outcomes` outcomes
+// each (0 where none are used), from the scenario alone.
+double query_summary_bytes(const Scenario& scenario, double outcomes, QuerySummaries summaries = QuerySummaries::Auto);
 
 class HistoryPosteriors {
  public:
@@ -41,12 +54,15 @@ class HistoryPosteriors {
   // stored, and whoever needs it computes it again down the chain from the
   // nearest stored ancestor's: the same arithmetic, so the same bits (every
   // result is the same at any budget), at the price of that chain's updates.
-  explicit HistoryPosteriors(const HubModel& model, double factor_budget_bytes = std::numeric_limits<double>::infinity());
+  // summaries: whether query outcomes are derived from marginals (above).
+  explicit HistoryPosteriors(const HubModel& model, double factor_budget_bytes = std::numeric_limits<double>::infinity(),
+                             QuerySummaries summaries = QuerySummaries::Auto);
 
   // The bytes a HistoryPosteriors takes with `nodes` nodes of which `parents`
   // were derived from (they store a factor), under `factor_budget_bytes`,
   // with chains of at most `depth` nodes from a stored factor, from the grid's
   // counts alone, so that a run can be sized before it starts.
+  // The summaries of query outcomes are not included: query_summary_bytes().
   static double memory_bytes(const GridCounts& grid, double nodes, double parents,
                              double factor_budget_bytes = std::numeric_limits<double>::infinity(), double depth = 0.0);
 
@@ -72,6 +88,11 @@ class HistoryPosteriors {
   const double* arm_values(int node) const { return stats_[static_cast<std::size_t>(node)] + values_offset_; }
   double greedy_value(int node) const { return nodes_[static_cast<std::size_t>(node)].greedy_value; }
   int greedy_arm(int node) const { return nodes_[static_cast<std::size_t>(node)].greedy_arm; }
+
+  // How many utility factors' summaries are kept (the least recently used replaced).
+  static constexpr std::size_t kCachedSummaries = 8;
+  // Whether query outcomes come from marginals (QuerySummaries and the grid's cost).
+  bool uses_query_summaries() const { return use_summaries_; }
 
   // Factor blocks in use: the root's K + 1 and one per node derived from.
   std::size_t stored_factors() const { return utility_blocks_used_ + arm_blocks_used_; }
@@ -107,6 +128,16 @@ class HistoryPosteriors {
   // Divides `w` by `total` first, in the same pass for the utility factor (1: already normalised).
   void mean_of_factor(int f, double* w, double total, double* stats) const;
   void evaluate(int node);
+  // A query outcome from the marginals of the parent's utility factor (computed, or found among the last few).
+  double derive_from_summary(int parent, const Observation& o, double* mean_u);
+
+  // The marginals of the last few utility factors, by the node whose factor it is (the nearest ancestor-or-self
+  // that is the root or follows a query), the least recently used replaced first.
+  struct CachedSummary {
+    int owner = -1;
+    std::uint64_t used = 0;
+    QueryMarginals::Summary summary;
+  };
 
   const HubModel& model_;
   std::size_t nu_, nd_;
@@ -124,6 +155,11 @@ class HistoryPosteriors {
   std::vector<std::vector<double>> chain_;  // [level]: a factor computed again, not stored
   std::vector<double> scratch_;  // a factor being derived
   std::vector<int> scratch_block_ids_;
+  QueryMarginals marginals_;
+  bool use_summaries_ = false;
+  std::vector<CachedSummary> summaries_;
+  std::uint64_t summary_clock_ = 0;
+  std::vector<double> mean_u_;  // a query outcome's E[u] from the marginals
 };
 
 }  // namespace hublab

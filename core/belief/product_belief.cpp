@@ -102,8 +102,17 @@ Eigen::VectorXd ProductBelief::item_marginal(int item) const {
 
 Eigen::VectorXd ProductBelief::beta_marginal(int teacher) const {
   const auto& grid = model_->grid();
-  Eigen::VectorXd m = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(grid.beta_values(teacher).size()));
-  for (Eigen::Index v = 0; v < utility_.size(); ++v) m[grid.beta_level_of(static_cast<std::size_t>(v), teacher)] += utility_[v];
+  const std::size_t levels = grid.beta_values(teacher).size(), stride = grid.beta_stride(teacher);
+  Eigen::VectorXd m = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(levels));
+  // Hypotheses in index order, each added to its candidate's sum (the same order as one loop over v, without a
+  // division per hypothesis): runs of `stride` share a candidate, `levels` runs a block.
+  const double* w = utility_.data();
+  const auto n = static_cast<std::size_t>(utility_.size());
+  for (std::size_t block = 0; block < n; block += stride * levels)
+    for (std::size_t l = 0; l < levels; ++l) {
+      const double* run = w + block + l * stride;
+      for (std::size_t r = 0; r < stride; ++r) m[static_cast<Eigen::Index>(l)] += run[r];
+    }
   return m;
 }
 

@@ -144,11 +144,11 @@ PolicyEntry ids_policy_entry() {
           [](PolicyOptions&, const Scenario& sc) {
             PolicyRecipe r{[](const PolicyContext& ctx) { return std::make_unique<InformationDirectedPolicy>(ctx); }};
             // Two posterior slots, one belief copied per outcome, and the sorted values.
-            r.memory_bytes = [g = grid_counts(sc)](int) {
-              return HistoryPosteriors::memory_bytes(g, 2, 0) + 8.0 * (g.utility_vectors + g.arms * g.distributions) +
+            r.memory_bytes = [g = grid_counts(sc), summaries = lookahead_summary_bytes(sc)](int) {
+              return HistoryPosteriors::memory_bytes(g, 2, 0) + summaries + 8.0 * (g.utility_vectors + g.arms * g.distributions) +
                      ValueOrder::kept_bytes(g, ValueOrder::kDefaultBudgetBytes);
             };
-            r.step_work = [g = grid_counts(sc)] { return one_step_lookahead_work(g, true); };
+            r.step_work = [g = grid_counts(sc), a = lookahead_answer_work(sc)] { return one_step_lookahead_work(g, a, true); };
             return r;
           }};
 }

@@ -51,7 +51,7 @@ struct KgOptions {
 class KnowledgeGradientPolicy : public Policy {
  public:
   KnowledgeGradientPolicy(const PolicyContext& ctx, KgOptions options)
-      : model_(ctx.model), options_(options), posteriors_(ctx.model), repeated_(ctx.model), rng_(ctx.seed), steps_(ctx.steps) {}
+      : model_(ctx.model), options_(options), posteriors_(ctx.model), repeated_(options.repeat > 1 ? std::make_unique<RepeatedQueries>(ctx.model) : nullptr), rng_(ctx.seed), steps_(ctx.steps) {}
 
   int act(const ProductBelief& belief) override {
     posteriors_.reset(0, belief);
@@ -112,7 +112,7 @@ class KnowledgeGradientPolicy : public Policy {
   // max over m in {2, 4, ..., <= R} of nu_m(a) / m (nu_m exact or from sampled sequences: policy/repeated_queries.h).
   double best_value_per_observation(const ProductBelief& belief, int a, double now) {
     const std::vector<int> ms = doubling_counts(options_.repeat);
-    const std::vector<double> after = repeated_.expected_best_after(belief, a, ms, options_.samples, rng_);
+    const std::vector<double> after = repeated_->expected_best_after(belief, a, ms, options_.samples, rng_);
     double best = -std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < ms.size(); ++j) best = std::max(best, (after[j] - now) / ms[j]);
     return best;
@@ -121,7 +121,7 @@ class KnowledgeGradientPolicy : public Policy {
   const HubModel& model_;
   KgOptions options_;
   HistoryPosteriors posteriors_;  // slot 0 the belief, slot 1 each one-outcome posterior in turn
-  RepeatedQueries repeated_;
+  std::unique_ptr<RepeatedQueries> repeated_;  // KG(*) only (it holds |U|-sized tables)
   Rng rng_;
   std::vector<double> q_, nu_;
   std::vector<Observation> outcomes_;
@@ -142,11 +142,11 @@ PolicyEntry kg_policy_entry() {
             o.samples = opts.get_int("samples", 64, 1, 1'000'000, "repeat > 1: sequences of outcomes drawn per action");
             PolicyRecipe r{[o](const PolicyContext& ctx) { return std::make_unique<KnowledgeGradientPolicy>(ctx, o); }};
             // Two posterior slots, and the repeated observations' (one per observation of a sequence).
-            r.memory_bytes = [g = grid_counts(sc), repeat = o.repeat](int) {
-              return HistoryPosteriors::memory_bytes(g, 2, 0) + (repeat > 1 ? RepeatedQueries::memory_bytes(g, repeat) : 0.0);
+            r.memory_bytes = [g = grid_counts(sc), repeat = o.repeat, summaries = lookahead_summary_bytes(sc)](int) {
+              return HistoryPosteriors::memory_bytes(g, 2, 0) + summaries + (repeat > 1 ? RepeatedQueries::memory_bytes(g, repeat) : 0.0);
             };
-            r.step_work = [g = grid_counts(sc), extra = RepeatedQueries::step_work(sc, o.repeat, o.samples)] {
-              StepWork w = one_step_lookahead_work(g, false);  // and, for repeat > 1, every action's repeated observations
+            r.step_work = [g = grid_counts(sc), a = lookahead_answer_work(sc), extra = RepeatedQueries::step_work(sc, o.repeat, o.samples)] {
+              StepWork w = one_step_lookahead_work(g, a, false);  // and, for repeat > 1, every action's repeated observations
               w.posterior_visits += extra.posterior_visits;
               w.posteriors += extra.posteriors;
               return w;

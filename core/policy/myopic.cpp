@@ -61,8 +61,10 @@ PolicyEntry myopic_policy_entry() {
   return {"myopic", "one-step value of information on the exact belief (after Barnett et al.)", [](PolicyOptions&, const Scenario& sc) {
             PolicyRecipe r{[](const PolicyContext& ctx) { return std::make_unique<MyopicPolicy>(ctx); }};
             // Two posterior slots: the belief and one outcome at a time.
-            r.memory_bytes = [g = grid_counts(sc)](int) { return HistoryPosteriors::memory_bytes(g, 2, 0); };
-            r.step_work = [g = grid_counts(sc)] { return one_step_lookahead_work(g, false); };
+            r.memory_bytes = [g = grid_counts(sc), summaries = lookahead_summary_bytes(sc)](int) {
+              return HistoryPosteriors::memory_bytes(g, 2, 0) + summaries;
+            };
+            r.step_work = [g = grid_counts(sc), a = lookahead_answer_work(sc)] { return one_step_lookahead_work(g, a, false); };
             return r;
           }};
 }

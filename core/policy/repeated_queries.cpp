@@ -26,7 +26,9 @@ double multisets_up_to(int m, std::size_t t) {
 
 }  // namespace
 
-RepeatedQueries::RepeatedQueries(const HubModel& model) : model_(model), posteriors_(model) {
+// Each sampled sequence derives one outcome per parent: a summary of query outcomes would never pay.
+RepeatedQueries::RepeatedQueries(const HubModel& model)
+    : model_(model), posteriors_(model, std::numeric_limits<double>::infinity(), QuerySummaries::Never) {
   const auto& grid = model.grid();
   plain_key_.assign(grid.num_utility_vectors(), 0);
   std::size_t stride = 1;

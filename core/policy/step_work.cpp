@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "belief/history_posteriors.h"
 #include "belief/product_belief.h"
 
 namespace hublab {
@@ -18,10 +19,29 @@ StepWork belief_update_work(const GridCounts& g) {
   return w;
 }
 
-StepWork one_step_lookahead_work(const GridCounts& g, bool best_arm_per_outcome) {
+double query_action_outcomes(const GridCounts& g, bool general, bool chosen_pairs) {
+  return 2.0 * (chosen_pairs ? 1.0 : g.pairs) * (general ? g.teachers : 1.0);
+}
+
+AnswerWork answer_work(const Scenario& sc, double outcomes, QuerySummaries summaries) {
+  const QueryMarginals plan(sc);
+  if (plan.used(summaries, outcomes)) return {plan.child_work(), plan.summary_work()};
+  return {answer_posterior_visits(grid_counts(sc)), 0.0};
+}
+
+AnswerWork lookahead_answer_work(const Scenario& sc) {
+  return answer_work(sc, query_action_outcomes(grid_counts(sc), false, sc.query_choice == QueryChoice::Agent));
+}
+
+double lookahead_summary_bytes(const Scenario& sc) {
+  return query_summary_bytes(sc, query_action_outcomes(grid_counts(sc), false, sc.query_choice == QueryChoice::Agent));
+}
+
+StepWork one_step_lookahead_work(const GridCounts& g, const AnswerWork& each_answer, bool best_arm_per_outcome) {
   StepWork w = belief_update_work(g);
   const double answers = 2.0 * g.pairs * g.teachers, pulls = g.arms * g.items;
-  w.posterior_visits += answers * answer_posterior_visits(g) + pulls * pull_posterior_visits(g);
+  w.posterior_visits += answers * each_answer.per_outcome + pulls * pull_posterior_visits(g);
+  w.summary_visits = each_answer.per_action;
   w.posteriors += answers + pulls;
   if (best_arm_per_outcome) {  // per outcome a copy of the belief (|H| + K D) updated on it, and its best arm
     w.posterior_visits += (answers + pulls) * (g.utility_vectors + g.arms * g.distributions) + answers * g.utility_vectors +
@@ -31,16 +51,19 @@ StepWork one_step_lookahead_work(const GridCounts& g, bool best_arm_per_outcome)
   return w;
 }
 
-StepWork tree_search_work(const GridCounts& g, double simulations, bool general, bool chosen_pairs, bool expand_all,
-                          double seconds_per_simulation, double max_nodes) {
+StepWork tree_search_work(const GridCounts& g, const AnswerWork& each_answer, double simulations, bool general, bool chosen_pairs,
+                          bool expand_all, double seconds_per_simulation, double max_nodes) {
   StepWork w = belief_update_work(g);
+  // The search's root: its exact posterior set from the belief (as an update: a copy and the means; a tree kept
+  // from the last step is compacted instead, about as much), and the table its root particles are drawn from.
+  w.posterior_visits += answer_posterior_visits(g) + g.utility_vectors;
+  w.posteriors += 1.0;
   // HubModel's actions: the arms, then a query action per teacher (one for all under general selection), per pair
   // when the agent chooses them; its outcomes: both answers to its pair or to each of the profile's, from its
   // teacher or from each (general).
-  const double teachers = general ? g.teachers : 1.0, pairs = chosen_pairs ? 1.0 : g.pairs;
   const double query_actions = (general ? 1.0 : g.teachers) * (chosen_pairs ? g.pairs : 1.0);
   const double query_share = query_actions / (g.arms + query_actions);
-  const double answers = expand_all ? 2.0 * pairs * teachers : 1.0;
+  const double answers = expand_all ? query_action_outcomes(g, general, chosen_pairs) : 1.0;
   const double items = expand_all ? g.items : 1.0;
   // Not every simulation makes a new action node (some end at the depth limit, or where widening allows no new action).
   const double expansions = simulations * (expand_all ? kExpansionsPerSimulationExpandAll : kExpansionsPerSimulationSampled);
@@ -50,7 +73,15 @@ StepWork tree_search_work(const GridCounts& g, double simulations, bool general,
     pull_nodes *= max_nodes / nodes;
     simulations *= max_nodes / nodes;
   }
-  w.posterior_visits += answer_nodes * answer_posterior_visits(g) + pull_nodes * pull_posterior_visits(g);
+  // Summaries (where used): the root's, and one per answer node whose subtree tries queries. Measured (a temporary
+  // counter over the BM_Scale grids): 1-5 a step with the profile's many answers per query, whose answer nodes are
+  // seldom expanded; ~200 with chosen pairs (two answers each, so the search goes on below them). Modelled: one
+  // per query action's worth of answer nodes, times the chance 2 / outcomes that its answers are few enough to be
+  // searched below.
+  const double outcomes = query_action_outcomes(g, general, chosen_pairs);
+  const double summaries = 1.0 + answer_nodes / outcomes * std::min(1.0, 2.0 / outcomes);
+  w.posterior_visits += answer_nodes * each_answer.per_outcome + pull_nodes * pull_posterior_visits(g);
+  w.summary_visits = summaries * each_answer.per_action;
   w.posteriors += answer_nodes + pull_nodes;
   w.planner_seconds = simulations * seconds_per_simulation;
   return w;
@@ -78,6 +109,7 @@ double best_arm_reference_seconds_unordered(const GridCounts& g) {
 
 double reference_step_seconds(const StepWork& w, double best_arm_seconds) {
   const double modelled = w.posterior_visits * kSecondsPerPosteriorVisit + w.posteriors * kSecondsPerPosterior +
+                          w.summary_visits * kSecondsPerSummaryVisit +
                           w.best_arm_calls * best_arm_seconds + w.planner_seconds;
   return w.budget_seconds > 0.0 ? std::min(modelled, w.budget_seconds) : modelled;
 }

@@ -64,6 +64,9 @@ class HypothesisGrid {
   }
   // The index of that candidate among the teacher's beta_candidates (0 when known).
   int beta_level_of(std::size_t h, int teacher) const;
+  // The place value of the teacher's candidate index in a hypothesis index (beta_level_of(h) = h / stride mod
+  // the candidates' count).
+  std::size_t beta_stride(int teacher) const { return beta_strides_[static_cast<std::size_t>(teacher)]; }
   // The teacher's candidate betas (one value, its beta, when known).
   const std::vector<double>& beta_values(int teacher) const { return beta_values_[static_cast<std::size_t>(teacher)]; }
   std::size_t num_distributions() const { return static_cast<std::size_t>(distributions_.rows()); }
