@@ -5,9 +5,11 @@
 // and by the native CLI's `hublab bench`, alternating, REPS times each. Prints
 // tree queries/s (median of the repetitions) and the wasm/native ratio (the
 // median of the ratios of each native/wasm pair, which keeps it meaningful when
-// the machine's speed drifts), then the module's size raw and gzipped. Run by
-// scripts/bench-wasm.sh.
-//   node scripts/bench-wasm.mjs [--steps N] [--reps R]
+// the machine's speed drifts); then issue 23's scale goal the same way,
+// ats-posterior's time per step on 10^5 utility hypotheses
+// (examples/scenarios/scale-100k.json); then the module's size raw and
+// gzipped. Run by scripts/bench-wasm.sh.
+//   node scripts/bench-wasm.mjs [--steps N] [--reps R] [--scale-steps N]
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
@@ -21,7 +23,7 @@ const arg = (name, fallback) => {
   const i = process.argv.indexOf(name);
   return i > 0 ? Number(process.argv[i + 1]) : fallback;
 };
-const steps = arg('--steps', 200), reps = arg('--reps', 5), warmup = 5;
+const steps = arg('--steps', 200), reps = arg('--reps', 5), warmup = 5, scaleSteps = arg('--scale-steps', 20);
 const policies = ['ats', 'ats-posterior', 'ats-posterior:reuse=0'];
 
 const { loadHublab } = await import(pathToFileURL(path.join(wasmDir, 'hublab.mjs')).href);
@@ -38,19 +40,22 @@ function warmUp(policy, ms = 400) {
   });
 }
 
-function wasmRun(policy) {
-  return hub.withEpisode({ scenario: 'paper-recommendation', task: '1217', policy, seed: 1, steps: warmup + steps }, (ep) => {
-    ep.advance(warmup);
+// An episode of `c` (scenario: a preset name or a scenario's JSON; cli: the same for the CLI; task; steps
+// timed after `warmup`), in wasm and natively.
+const paper = { scenario: 'paper-recommendation', cli: 'paper-recommendation', task: '1217', steps, warmup };
+function wasmRun(policy, c = paper) {
+  return hub.withEpisode({ scenario: c.scenario, task: c.task, policy, seed: 1, steps: c.warmup + c.steps }, (ep) => {
+    ep.advance(c.warmup);
     const start = performance.now();
-    ep.advance(steps);
+    ep.advance(c.steps);
     const seconds = (performance.now() - start) / 1000;
-    const queries = ep.series('tree_queries', warmup + 1).reduce((a, b) => a + b, 0);
+    const queries = ep.series('tree_queries', c.warmup + 1).reduce((a, b) => a + b, 0);
     return { seconds, queries, qps: queries / seconds };
   });
 }
 
-function nativeRun(policy) {
-  const r = spawnSync(cli, ['bench', 'paper-recommendation', '-p', policy, '-t', '1217', '-s', '1', '--warmup', String(warmup), '-n', String(steps)], { encoding: 'utf8' });
+function nativeRun(policy, c = paper) {
+  const r = spawnSync(cli, ['bench', c.cli, '-p', policy, '-t', c.task, '-s', '1', '--warmup', String(c.warmup), '-n', String(c.steps)], { encoding: 'utf8' });
   if (r.status !== 0) throw new Error(`hublab bench failed: ${r.stderr}`);
   const j = JSON.parse(r.stdout);
   return { seconds: j.seconds, queries: j.tree_queries, qps: j.queries_per_second };
@@ -72,6 +77,23 @@ for (const policy of policies) {
   const n = median(native.map((x) => x.qps)), w = median(wasm.map((x) => x.qps));
   const ratio = median(wasm.map((x, i) => x.qps / native[i].qps));
   console.log(`| ${policy} | ${fmt(n)} | ${fmt(w)} | ${ratio.toFixed(2)} |`);
+}
+
+// Issue 23: ats-posterior at <= 0.1 s a step natively and <= 0.3 s in the browser on 10^5 utility hypotheses.
+const scaleFile = path.join(root, 'examples/scenarios/scale-100k.json');
+const scale = { scenario: JSON.parse(fs.readFileSync(scaleFile, 'utf8')), cli: scaleFile, task: 'g0', steps: scaleSteps, warmup: 2 };
+console.log(`\n| policy (scale-100k: 10^5 utility hypotheses, task g0, ${scaleSteps} steps after 2) | native ms/step | wasm ms/step | wasm / native speed |`);
+console.log('|---|---|---|---|');
+for (const policy of ['ats-posterior']) {
+  const native = [], wasm = [];
+  for (let r = 0; r < Math.min(reps, 3); r++) {
+    native.push(nativeRun(policy, scale));
+    wasm.push(wasmRun(policy, scale));
+  }
+  if (native[0].queries !== wasm[0].queries) throw new Error(`${policy}: ${native[0].queries} native queries vs ${wasm[0].queries} in wasm`);
+  const ms = (x) => (1e3 * x.seconds) / scaleSteps;
+  const ratio = median(wasm.map((x, i) => native[i].seconds / x.seconds));
+  console.log(`| ${policy} | ${median(native.map(ms)).toFixed(2)} | ${median(wasm.map(ms)).toFixed(2)} | ${ratio.toFixed(2)} |`);
 }
 
 const size = (file) => {

@@ -1,11 +1,12 @@
 #include "belief/product_belief.h"
 
 #include <algorithm>
-
 #include <cmath>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
+
+#include "belief/gauss_legendre.h"
 
 namespace hublab {
 namespace {
@@ -181,11 +182,11 @@ class BestArmSweep {
   explicit BestArmSweep(const std::vector<Eigen::VectorXd>& arms, std::size_t distributions) : arms_(arms.size()) {
     weights_.resize(static_cast<Eigen::Index>(distributions), static_cast<Eigen::Index>(arms_));
     for (std::size_t k = 0; k < arms_; ++k) weights_.col(static_cast<Eigen::Index>(k)) = arms[k];
-    for (auto* v : {&below_, &equal_, &reciprocal_, &scale_, &inverse_, &carry_, &share_}) v->resize(arms_);
-    poly_.resize(arms_ + 1);
-    for (std::size_t i = 0; i < arms_; ++i) reciprocal_[i] = 1.0 / static_cast<double>(i + 1);
-    forward_.reserve(arms_);
-    backward_.reserve(arms_);
+    below_.resize(arms_);
+    equal_.resize(arms_);
+    rules_.resize((arms_ + 1) / 2 + 1);
+    prefix_.resize(arms_ * ((arms_ + 1) / 2));
+    running_.resize((arms_ + 1) / 2);
   }
 
   // Adds `weight` times each arm's chance of being best under one utility
@@ -209,73 +210,74 @@ class BestArmSweep {
   }
 
  private:
+  // With l_j = below_j, e_j = equal_j and f_j(x) = l_j + e_j x, the chance
+  // that i other arms tie arm k at this value and the rest are below it is
+  // the coefficient of x^i in q_k(x) = prod_{j != k} f_j(x), and arm k's
+  // share, E[1 / (1 + ties)] = sum_i q_i / (i + 1), is the integral of q_k
+  // over [0, 1]. q_k has degree below the count of active arms (e_j > 0), so
+  // a Gauss-Legendre rule of half that many nodes integrates it exactly; at
+  // each node the products of all other arms' factors come from prefix and
+  // suffix products: K x m products a group, no division.
   void add_group(double weight, Eigen::VectorXd& out) {
     // An arm is active when it can take the group's value (equal > 0). Only
     // active arms gain, and an inactive arm that cannot be below the value
     // either leaves no chance of any arm being best here.
-    bool any_active = false;
+    std::size_t active = 0;
     for (std::size_t k = 0; k < arms_; ++k) {
       if (equal_[k] == 0.0 && below_[k] == 0.0) return;
-      any_active = any_active || equal_[k] != 0.0;
+      active += equal_[k] != 0.0;
     }
-    if (!any_active) return;
-    // poly(x) = prod_j (below_j + equal_j x): coefficient i is the chance that
-    // i arms tie at this value and every other arm is below it. Its degree is
-    // the count of active arms (the coefficients above it stay 0).
-    std::fill(poly_.begin(), poly_.end(), 0.0);
-    poly_[0] = 1.0;
-    std::size_t degree = 0;
-    for (std::size_t j = 0; j < arms_; ++j) {
-      const double l = below_[j], e = equal_[j];
-      if (e != 0.0) {
-        for (std::size_t i = degree + 1; i >= 1; --i) poly_[i] = poly_[i] * l + poly_[i - 1] * e;
-        ++degree;
-      } else {
-        for (std::size_t i = 1; i <= degree; ++i) poly_[i] *= l;
-      }
-      poly_[0] *= l;
+    if (active == 0) return;
+    const GaussLegendreRule& rule = rule_of((active + 1) / 2);
+    // The common rules (up to 8 active arms) with their node count fixed, so that the loops over nodes unroll.
+    switch (rule.nodes.size()) {
+      case 1: return integrate<1>(rule, weight, out);
+      case 2: return integrate<2>(rule, weight, out);
+      case 3: return integrate<3>(rule, weight, out);
+      case 4: return integrate<4>(rule, weight, out);
+      default: return integrate<0>(rule, weight, out);
     }
-    // Each active arm's share: the others' polynomial q = poly / (l + e x),
-    // of degree `degree` - 1, divided in the stable direction (from the low
-    // coefficients when l >= e, else from the high ones), and then
-    // E[1 / (1 + ties among the others)] = sum_i q_i / (i + 1). The arms'
-    // divisions are independent chains, run side by side.
-    forward_.clear();
-    backward_.clear();
-    for (std::size_t k = 0; k < arms_; ++k)
-      if (equal_[k] != 0.0) (below_[k] >= equal_[k] ? forward_ : backward_).push_back(k);
-    divide(forward_, below_, equal_, degree, false);
-    for (std::size_t f = 0; f < forward_.size(); ++f) out[static_cast<Eigen::Index>(forward_[f])] += weight * equal_[forward_[f]] * share_[f];
-    divide(backward_, equal_, below_, degree, true);
-    for (std::size_t b = 0; b < backward_.size(); ++b) out[static_cast<Eigen::Index>(backward_[b])] += weight * equal_[backward_[b]] * share_[b];
   }
 
-  // share_[a] for arms[a]: q_i = (p_i - other * q_(i-1)) / by, from the low end
-  // (p_0 first) or, `from_top`, q_(i-1) = (p_i - other * q_i) / by from p_degree down.
-  void divide(const std::vector<std::size_t>& arms, const std::vector<double>& by, const std::vector<double>& other, std::size_t degree,
-              bool from_top) {
-    const std::size_t n = arms.size();
-    for (std::size_t a = 0; a < n; ++a) {
-      scale_[a] = other[arms[a]];
-      inverse_[a] = 1.0 / by[arms[a]];
-      carry_[a] = share_[a] = 0.0;
-    }
-    for (std::size_t step = 0; step < degree; ++step) {
-      const std::size_t i = from_top ? degree - 1 - step : step;  // the coefficient of q formed
-      const double p = poly_[from_top ? i + 1 : i], r = reciprocal_[i];
-      for (std::size_t a = 0; a < n; ++a) {
-        const double q = (p - scale_[a] * carry_[a]) * inverse_[a];
-        share_[a] += q * r;
-        carry_[a] = q;
+  // add_group's integration with the rule's M nodes (0: as many as it has).
+  template <std::size_t M>
+  void integrate(const GaussLegendreRule& rule, double weight, Eigen::VectorXd& out) {
+    const std::size_t m = M > 0 ? M : rule.nodes.size();
+    const double* t = rule.nodes.data();
+    double local[M > 0 ? M : 1];  // in registers when M is fixed
+    double* running = M > 0 ? local : running_.data();
+    for (std::size_t n = 0; n < m; ++n) running[n] = 1.0;
+    for (std::size_t k = 0; k < arms_; ++k) {  // prefix_[k][n] = prod_{j < k} f_j(t_n)
+      double* pre = prefix_.data() + k * m;
+      const double l = below_[k], e = equal_[k];
+      for (std::size_t n = 0; n < m; ++n) {
+        pre[n] = running[n];
+        running[n] *= l + e * t[n];
       }
     }
+    for (std::size_t n = 0; n < m; ++n) running[n] = rule.weights[n];  // weight_n prod_{j > k} f_j(t_n), from the top
+    for (std::size_t k = arms_; k-- > 0;) {
+      const double l = below_[k], e = equal_[k];
+      if (e != 0.0) {
+        const double* pre = prefix_.data() + k * m;
+        double share = 0.0;
+        for (std::size_t n = 0; n < m; ++n) share += pre[n] * running[n];
+        out[static_cast<Eigen::Index>(k)] += weight * e * share;
+      }
+      for (std::size_t n = 0; n < m; ++n) running[n] *= l + e * t[n];
+    }
+  }
+
+  const GaussLegendreRule& rule_of(std::size_t m) {
+    if (rules_[m].nodes.empty()) rules_[m] = gauss_legendre_rule(m);
+    return rules_[m];
   }
 
   std::size_t arms_;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> weights_;  // [distribution][arm]
-  std::vector<double> below_, equal_, poly_, reciprocal_;
-  std::vector<double> scale_, inverse_, carry_, share_;  // per arm being divided out
-  std::vector<std::size_t> forward_, backward_;          // the active arms, by the division's direction
+  std::vector<double> below_, equal_;
+  std::vector<double> prefix_, running_;   // [arm][node], [node]
+  std::vector<GaussLegendreRule> rules_;   // [m]: computed when first needed
 };
 
 // Calls visit(plain, order, sizes, weight) for every utility vector `plain`

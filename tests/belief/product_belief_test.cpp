@@ -301,7 +301,14 @@ TEST_CASE("the probability that each arm is best equals brute-force enumeration,
     "grid": {"utility_levels": [[0, 1], [0, 1, 2], [1, 2]], "arm_resolution": 2},
     "truth": {"utility": [1, 0, 2], "arms": [[0.5, 0, 0.5], [0, 1, 0], [1, 0, 0], [0, 0.5, 0.5]]}
   })");
-  for (const Scenario& sc : {four, hidden, testing::irregular_scenario()}) {
+  // Seven arms: ties among up to seven, integrated by a rule of four nodes.
+  const Scenario seven = parse_scenario(R"({
+    "items": ["a", "b", "c"], "arms": ["s", "t", "u", "v", "w", "x", "y"],
+    "teachers": [{"beta": 1.0}],
+    "grid": {"utility_levels": [[0, 1], [0, 2], [1, 2]], "arm_resolution": 2},
+    "truth": {"utility": [1, 0, 2], "arms": [[0.5, 0, 0.5], [0, 1, 0], [1, 0, 0], [0, 0.5, 0.5], [0, 0, 1], [0.5, 0.5, 0], [0, 1, 0]]}
+  })");
+  for (const Scenario& sc : {four, hidden, testing::irregular_scenario(), seven}) {
     const HubModel m(sc, Selection::Specific);
     const HubState truth = m.grid().state_of(sc.tasks[0]);
     Environment env(m, truth, 5);

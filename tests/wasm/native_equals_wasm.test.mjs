@@ -1,6 +1,7 @@
 // Same seed, same episode, natively and in wasm: for every registered policy
 // on paper-recommendation, fruit, a non-preset scenario with costs and the same
-// with two teachers' betas unknown (their questions drawn, and chosen by the agent), the
+// with two teachers' betas unknown (their questions drawn, and chosen by the agent; and
+// query outcomes from marginals), the
 // native CLI's JSON-lines trace and the module's series must agree: every
 // action, observation and reward exactly, the belief summaries to 1e-12.
 // The module's numbers are read from its typed-array series (not its own
@@ -19,9 +20,12 @@ const cases = [
   { name: 'paper-recommendation', scenario: 'paper-recommendation', cliScenario: 'paper-recommendation', task: '3191', seed: 11, run: 4, steps: 40 },
   { name: 'fruit', scenario: 'fruit', cliScenario: 'fruit', task: 'figure-1', seed: 5, run: 0, steps: 40 },
   { name: 'clinic (non-preset, with costs)', scenario: clinic, cliScenario: fixture('clinic.json'), task: 'severe', seed: 123456789, run: 2, steps: 30 },
-  { name: 'clinic with hidden betas', scenario: hidden, cliScenario: fixture('clinic-hidden-betas.json'), task: 'severe', seed: 77, run: 1, steps: 30 },
+  // summaries=on: query outcomes from marginals (belief/query_marginals.h), which the grids used by default
+  // only past 4,096 hypotheses, here on a small one.
+  { name: 'clinic with hidden betas', scenario: hidden, cliScenario: fixture('clinic-hidden-betas.json'), task: 'severe', seed: 77, run: 1, steps: 30,
+    extra: ['ats-posterior:queries=300,summaries=on', 'ats:queries=300,summaries=on'] },
   { name: 'clinic, hidden betas, questions chosen', scenario: chosen, cliScenario: fixture('clinic-hidden-chosen.json'), task: 'mild', seed: 78, run: 0,
-    steps: 30, extra: ['ats-posterior:queries=300,repeats=4'] },
+    steps: 30, extra: ['ats-posterior:queries=300,repeats=4', 'ats-posterior:queries=300,summaries=on'] },
 ];
 
 // Every registered policy, at options small enough for CI; ATS at its defaults on one case.
