@@ -46,6 +46,7 @@ add_library(hublab_native STATIC
   runner/results_lock.cpp
   runner/progress.cpp
   runner/parallel_episodes.cpp
+  runner/thread_parallel_for.cpp
   runner/interrupt.cpp
   runner/experiment_run.cpp
   report/paper_reference.cpp

@@ -30,7 +30,7 @@ EpisodeSession::EpisodeSession(const EpisodeRequest& request) {
 
 void EpisodeSession::remember(const StepTrace* s) {
   const PolicyInsight insight = episode_->inspect();
-  const BeliefSummary belief = summarize_belief(episode_->belief(), layout_->value_order());
+  const BeliefSummary belief = summarize_belief(episode_->belief(), layout_->value_order(), layout_->parallel());
   layout_->fill(StepView{*episode_, s, belief, insight}, row_);
   for (std::size_t i = 0; i < columns_.size(); ++i) {
     const auto from = row_.begin() + static_cast<std::ptrdiff_t>(layout_->offset(i));
@@ -42,6 +42,8 @@ void EpisodeSession::remember(const StepTrace* s) {
   }
   if (s) insights_[static_cast<std::size_t>(s->t) % insights_.size()] = insight;
 }
+
+void EpisodeSession::set_parallel(ParallelFor parallel) { layout_->set_parallel(std::move(parallel)); }
 
 int EpisodeSession::advance(int n) {
   int taken = 0;

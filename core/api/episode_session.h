@@ -27,6 +27,8 @@ class EpisodeSession {
  public:
   // Opens the episode (open_episode). Throws ScenarioError naming the field on any bad input.
   explicit EpisodeSession(const EpisodeRequest& request);
+  // The front end's threads for each step's belief summary (belief/parallel_for.h: the same numbers).
+  void set_parallel(ParallelFor parallel);
 
   // Takes up to `n` more steps (fewer at the end); returns how many it took.
   int advance(int n);

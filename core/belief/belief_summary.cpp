@@ -5,7 +5,7 @@
 
 namespace hublab {
 
-BeliefSummary summarize_belief(const ProductBelief& b, const ValueOrder* order) {
+BeliefSummary summarize_belief(const ProductBelief& b, const ValueOrder* order, const ParallelFor& parallel) {
   const auto& grid = b.model().grid();
   BeliefSummary s;
   s.entropy = b.entropy();
@@ -21,11 +21,12 @@ BeliefSummary summarize_belief(const ProductBelief& b, const ValueOrder* order) 
   }
   s.arm_value_mean.resize(grid.num_arms());
   s.arm_value_sd.resize(grid.num_arms());
+  const Eigen::MatrixXd second = b.utility_second_moment();  // once, not once per arm
   for (int k = 0; k < grid.num_arms(); ++k) {
     s.arm_value_mean[k] = b.arm_value_mean(k);
-    s.arm_value_sd[k] = b.arm_value_sd(k);
+    s.arm_value_sd[k] = b.arm_value_sd(k, second);
   }
-  s.arm_best_probability = b.best_arm_probabilities(order);
+  s.arm_best_probability = b.best_arm_probabilities(order, parallel);
   return s;
 }
 

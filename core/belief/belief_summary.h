@@ -21,7 +21,9 @@ struct BeliefSummary {
   Eigen::VectorXd arm_best_probability; // per arm: ProductBelief::best_arm_probabilities
 };
 
-// `order`: the grid's ValueOrder if the caller keeps one (the same numbers, faster).
-BeliefSummary summarize_belief(const ProductBelief& belief, const ValueOrder* order = nullptr);
+// `order`: the grid's ValueOrder if the caller keeps one (the same numbers,
+// faster). `parallel`: the front end's threads for the best-arm sweep's
+// pieces (belief/parallel_for.h: the same numbers).
+BeliefSummary summarize_belief(const ProductBelief& belief, const ValueOrder* order = nullptr, const ParallelFor& parallel = {});
 
 }  // namespace hublab

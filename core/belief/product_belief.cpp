@@ -162,9 +162,11 @@ Eigen::MatrixXd weighted_gram(const Eigen::MatrixXd& x, const Eigen::VectorXd& w
 
 Eigen::MatrixXd ProductBelief::utility_second_moment() const { return weighted_gram(model_->grid().utilities(), utility_); }
 
-double ProductBelief::arm_value_sd(int arm) const {
+double ProductBelief::arm_value_sd(int arm) const { return arm_value_sd(arm, utility_second_moment()); }
+
+double ProductBelief::arm_value_sd(int arm, const Eigen::MatrixXd& utility_second_moment) const {
   const Eigen::MatrixXd md = weighted_gram(model_->grid().distributions(), arms_[static_cast<std::size_t>(arm)]);
-  const double second = utility_second_moment().cwiseProduct(md).sum();
+  const double second = utility_second_moment.cwiseProduct(md).sum();
   const double mean = arm_value_mean(arm);
   return std::sqrt(std::max(0.0, second - mean * mean));
 }
@@ -198,8 +200,10 @@ class BestArmSweep {
     std::size_t g = 0;
     for (const Size size : sizes) {
       const std::size_t end = g + size;
-      std::fill(equal_.begin(), equal_.end(), 0.0);
-      for (std::size_t i = g; i < end; ++i) {
+      // A group of one distribution (the usual case) takes its row as it is: 0 + x is x.
+      const double* first = weights_.row(static_cast<Eigen::Index>(order[g])).data();
+      std::copy_n(first, arms_, equal_.begin());
+      for (std::size_t i = g + 1; i < end; ++i) {
         const double* row = weights_.row(static_cast<Eigen::Index>(order[i])).data();
         for (std::size_t k = 0; k < arms_; ++k) equal_[k] += row[k];
       }
@@ -223,11 +227,12 @@ class BestArmSweep {
     // active arms gain, and an inactive arm that cannot be below the value
     // either leaves no chance of any arm being best here.
     std::size_t active = 0;
-    for (std::size_t k = 0; k < arms_; ++k) {
-      if (equal_[k] == 0.0 && below_[k] == 0.0) return;
+    bool blocked = false;
+    for (std::size_t k = 0; k < arms_; ++k) {  // without a branch per arm
+      blocked |= equal_[k] == 0.0 && below_[k] == 0.0;
       active += equal_[k] != 0.0;
     }
-    if (active == 0) return;
+    if (blocked || active == 0) return;
     const GaussLegendreRule& rule = rule_of((active + 1) / 2);
     // The common rules (up to 8 active arms) with their node count fixed, so that the loops over nodes unroll.
     switch (rule.nodes.size()) {
@@ -280,19 +285,21 @@ class BestArmSweep {
   std::vector<GaussLegendreRule> rules_;   // [m]: computed when first needed
 };
 
+// The weights of the utility vectors: the hypotheses' own, or with hidden betas those that share a vector summed.
+Eigen::VectorXd plain_weights_of(const ProductBelief& belief) {
+  return belief.model().grid().has_unknown_betas() ? belief.plain_utility_weights() : belief.utility_weights();
+}
+
 // Calls visit(plain, order, sizes, weight) for every utility vector `plain`
-// of positive posterior weight (summed over the betas of the hypotheses that
-// share it): its distributions in ascending value and its tie groups' sizes,
-// from `kept` or sorted here (the same result).
+// in [begin, end) of positive weight in `w` (plain_weights_of): its
+// distributions in ascending value and its tie groups' sizes, from `kept` or
+// sorted here (the same result).
 template <class Visit>
-void for_each_tie_ordered(const ProductBelief& belief, const ValueOrder* kept, Visit&& visit) {
-  const HypothesisGrid& grid = belief.model().grid();
-  Eigen::VectorXd summed;
-  if (grid.has_unknown_betas()) summed = belief.plain_utility_weights();
-  const Eigen::VectorXd& w = grid.has_unknown_betas() ? summed : belief.utility_weights();
+void for_each_tie_ordered(const HypothesisGrid& grid, const Eigen::VectorXd& w, Eigen::Index begin, Eigen::Index end, const ValueOrder* kept,
+                          Visit&& visit) {
   Eigen::VectorXd values;
   std::vector<std::uint32_t> order, sizes;
-  for (Eigen::Index p = 0; p < w.size(); ++p) {
+  for (Eigen::Index p = begin; p < end; ++p) {
     if (w[p] == 0.0) continue;
     const auto plain = static_cast<std::size_t>(p);
     if (kept) {
@@ -313,11 +320,20 @@ Eigen::VectorXd ProductBelief::plain_utility_weights() const {
   return w;
 }
 
-Eigen::VectorXd ProductBelief::best_arm_probabilities(const ValueOrder* order) const {
+Eigen::VectorXd ProductBelief::best_arm_probabilities(const ValueOrder* order, const ParallelFor& parallel) const {
   const HypothesisGrid& grid = model_->grid();
+  const Eigen::VectorXd w = plain_weights_of(*this);
+  const auto vectors = static_cast<std::size_t>(w.size());
+  const std::size_t pieces = (vectors + kBestArmPiece - 1) / kBestArmPiece;
+  std::vector<Eigen::VectorXd> sums(pieces, Eigen::VectorXd::Zero(grid.num_arms()));
+  run_pieces(parallel, pieces, [&](std::size_t piece) {
+    BestArmSweep sweep(arms_, grid.num_distributions());
+    const auto begin = static_cast<Eigen::Index>(piece * kBestArmPiece);
+    const auto end = static_cast<Eigen::Index>(std::min(vectors, (piece + 1) * kBestArmPiece));
+    for_each_tie_ordered(grid, w, begin, end, order, [&](std::size_t, auto sorted, auto sizes, double weight) { sweep.add(sorted, sizes, weight, sums[piece]); });
+  });
   Eigen::VectorXd out = Eigen::VectorXd::Zero(grid.num_arms());
-  BestArmSweep sweep(arms_, grid.num_distributions());
-  for_each_tie_ordered(*this, order, [&](std::size_t, auto sorted, auto sizes, double weight) { sweep.add(sorted, sizes, weight, out); });
+  for (const auto& s : sums) out += s;
   return out;
 }
 
@@ -325,7 +341,8 @@ double ProductBelief::expected_best_value(const ValueOrder* order) const {
   const HypothesisGrid& grid = model_->grid();
   std::vector<double> below(static_cast<std::size_t>(grid.num_arms()));
   double total = 0.0;
-  for_each_tie_ordered(*this, order, [&](std::size_t plain, auto sorted, auto sizes, double weight) {
+  const Eigen::VectorXd w = plain_weights_of(*this);
+  for_each_tie_ordered(grid, w, 0, w.size(), order, [&](std::size_t plain, auto sorted, auto sizes, double weight) {
     std::fill(below.begin(), below.end(), 0.0);
     const auto u = grid.utilities().row(static_cast<Eigen::Index>(plain));
     double cdf_before = 0.0, mean = 0.0;  // P(max <= the last group's value), and E[max] so far

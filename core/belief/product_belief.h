@@ -24,6 +24,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "belief/parallel_for.h"
 #include "belief/value_order.h"
 #include "model/hub_model.h"
 #include "random/rng.h"
@@ -60,6 +61,10 @@ class ProductBelief {
   // Posterior mean and standard deviation of the arm's expected utility dot(u, d_k).
   double arm_value_mean(int arm) const;
   double arm_value_sd(int arm) const;
+  // E[u u^T] under the posterior (N x N): one pass over the utility hypotheses.
+  Eigen::MatrixXd utility_second_moment() const;
+  // arm_value_sd given utility_second_moment(), so that every arm's shares one pass.
+  double arm_value_sd(int arm, const Eigen::MatrixXd& utility_second_moment) const;
   Eigen::VectorXd arm_value_means() const;
   // The arm with the highest posterior mean value (lowest index on ties).
   int best_arm() const;
@@ -71,8 +76,11 @@ class ProductBelief {
   // one linear factor per arm. Time |U| * D * (log D + K) plus K^2 per group
   // of tied values, |U| counting utility vectors (hypotheses that differ
   // only in betas are summed first). `order`, the grid's ValueOrder, saves
-  // the sort (the same result, bit for bit); null: sorted here.
-  Eigen::VectorXd best_arm_probabilities(const ValueOrder* order = nullptr) const;
+  // the sort (the same result, bit for bit); null: sorted here. The utility
+  // vectors are swept in pieces of kBestArmPiece, each its own sum, added in
+  // order: `parallel` may run the pieces at once (the same result).
+  Eigen::VectorXd best_arm_probabilities(const ValueOrder* order = nullptr, const ParallelFor& parallel = {}) const;
+  static constexpr std::size_t kBestArmPiece = 1024;
   static constexpr double kValueTieTolerance = hublab::kValueTieTolerance;
   // The inner steps of one best_arm_probabilities(): each utility vector adds
   // its D distributions' weights for K arms, and each tie group forms and
@@ -108,7 +116,6 @@ class ProductBelief {
   double arm_entropy(int arm) const;
 
  private:
-  Eigen::MatrixXd utility_second_moment() const;
 
   const HubModel* model_;  // a pointer, so that beliefs can be copied and assigned
   Eigen::VectorXd utility_;

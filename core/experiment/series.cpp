@@ -159,7 +159,7 @@ std::string SeriesLayout::element_name(std::size_t series, int j) const {
 }
 
 void SeriesLayout::fill(const Episode& episode, const StepTrace* step, std::vector<double>& row) const {
-  const BeliefSummary belief = summarize_belief(episode.belief(), value_order_.get());
+  const BeliefSummary belief = summarize_belief(episode.belief(), value_order_.get(), parallel_);
   const PolicyInsight insight = episode.inspect();
   fill(StepView{episode, step, belief, insight}, row);
 }

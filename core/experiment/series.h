@@ -100,6 +100,10 @@ class SeriesLayout {
   // The grid's value order, which the rows' best-arm probabilities sweep (null
   // when it would take more than ValueOrder::kDefaultBudgetBytes: sorted each row).
   const ValueOrder* value_order() const { return value_order_.get(); }
+  // The front end's threads for each row's best-arm sweep (belief/parallel_for.h: the same numbers with or
+  // without); empty by default.
+  void set_parallel(ParallelFor parallel) { parallel_ = std::move(parallel); }
+  const ParallelFor& parallel() const { return parallel_; }
 
   // The row of every series after the episode's last step (`step`, null at
   // t = 0): row_width() numbers, each series at its offset.
@@ -117,6 +121,7 @@ class SeriesLayout {
   std::vector<std::size_t> offsets_;
   std::size_t row_width_ = 0;
   std::shared_ptr<const ValueOrder> value_order_;  // shared by copies of the layout
+  ParallelFor parallel_;
 };
 
 }  // namespace hublab

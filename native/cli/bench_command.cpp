@@ -11,6 +11,7 @@
 #include "cli/validators.h"
 #include "cli/episode_request.h"
 #include "runner/parallel_episodes.h"
+#include "runner/thread_parallel_for.h"
 
 namespace hublab::cli {
 namespace {
@@ -18,6 +19,7 @@ namespace {
 struct BenchArgs {
   EpisodeArgs episode{"paper-recommendation", "ats-posterior", "1217", 1, 0, 200};  // -n: the timed steps
   int warmup = 5;
+  int jobs = 0;  // 0: all cores
 };
 
 int bench(const BenchArgs& a) {
@@ -25,6 +27,7 @@ int bench(const BenchArgs& a) {
   EpisodeRequest request = episode_request(a.episode);
   request.steps = a.warmup + steps;
   EpisodeSession session(request);
+  session.set_parallel(thread_parallel_for(a.jobs > 0 ? a.jobs : machine_threads()));
   session.advance(a.warmup);  // first-time allocations and tables, as in the wasm run
   const double start = steady_seconds();
   session.advance(steps);
@@ -46,6 +49,7 @@ void add_bench_command(CLI::App& app, Action& action) {
   auto* cmd = app.add_subcommand("bench", "Time the decisions of one episode (tree queries/s); the wasm benchmark runs the same");
   add_episode_options(*cmd, a.episode, false, false, "Timed steps");
   cmd->add_option("--warmup", a.warmup, "Untimed steps first")->capture_default_str()->transform(integer_in(0, 1'000'000));
+  add_summary_jobs_option(*cmd, a.jobs);
   cmd->callback([&action] { action = [] { return bench(a); }; });
 }
 

@@ -18,6 +18,11 @@ EpisodeRequest episode_request(const EpisodeArgs& a) {
   return r;
 }
 
+void add_summary_jobs_option(CLI::App& cmd, int& jobs) {
+  cmd.add_option("-j,--jobs", jobs, "Threads for each step's belief summary (default: all cores; the same numbers on any count)")
+      ->transform(integer_in(1, 4096));
+}
+
 void add_episode_options(CLI::App& cmd, EpisodeArgs& a, bool scenario_required, bool with_run, const std::string& steps_help) {
   auto* scenario = cmd.add_option("scenario", a.scenario, "Preset name or scenario file");
   if (scenario_required) scenario->required();

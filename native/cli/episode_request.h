@@ -28,4 +28,7 @@ EpisodeRequest episode_request(const EpisodeArgs& args);
 // help `steps_help`) and --memory-limit.
 void add_episode_options(CLI::App& command, EpisodeArgs& args, bool scenario_required, bool with_run, const std::string& steps_help);
 
+// -j: the threads each step's belief summary may use (0, the default: all cores). The numbers do not depend on it.
+void add_summary_jobs_option(CLI::App& command, int& jobs);
+
 }  // namespace hublab::cli

@@ -8,6 +8,7 @@
 #include "experiment/open_episode.h"
 #include "experiment/trace.h"
 #include "runner/parallel_episodes.h"
+#include "runner/thread_parallel_for.h"
 
 namespace hublab::cli {
 namespace {
@@ -16,6 +17,7 @@ struct RunArgs {
   EpisodeArgs episode;
   std::string format = "csv";
   std::string out;
+  int jobs = 0;  // 0: all cores
 };
 
 int run(const RunArgs& a) {
@@ -28,7 +30,8 @@ int run(const RunArgs& a) {
   if (!a.out.empty()) file = std::make_unique<AtomicOutputFile>(a.out);
   std::ostream& out = file ? file->stream() : std::cout;
   const bool csv = a.format == "csv";
-  const SeriesLayout layout(*opened.model);
+  SeriesLayout layout(*opened.model);
+  layout.set_parallel(thread_parallel_for(a.jobs > 0 ? a.jobs : machine_threads()));
   if (csv) out << trace_csv_header(layout) << "\n";
   std::vector<double> row;
   while (!episode.done()) {
@@ -53,6 +56,7 @@ void add_run_command(CLI::App& app, Action& action) {
   add_episode_options(*cmd, args.episode, true, true, "Steps (default: the scenario's)");
   cmd->add_option("-f,--format", args.format, "Trace format")->capture_default_str()->check(CLI::IsMember({"csv", "jsonl"}));
   cmd->add_option("-o,--out", args.out, "Trace file (default: standard output)");
+  add_summary_jobs_option(*cmd, args.jobs);
   cmd->callback([&action] { action = [] { return run(args); }; });
 }
 
