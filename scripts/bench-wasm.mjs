@@ -11,6 +11,7 @@
 // gzipped. Run by scripts/bench-wasm.sh.
 //   node scripts/bench-wasm.mjs [--steps N] [--reps R] [--scale-steps N]
 import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { spawnSync } from 'node:child_process';
@@ -54,8 +55,10 @@ function wasmRun(policy, c = paper) {
   });
 }
 
-function nativeRun(policy, c = paper) {
-  const r = spawnSync(cli, ['bench', c.cli, '-p', policy, '-t', c.task, '-s', '1', '--warmup', String(c.warmup), '-n', String(c.steps)], { encoding: 'utf8' });
+// jobs: the native belief summary's threads (the module has one; the numbers are the same).
+function nativeRun(policy, c = paper, jobs = 1) {
+  const r = spawnSync(cli, ['bench', c.cli, '-p', policy, '-t', c.task, '-s', '1', '--warmup', String(c.warmup), '-n', String(c.steps), '-j', String(jobs)],
+    { encoding: 'utf8' });
   if (r.status !== 0) throw new Error(`hublab bench failed: ${r.stderr}`);
   const j = JSON.parse(r.stdout);
   return { seconds: j.seconds, queries: j.tree_queries, qps: j.queries_per_second };
@@ -82,18 +85,21 @@ for (const policy of policies) {
 // Issue 23: ats-posterior at <= 0.1 s a step natively and <= 0.3 s in the browser on 10^5 utility hypotheses.
 const scaleFile = path.join(root, 'examples/scenarios/scale-100k.json');
 const scale = { scenario: JSON.parse(fs.readFileSync(scaleFile, 'utf8')), cli: scaleFile, task: 'g0', steps: scaleSteps, warmup: 2 };
-console.log(`\n| policy (scale-100k: 10^5 utility hypotheses, task g0, ${scaleSteps} steps after 2) | native ms/step | wasm ms/step | wasm / native speed |`);
-console.log('|---|---|---|---|');
+// A step includes its belief summary (the trace's numbers), as `hublab run` and the page pay for it.
+const cores = os.availableParallelism();
+console.log(`\n| policy (scale-100k: 10^5 utility hypotheses, task g0, ${scaleSteps} steps after 2; ms a step, summary included) | native, 1 thread | native, ${cores} threads | wasm | wasm / native (1 thread) speed |`);
+console.log('|---|---|---|---|---|');
 for (const policy of ['ats-posterior']) {
-  const native = [], wasm = [];
+  const native = [], threaded = [], wasm = [];
   for (let r = 0; r < Math.min(reps, 3); r++) {
-    native.push(nativeRun(policy, scale));
+    native.push(nativeRun(policy, scale, 1));
+    threaded.push(nativeRun(policy, scale, cores));
     wasm.push(wasmRun(policy, scale));
   }
   if (native[0].queries !== wasm[0].queries) throw new Error(`${policy}: ${native[0].queries} native queries vs ${wasm[0].queries} in wasm`);
   const ms = (x) => (1e3 * x.seconds) / scaleSteps;
   const ratio = median(wasm.map((x, i) => native[i].seconds / x.seconds));
-  console.log(`| ${policy} | ${median(native.map(ms)).toFixed(2)} | ${median(wasm.map(ms)).toFixed(2)} | ${ratio.toFixed(2)} |`);
+  console.log(`| ${policy} | ${median(native.map(ms)).toFixed(1)} | ${median(threaded.map(ms)).toFixed(1)} | ${median(wasm.map(ms)).toFixed(1)} | ${ratio.toFixed(2)} |`);
 }
 
 const size = (file) => {

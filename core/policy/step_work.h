@@ -29,7 +29,8 @@
 // machine (2-core AMD EPYC at 2.1 GHz, GCC 12 -O2) by hublab_bench's
 // BM_Scale* (each prints the model's figure beside the measured one), with
 // the planners at their default depth, discount and reuse. From 1,024
-// hypotheses up the model was within 26% of every measured step.
+// hypotheses up the model was within -30% .. +52% of every measured step
+// (2026-12-22, after answers from marginals made most steps a millisecond).
 #pragma once
 
 #include <string>
@@ -118,7 +119,7 @@ inline constexpr double kSecondsPerPosteriorVisit = 0.19e-9;
 inline constexpr double kSecondsPerPosterior = 40e-9;
 inline constexpr double kSecondsPerSummaryVisit = 0.4e-9;  // its passes sum one axis out at a time, in short runs
 inline constexpr double kSecondsPerBestArmStep = 0.5e-9;
-inline constexpr double kSecondsPerBestArmGroup = 85e-9;
+inline constexpr double kSecondsPerBestArmGroup = 10e-9;
 // ATS's searches per simulation (measured over the BM_Scale grids): new actions, each expanded into all its
 // outcomes (expected backups: 0.55-0.86), and new observation nodes (sampled backups: 0.71-0.99).
 inline constexpr double kExpansionsPerSimulationExpandAll = 0.6;

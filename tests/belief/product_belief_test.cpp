@@ -332,3 +332,27 @@ TEST_CASE("the probability that each arm is best equals brute-force enumeration,
     }
   }
 }
+
+TEST_CASE("the best-arm sweep's pieces give the same numbers in any order of running them") {
+  // 5 items x 5 levels: 3,125 utility vectors, four pieces of ProductBelief::kBestArmPiece.
+  const Scenario sc = parse_scenario(R"({
+    "items": ["a", "b", "c", "d", "e"], "arms": ["x", "y", "z"], "teachers": [{"beta": 1.0}],
+    "grid": {"utility_levels": [0, 1, 2, 3, 4], "arm_resolution": 2},
+    "truth": {"utility": [4, 0, 2, 1, 3], "arms": [[0.5, 0.5, 0, 0, 0], [0, 0, 0, 0.5, 0.5], [0, 0, 1, 0, 0]]}
+  })");
+  const HubModel m(sc, Selection::Specific);
+  REQUIRE(m.grid().num_utility_vectors() > 3 * ProductBelief::kBestArmPiece);
+  Environment env(m, m.grid().state_of(sc.tasks[0]), 8);
+  ProductBelief b(m);
+  for (int a : {0, 3, 1, 3, 2, 3}) b.update(a, env.step(a).observation);  // pulls and queries (action 3)
+  std::size_t pieces = 0;
+  const ParallelFor backwards = [&pieces](std::size_t count, const std::function<void(std::size_t)>& body) {
+    pieces = count;
+    for (std::size_t i = count; i-- > 0;) body(i);
+  };
+  const Eigen::VectorXd serial = b.best_arm_probabilities();
+  const Eigen::VectorXd reversed = b.best_arm_probabilities(nullptr, backwards);
+  CHECK(pieces == 4);
+  for (int k = 0; k < m.num_arms(); ++k) CHECK(reversed[k] == serial[k]);
+  CHECK(serial.sum() == Approx(1.0).margin(1e-12));
+}

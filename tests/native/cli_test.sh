@@ -53,6 +53,17 @@ expect_error 2 "run: 0 not in range\|--runs" -- "$hublab" experiment fruit -r 0 
 expect_error 2 "grid: the exact belief needs" -- "$hublab" validate --memory-limit 0.001 paper-recommendation
 expect_error 2 "tasks" -- "$hublab" experiment paper-recommendation -t nope -o exp_bad
 expect_error 2 "expected prior:N" -- "$hublab" experiment paper-recommendation -t prior:0 -o exp_bad
+# a trace's belief summary on 1 or 4 threads (-j): the same numbers, byte for byte, on a grid whose best-arm
+# sweep runs in several pieces (5 items x 5 levels = 3,125 utility vectors, pieces of 1,024)
+cat >five_by_five.json <<'JSON'
+{"items": ["a", "b", "c", "d", "e"], "arms": ["x", "y", "z"], "teachers": [{"beta": 1.0}, {"beta": 4.0, "cost": 0.3}],
+ "grid": {"utility_levels": [0, 1, 2, 3, 4], "arm_resolution": 2},
+ "truth": {"utility": [4, 0, 2, 1, 3], "arms": [[0.5, 0.5, 0, 0, 0], [0, 0, 0, 0.5, 0.5], [0, 0, 1, 0, 0]]}}
+JSON
+"$hublab" run five_by_five.json -p myopic -n 12 -f jsonl -j 1 -o threads_1.jsonl 2>/dev/null &&
+  "$hublab" run five_by_five.json -p myopic -n 12 -f jsonl -j 4 -o threads_4.jsonl 2>/dev/null && ok || fail "run -j 1 and -j 4"
+expect_same threads_1.jsonl threads_4.jsonl "the trace on 1 and 4 threads"
+expect_error 2 "jobs" -- "$hublab" run fruit -j 0
 # tasks drawn from the prior: named by index, fixed by the seed, each reproducible alone
 "$hublab" experiment paper-recommendation -t prior:3 -p random -r 1 -n 5 -s 4 -j 1 -o prior_a -q >/dev/null &&
   "$hublab" experiment paper-recommendation -t prior:3 -p random -r 1 -n 5 -s 4 -j 1 -o prior_b -q >/dev/null &&
