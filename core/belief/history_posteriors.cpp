@@ -271,12 +271,13 @@ double HistoryPosteriors::try_derive(int node, int parent, int action, const Obs
   // A parent stores its own changed factor when the budget allows, so that its children refer to a stored block.
   const Node& p = nodes_[static_cast<std::size_t>(parent)];
   if (p.action >= 0 && factor_id(parent, factor_of(p.action)) == -1 && fits(factor_of(p.action))) resolve(parent, factor_of(p.action), 0);
-  // `node` is being overwritten: the marginals of its old utility factor go.
-  for (auto& c : summaries_)
-    if (c.owner == node) c = CachedSummary{};
   const int f = factor_of(action);
   const bool summarised = use_summaries_ && o.is_query();
   const double total = summarised ? derive_from_summary(parent, o, mean_u_.data()) : weigh(resolve(parent, f, 0), scratch_.data(), action, o);
+  // `node` is being overwritten: the marginals of its old utility factor go (after the derivation above,
+  // which may have read them, or just made them, if `node` was its parent's owner).
+  for (auto& c : summaries_)
+    if (c.owner == node) c = CachedSummary{};
   Node& n = nodes_[static_cast<std::size_t>(node)];
   if (!(total > 0.0)) {
     n.known = false;

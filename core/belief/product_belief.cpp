@@ -285,9 +285,12 @@ class BestArmSweep {
   std::vector<GaussLegendreRule> rules_;   // [m]: computed when first needed
 };
 
-// The weights of the utility vectors: the hypotheses' own, or with hidden betas those that share a vector summed.
-Eigen::VectorXd plain_weights_of(const ProductBelief& belief) {
-  return belief.model().grid().has_unknown_betas() ? belief.plain_utility_weights() : belief.utility_weights();
+// The weights of the utility vectors: the hypotheses' own, or with hidden betas those that share a vector
+// summed (into `summed`, which the result then refers to).
+const Eigen::VectorXd& plain_weights_of(const ProductBelief& belief, Eigen::VectorXd& summed) {
+  if (!belief.model().grid().has_unknown_betas()) return belief.utility_weights();
+  summed = belief.plain_utility_weights();
+  return summed;
 }
 
 // Calls visit(plain, order, sizes, weight) for every utility vector `plain`
@@ -322,7 +325,8 @@ Eigen::VectorXd ProductBelief::plain_utility_weights() const {
 
 Eigen::VectorXd ProductBelief::best_arm_probabilities(const ValueOrder* order, const ParallelFor& parallel) const {
   const HypothesisGrid& grid = model_->grid();
-  const Eigen::VectorXd w = plain_weights_of(*this);
+  Eigen::VectorXd summed;
+  const Eigen::VectorXd& w = plain_weights_of(*this, summed);
   const auto vectors = static_cast<std::size_t>(w.size());
   const std::size_t pieces = (vectors + kBestArmPiece - 1) / kBestArmPiece;
   std::vector<Eigen::VectorXd> sums(pieces, Eigen::VectorXd::Zero(grid.num_arms()));
@@ -341,7 +345,8 @@ double ProductBelief::expected_best_value(const ValueOrder* order) const {
   const HypothesisGrid& grid = model_->grid();
   std::vector<double> below(static_cast<std::size_t>(grid.num_arms()));
   double total = 0.0;
-  const Eigen::VectorXd w = plain_weights_of(*this);
+  Eigen::VectorXd summed;
+  const Eigen::VectorXd& w = plain_weights_of(*this, summed);
   for_each_tie_ordered(grid, w, 0, w.size(), order, [&](std::size_t plain, auto sorted, auto sizes, double weight) {
     std::fill(below.begin(), below.end(), 0.0);
     const auto u = grid.utilities().row(static_cast<Eigen::Index>(plain));

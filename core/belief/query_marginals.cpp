@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace hublab {
 namespace {
@@ -76,14 +77,14 @@ QueryMarginals::QueryMarginals(const Scenario& sc) {
   child_work_ = child_sizes / static_cast<double>(group_of_.size());
 
   // The memo compute() builds, in sizes only: its work and the workspace it needs.
-  std::vector<Mask> computed;
+  std::unordered_set<Mask> computed;
   const auto plan = [&](auto&& self, Mask mask) -> void {
-    if (mask == full_ || std::find(computed.begin(), computed.end(), mask) != computed.end()) return;
+    if (mask == full_ || computed.count(mask) > 0) return;
     const Mask super = mask | bit(std::countr_zero(~mask));
     self(self, super);
     summary_work_ += static_cast<double>(size_of(super));
     workspace_ += size_of(mask);
-    computed.push_back(mask);
+    computed.insert(mask);
   };
   for (const Group& g : groups_) {
     plan(plan, g.mask);
@@ -98,9 +99,17 @@ QueryMarginals::QueryMarginals(const Scenario& sc) {
 
 QueryMarginals::QueryMarginals(const HubModel& model) : QueryMarginals(model.scenario()) {
   model_ = &model;
+  if (hypotheses_ != model.grid().num_utility_vectors()) throw std::logic_error("QueryMarginals: the hypotheses are not the full grid of their axes");
+  std::vector<Observation> outcomes;
+  model.observations(model.num_arms(), outcomes);
+  worth_it_ = pays(static_cast<double>(outcomes.size()));
+}
+
+// The tables child() and compute() read, made at the first compute(): a HistoryPosteriors that never uses
+// summaries never pays for them.
+void QueryMarginals::tabulate() {
+  const HubModel& model = *model_;
   const HypothesisGrid& grid = model.grid();
-  if (hypotheses_ != grid.num_utility_vectors()) throw std::logic_error("QueryMarginals: the hypotheses are not the full grid of their axes");
-  if (!available()) return;
   for (const Group& g : groups_) {  // the pair's level values over the group's tensor
     pair_levels_at_.push_back(pair_levels_.size());
     for (int item : {g.first, g.second}) {
@@ -127,9 +136,6 @@ QueryMarginals::QueryMarginals(const HubModel& model) : QueryMarginals(model.sce
                                                      grid.value_index(loser, static_cast<int>(x / sl % dl)))]);
       }
     }
-  std::vector<Observation> outcomes;
-  model.observations(model.num_arms(), outcomes);
-  worth_it_ = pays(static_cast<double>(outcomes.size()));
 }
 
 double QueryMarginals::memory_bytes(double summaries) const {
@@ -158,11 +164,11 @@ std::size_t QueryMarginals::stride_in(Mask mask, int axis) const { return size_o
 // super's layout (increasing axes, first fastest) j's slabs are `inner` = prod dims[0..j) apart.
 const double* QueryMarginals::marginal(Mask mask, const double* w) {
   if (mask == full_) return w;
-  for (const auto& [m, offset] : memo_)
-    if (m == mask) return work_.data() + offset;
+  if (const auto it = memo_.find(mask); it != memo_.end()) return work_.data() + it->second;
   const int j = std::countr_zero(~mask);
   const double* src = marginal(mask | bit(j), w);
-  const std::size_t offset = memo_.empty() ? 0 : memo_.back().second + size_of(memo_.back().first);
+  const std::size_t offset = memo_end_;
+  memo_end_ += size_of(mask);
   double* out = work_.data() + offset;
   const std::size_t inner = stride_in(mask | bit(j), j), dj = dims_[static_cast<std::size_t>(j)];
   const std::size_t outer = size_of(mask) / inner;
@@ -173,15 +179,17 @@ const double* QueryMarginals::marginal(Mask mask, const double* w) {
     for (std::size_t l = 1; l < dj; ++l)
       for (std::size_t r = 0; r < inner; ++r) dst[r] += slab[l * inner + r];
   }
-  memo_.emplace_back(mask, offset);
+  memo_.emplace(mask, offset);
   return out;
 }
 
 void QueryMarginals::compute(const double* w, Summary& out) {
   memo_.clear();
+  memo_end_ = 0;
   if (work_.size() < workspace_) work_.resize(workspace_);
   out.values.resize(summary_doubles_);
   if (model_ == nullptr) throw std::logic_error("QueryMarginals: a plan alone computes nothing");
+  if (likelihood_at_.empty()) tabulate();
   const HypothesisGrid& grid = model_->grid();
   for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
     const Group& g = groups_[gi];

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 #include "model/hub_model.h"
@@ -95,6 +96,7 @@ class QueryMarginals {
   // The tensor of axes `mask` (increasing axis order, first fastest): its size, and one axis's stride in it.
   std::size_t size_of(Mask mask) const;
   std::size_t stride_in(Mask mask, int axis) const;
+  void tabulate();  // the likelihoods and the pairs' levels, for compute() and child()
   // The marginal over `mask`, into the workspace (memoised for one compute()); returns where it is.
   const double* marginal(Mask mask, const double* w);
 
@@ -114,7 +116,8 @@ class QueryMarginals {
   double summary_work_ = 0.0, child_work_ = 0.0;
   bool worth_it_ = false;
   // compute()'s memo: the marginals computed so far (by mask) and where they are in work_.
-  std::vector<std::pair<Mask, std::size_t>> memo_;
+  std::unordered_map<Mask, std::size_t> memo_;
+  std::size_t memo_end_ = 0;
   std::vector<double> work_;     // allocated at the first compute(): workspace_ doubles
   std::size_t workspace_ = 0;
 };

@@ -96,8 +96,9 @@ StepWork one_step_lookahead_work(const GridCounts& g, const AnswerWork& answers,
 // per simulation. `seconds_per_simulation`: the planner's own cost per
 // simulation on the reference machine. `max_nodes`: the search stops once it
 // has made that many observation nodes. `answers`: the answers' posteriors'
-// cost (answer_work), a summary counted for each query action expanded (or,
-// one node at a time, each answer node: no summary assumed kept).
+// cost (answer_work); summaries counted for the root and, per query action's
+// worth of answer nodes, 2 / (its outcomes) (the chance its answers are few
+// enough to be searched below), in both expansion modes.
 StepWork tree_search_work(const GridCounts& g, const AnswerWork& answers, double simulations, bool general, bool chosen_pairs,
                           bool expand_all, double seconds_per_simulation, double max_nodes);
 

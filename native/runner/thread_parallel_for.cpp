@@ -32,8 +32,11 @@ ParallelFor thread_parallel_for(int threads) {
     // Threads are made per call: a call is one row's sweep (milliseconds), their start some tens of microseconds.
     std::vector<std::thread> helpers;
     const std::size_t extra = std::min(static_cast<std::size_t>(threads - 1), count - std::min<std::size_t>(count, 1));
-    helpers.reserve(extra);
-    for (std::size_t t = 0; t < extra; ++t) helpers.emplace_back(work);
+    try {
+      helpers.reserve(extra);
+      for (std::size_t t = 0; t < extra; ++t) helpers.emplace_back(work);
+    } catch (...) {  // no thread to be had: the ones started and this one do the pieces
+    }
     work();
     for (auto& h : helpers) h.join();
     if (error) std::rethrow_exception(error);
