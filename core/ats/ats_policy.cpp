@@ -169,7 +169,7 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double summary
   const int actions = static_cast<int>(g.arms + (selection == Selection::Specific ? g.teachers : 1.0) * pairs_per_query);
   // Expanding a pull creates one node per item; a query one per (pair, label) (one pair when the agent chose it),
   // and per teacher under general selection.
-  const double query_outcomes = 2.0 * (chooses_pairs ? 1.0 : g.pairs) * (selection == Selection::General ? g.teachers : 1.0);
+  const double query_outcomes = query_action_outcomes(g, selection == Selection::General, chooses_pairs);
   const planner::TreeSize t = planner::tree_size_bound(o.search, gamma, static_cast<int>(std::min(g.items, query_outcomes)),
                                                        static_cast<int>(std::min(std::max(g.items, query_outcomes), 1e9)), steps);
   const double tree = o.expected_backup ? search_bytes<planner::ExpectedBackup>(t, actions, o.search.reuse_tree)

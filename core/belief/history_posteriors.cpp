@@ -7,23 +7,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "belief/normalisation.h"
+
 namespace hublab {
 namespace {
-
-// What normalising by `total` multiplies each weight by: 1 / total, unless
-// that is not finite (an observation the parent all but rules out can have a
-// total below 1 / DBL_MAX; its inverse would be +inf, turning weights into inf
-// or NaN), in which case 0 says "divide instead". Multiplying lets the adds
-// of the passes below overlap instead of waiting on a division each.
-double inverse_or_zero(double total) {
-  const double inv = 1.0 / total;
-  return std::isfinite(inv) ? inv : 0.0;
-}
-
-// w[i] normalised by `total` (inverse: inverse_or_zero(total)), the one
-// arithmetic every normalisation here uses, so that a factor computed twice
-// has the same bits.
-inline double normalised(double w, double total, double inverse) { return inverse != 0.0 ? w * inverse : w / total; }
 
 // dst[v] = src[v] * likelihood(v) for v < n, and their sum, as four running
 // sums (v mod 4) added pairwise at the end: four chains of adds that overlap,
@@ -43,7 +30,7 @@ double weigh_pass(const double* src, double* dst, std::size_t n, Likelihood like
 HistoryPosteriors::HistoryPosteriors(const HubModel& model, double factor_budget_bytes, QuerySummaries summaries)
     : model_(model), nu_(model.grid().num_utility_vectors()), nd_(model.grid().num_distributions()),
       items_(model.grid().num_items()), arms_(model.num_arms()), factor_budget_bytes_(factor_budget_bytes), marginals_(model) {
-  use_summaries_ = summaries == QuerySummaries::Always ? marginals_.available() : summaries == QuerySummaries::Auto && marginals_.worth_it();
+  use_summaries_ = marginals_.used(summaries);
   mean_u_.resize(static_cast<std::size_t>(items_));
   const auto n = static_cast<std::size_t>(items_), k = static_cast<std::size_t>(arms_);
   mean_d_offset_ = n;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "belief/normalisation.h"
+
 namespace hublab {
 namespace {
 
@@ -102,7 +104,7 @@ QueryMarginals::QueryMarginals(const HubModel& model) : QueryMarginals(model.sce
   if (hypotheses_ != model.grid().num_utility_vectors()) throw std::logic_error("QueryMarginals: the hypotheses are not the full grid of their axes");
   std::vector<Observation> outcomes;
   model.observations(model.num_arms(), outcomes);
-  worth_it_ = pays(static_cast<double>(outcomes.size()));
+  model_outcomes_ = static_cast<double>(outcomes.size());
 }
 
 // The tables child() and compute() read, made at the first compute(): a HistoryPosteriors that never uses
@@ -226,11 +228,10 @@ double QueryMarginals::child(const Summary& s, int teacher, int pair, int label,
   const double total = dot(wa, lik, g.size);
   if (!(total > 0.0)) return 0.0;
   // As the direct update normalises: times 1 / total, unless that overflows.
-  const double inverse = 1.0 / total;
-  const bool multiply = std::isfinite(inverse);
+  const double inverse = inverse_or_zero(total);
   for (int i = 0; i < items_; ++i) {
     const double sum = dot(wa + (static_cast<std::size_t>(i) + 1) * g.size, lik, g.size);
-    mean_u[i] = multiply ? sum * inverse : sum / total;
+    mean_u[i] = normalised(sum, total, inverse);
   }
   return total;
 }

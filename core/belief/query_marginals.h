@@ -60,11 +60,12 @@ class QueryMarginals {
   // thousand hypotheses, and when the axes exceed 32.
   bool pays(double outcomes) const;
   // pays() for the model's query actions (false for a plan alone).
-  bool worth_it() const { return worth_it_; }
-  // Whether summaries are used under `mode` for query actions of `outcomes` outcomes.
+  bool worth_it() const { return pays(model_outcomes_); }
+  // Whether summaries are used under `mode` for query actions of `outcomes` outcomes (by default the model's).
   bool used(QuerySummaries mode, double outcomes) const {
     return mode == QuerySummaries::Always ? available() : mode == QuerySummaries::Auto && pays(outcomes);
   }
+  bool used(QuerySummaries mode) const { return used(mode, model_outcomes_); }
   // Whether the grid allows summaries at all (at most 32 axes, some query).
   bool available() const { return !groups_.empty(); }
   // The work of compute() and of one child(), in additions and products.
@@ -114,7 +115,7 @@ class QueryMarginals {
   std::vector<std::size_t> pair_levels_at_; // [group]
   std::size_t summary_doubles_ = 0;
   double summary_work_ = 0.0, child_work_ = 0.0;
-  bool worth_it_ = false;
+  double model_outcomes_ = 0.0;  // the outcomes of one of the model's query actions (0 for a plan alone)
   // compute()'s memo: the marginals computed so far (by mask) and where they are in work_.
   std::unordered_map<Mask, std::size_t> memo_;
   std::size_t memo_end_ = 0;

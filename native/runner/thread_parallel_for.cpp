@@ -31,7 +31,7 @@ ParallelFor thread_parallel_for(int threads) {
     };
     // Threads are made per call: a call is one row's sweep (milliseconds), their start some tens of microseconds.
     std::vector<std::thread> helpers;
-    const std::size_t extra = std::min(static_cast<std::size_t>(threads - 1), count - std::min<std::size_t>(count, 1));
+    const std::size_t extra = std::min(static_cast<std::size_t>(threads - 1), count > 0 ? count - 1 : 0);  // the caller is one
     try {
       helpers.reserve(extra);
       for (std::size_t t = 0; t < extra; ++t) helpers.emplace_back(work);
