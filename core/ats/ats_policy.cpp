@@ -41,7 +41,8 @@ int AtsPolicy::act(const ProductBelief& belief) {
   took_plan_ = false;
   if (options_.repeats >= 2) {
     const double gamma = options_.planning_discount < 0 ? model_.discount() : options_.planning_discount;
-    last_plan_ = repeated_->best_plan(belief, steps_ - step_, gamma, options_.repeats);
+    last_plan_ = options_.repeat_stopping ? repeated_->best_stopping_plan(belief, steps_ - step_, gamma, options_.repeats)
+                                          : repeated_->best_plan(belief, steps_ - step_, gamma, options_.repeats);
     double best_q = -std::numeric_limits<double>::infinity();
     for (const auto& r : last_search_.root) best_q = std::max(best_q, r.q);
     if (last_plan_.action >= 0 && last_plan_.value > best_q) {
@@ -70,16 +71,17 @@ PolicyInsight AtsPolicy::inspect() const {
   in.tree_queries = last_search_.queries;
   in.observation_nodes = last_search_.observation_nodes;
   in.action_nodes = last_search_.action_nodes;
+  const std::string plan = last_plan_.stopping ? "asking until stopping pays (at most " + std::to_string(last_plan_.repeats) + " times)"
+                                               : std::to_string(last_plan_.repeats) + " repeated questions";
   if (took_plan_)
-    in.summary = "chose " + model_.action_name(last_action_) + ", the first of " + std::to_string(last_plan_.repeats) +
-                 " repeated questions then exploiting, worth " + std::to_string(last_plan_.value) + ": more than any root action's Q after " +
-                 std::to_string(last_search_.queries) + " simulations";
+    in.summary = "chose " + model_.action_name(last_action_) + ", the first of " + plan + " then exploiting, worth " +
+                 std::to_string(last_plan_.value) + ": more than any root action's Q after " + std::to_string(last_search_.queries) +
+                 " simulations";
   else
     in.summary = "chose " + model_.action_name(last_action_) + " after " + std::to_string(last_search_.queries) + " simulations (" +
                  (options_.search.final_criterion == planner::FinalCriterion::MaxQ ? "highest Q" : "most visits") + ")";
   if (!took_plan_ && last_plan_.action >= 0)
-    in.summary += "; the best repeated plan (" + std::to_string(last_plan_.repeats) + " x " + model_.action_name(last_plan_.action) + ") was worth " +
-                  std::to_string(last_plan_.value);
+    in.summary += "; the best repeated plan (" + model_.action_name(last_plan_.action) + ", " + plan + ") was worth " + std::to_string(last_plan_.value);
   if (filter_)
     in.summary += "; root particles from a " + std::to_string(filter_->size()) + "-particle filter holding " +
                   std::to_string(filter_->distinct_states()) + " distinct states";
@@ -145,6 +147,9 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
   o.repeats = opts.get_int("repeats", 0, 0, 1024,
                            "after each search, also value asking one question 2, 4, ... up to this many times then exploiting, and take "
                            "its first question when worth more (0: off; docs/ATS.md)");
+  o.repeat_stopping = opts.get_bool("stopping", false,
+                                    "repeats: ask one question until stopping is worth more (optimal stopping on its answers, at most "
+                                    "repeats of them) instead of a fixed 2, 4, ... times");
   o.posterior_budget_bytes = 1024.0 * 1024.0 * opts.get_double("posterior_mb", o.posterior_budget_bytes / (1024.0 * 1024.0), 0.0, 1e7,
                                                                "memory budget: MiB of the tree's stored exact posteriors (past it they "
                                                                "are computed again when needed: the same results, slower)");

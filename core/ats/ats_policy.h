@@ -39,6 +39,10 @@ struct AtsOptions {
   // action's Q. Both are values of policies the agent can follow (with
   // expected backups and posterior leaves), so the better is taken. 0 or 1: off.
   int repeats = 0;
+  // With repeats: the plan asks its question until stopping is worth more
+  // (RepeatedQueries::best_stopping_plan: optimal stopping on the answers'
+  // counts, at most `repeats` answers) instead of a fixed count.
+  bool repeat_stopping = false;
   // The most bytes of stored posterior factors in the tree (belief/history_posteriors.h): past it a node's
   // factor is computed again when needed; every result is the same, only slower. The memory estimate counts it.
   double posterior_budget_bytes = 64.0 * 1024 * 1024;

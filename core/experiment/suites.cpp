@@ -28,7 +28,7 @@ std::vector<std::string> suite_policies(const Scenario& sc, const std::string& s
             "naive:T=200" + t + ",pool=1,estimator=original", "myopic", "oracle"};
   if (suite == "selection") return {"ats", "ats-general", "ats:gamma=1", "ats-general:gamma=1"};
   if (suite == "unknown-teachers")
-    return {"ats-posterior", "ats-posterior:repeats=8", "myopic", "kg", "kg:repeat=8", "ids", "thompson", "estimate-then-plan", "oracle"};
+    return {"ats-posterior", "ats-posterior:repeats=16,stopping=1", "ats-posterior:repeats=8", "myopic", "kg", "kg:repeat=8", "ids", "thompson", "estimate-then-plan", "oracle"};
   if (suite == "rollouts")
     return {"ats:rollout=best-arm", "ats:rollout=best-arm-particle", "ats:rollout=random-arm", "ats:rollout=random-action"};
   throw ScenarioError("--suite", "unknown suite \"" + suite + "\"");

@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace hublab {
 namespace {
@@ -140,6 +141,7 @@ void RepeatedQueries::group(const ProductBelief& belief, int teacher, const std:
   group_of_key_.assign(plain_vectors_ * candidates, -1);
   std::vector<std::size_t> first;  // a hypothesis of each group, for its answer probabilities
   std::vector<double> sums;        // [group][arm]
+  std::vector<double> mass;        // [group]
   for (Eigen::Index h = 0; h < w.size(); ++h) {
     if (w[h] == 0.0) continue;
     const auto v = static_cast<std::size_t>(h);
@@ -148,12 +150,15 @@ void RepeatedQueries::group(const ProductBelief& belief, int teacher, const std:
       group_of_key_[key] = static_cast<int>(first.size());
       first.push_back(v);
       sums.resize(sums.size() + static_cast<std::size_t>(values.cols()), 0.0);
+      mass.push_back(0.0);
     }
+    mass[static_cast<std::size_t>(group_of_key_[key])] += w[h];
     double* row = sums.data() + static_cast<std::size_t>(group_of_key_[key]) * static_cast<std::size_t>(values.cols());
     for (Eigen::Index k = 0; k < values.cols(); ++k) row[k] += w[h] * values(h, k);
   }
   const auto groups = static_cast<Eigen::Index>(first.size());
   group_values_ = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(sums.data(), groups, values.cols());
+  group_mass_ = Eigen::Map<const Eigen::VectorXd>(mass.data(), groups);
   group_probability_.resize(groups, static_cast<Eigen::Index>(types.size()));
   for (Eigen::Index g = 0; g < groups; ++g)
     for (std::size_t t = 0; t < types.size(); ++t)
@@ -216,8 +221,82 @@ RepeatedQueries::Plan RepeatedQueries::best_plan(const ProductBelief& belief, in
     for (std::size_t j = 0; j < counts.size(); ++j) {
       const int m = counts[j];
       const double v = -model_.query_cost(a) * discounted_steps(gamma, m) + std::pow(gamma, m) * after[j] * discounted_steps(gamma, steps_left - m);
-      if (v > best.value) best = {a, m, v};
+      if (v > best.value) best = {a, m, false, v};
     }
+  }
+  return best;
+}
+
+double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks) const {
+  const int teacher = model_.teacher_of(action);
+  if (teacher < 0 || max_asks < 1 || steps_left < 1) return -std::numeric_limits<double>::infinity();
+  const std::vector<OutcomeType> types = outcome_types(action);
+  const std::size_t T = types.size();
+  group(belief, teacher, types);
+  // Classes: groups with the same chance of every outcome type (c_t P_g(t)) answer alike, so only their
+  // summed arm values and mass matter to the recursion.
+  std::map<std::vector<double>, int> class_of;
+  std::vector<double> chances(T);
+  std::vector<int> class_of_group(static_cast<std::size_t>(group_values_.rows()));
+  for (Eigen::Index g = 0; g < group_values_.rows(); ++g) {
+    for (std::size_t t = 0; t < T; ++t) chances[t] = types[t].pair_probability * group_probability_(g, static_cast<Eigen::Index>(t));
+    class_of_group[static_cast<std::size_t>(g)] = class_of.emplace(chances, static_cast<int>(class_of.size())).first->second;
+  }
+  const auto classes = static_cast<Eigen::Index>(class_of.size());
+  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(classes, group_values_.cols()), chance(classes, static_cast<Eigen::Index>(T));
+  Eigen::VectorXd mass = Eigen::VectorXd::Zero(classes);
+  for (Eigen::Index g = 0; g < group_values_.rows(); ++g) {
+    const int c = class_of_group[static_cast<std::size_t>(g)];
+    values.row(c) += group_values_.row(g);
+    mass[c] += group_mass_[g];
+  }
+  for (const auto& [row, c] : class_of)
+    for (std::size_t t = 0; t < T; ++t) chance(c, static_cast<Eigen::Index>(t)) = row[t];
+  // The most answers that fits: the work budget, the steps left, and counts that key into 64 bits.
+  int most = std::min(max_asks, steps_left);
+  while (most > 0 && (multisets_up_to(most, T) * static_cast<double>(classes) > kStoppingWork ||
+                      static_cast<double>(T) * std::log2(most + 1.0) >= 63.0))
+    --most;
+  if (most < 1) return -std::numeric_limits<double>::infinity();
+  // Post-order over multisets in non-decreasing type order: a multiset's children that add a type below
+  // its largest lie in earlier, finished branches, so every V(n + e_t) is known when V(n) is taken.
+  const auto base = static_cast<std::uint64_t>(most) + 1;
+  std::vector<std::uint64_t> step_of_type(T, 1);
+  for (std::size_t t = 1; t < T; ++t) step_of_type[t] = step_of_type[t - 1] * base;
+  std::unordered_map<std::uint64_t, double> value_of;
+  std::vector<Eigen::VectorXd> weight(static_cast<std::size_t>(most) + 1);
+  weight[0] = Eigen::VectorXd::Ones(classes);
+  const double cost = model_.query_cost(action);
+  const auto visit = [&](const auto& self, int s, std::size_t from, std::uint64_t key) -> double {
+    const Eigen::VectorXd& w = weight[static_cast<std::size_t>(s)];
+    const double discount = std::pow(gamma, s);
+    const double stop = discount * discounted_steps(gamma, steps_left - s) * (values.transpose() * w).maxCoeff();
+    if (s == most) return value_of[key] = stop;
+    double ask = -discount * cost * mass.dot(w);
+    for (std::size_t t = 0; t < T; ++t) {
+      const std::uint64_t child = key + step_of_type[t];
+      if (t < from) {
+        ask += value_of.at(child);
+        continue;
+      }
+      weight[static_cast<std::size_t>(s) + 1] = w.cwiseProduct(chance.col(static_cast<Eigen::Index>(t)));
+      ask += self(self, s + 1, t, child);
+    }
+    return value_of[key] = s == 0 ? ask : std::max(stop, ask);
+  };
+  return visit(visit, 0, 0, 0);
+}
+
+RepeatedQueries::Plan RepeatedQueries::best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks) const {
+  Plan best;
+  const double exploit = belief.arm_value_means().maxCoeff();
+  for (int a = model_.num_arms(); a < model_.num_actions(); ++a) {
+    const double v = stopping_value(belief, a, steps_left, gamma, max_asks);
+    // The same steps spent on answers that say nothing, then exploiting: a plan must be worth more than that.
+    double stall = -std::numeric_limits<double>::infinity();
+    for (int s = 1; s <= std::min(max_asks, steps_left); ++s)
+      stall = std::max(stall, -model_.query_cost(a) * discounted_steps(gamma, s) + std::pow(gamma, s) * exploit * discounted_steps(gamma, steps_left - s));
+    if (v > stall + 1e-9 * std::abs(stall) && v > best.value) best = {a, max_asks, true, v};  // more than by rounding
   }
   return best;
 }

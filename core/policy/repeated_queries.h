@@ -49,6 +49,10 @@ class RepeatedQueries {
 
   // Multisets times groups enumerated for one action and count at most.
   static constexpr double kExactWork = 4e6;
+  // Multisets times answer classes of one stopping plan at most: it is valued
+  // at every step for every query action, each multiset costing a pass over
+  // the classes per outcome type and arm.
+  static constexpr double kStoppingWork = 5e5;
 
   // The bytes one takes for counts up to max_repeats: a posterior per answer of
   // a sampled sequence, and the enumeration's sums (a row of arm values per
@@ -83,10 +87,37 @@ class RepeatedQueries {
   // actions and counts, overstates the best plan (docs/ATS.md measures it).
   struct Plan {
     int action = -1;  // the plan's query action; -1: none (max_repeats < 2, too few steps left, or nothing exact)
-    int repeats = 0;
+    int repeats = 0;  // a fixed plan's count; a stopping plan's most answers
+    bool stopping = false;  // asks until stopping is worth more (best_stopping_plan), not a fixed count
     double value = -std::numeric_limits<double>::infinity();
   };
   Plan best_plan(const ProductBelief& belief, int steps_left, double gamma, int max_repeats) const;
+
+  // Optimal stopping on one query action's answers: "ask a; after each answer,
+  // either exploit the posterior for the rest of the episode or ask a again,
+  // whichever is worth more; at most max_asks answers". A fixed plan of m <=
+  // max_asks answers is one of its policies, so it is worth at least as much;
+  // it also stops early once a teacher has shown itself consistent or random,
+  // which a fixed count cannot (docs/ATS.md). Exact, by backward induction over
+  // the multisets of answers (the posterior depends on the counts alone):
+  //   V(n) = max( g^s S(H - s) max_k sum_h w_h L_h(n) (u_h . d_k),
+  //               -g^s c_a Z(n) + sum_t V(n + e_t) )     (the second for s < max_asks)
+  // with s = |n|, L_h(n) = prod_t (c_t P_h(t))^(n_t) the chance of one answer
+  // sequence with these counts under h, Z(n) = sum_h w_h L_h(n) and S(x) =
+  // sum_{i < x} g^i; the plan's value is the second term at n = 0 (it asks at
+  // least once). Hypotheses whose answers to a are alike (the same probability
+  // of every outcome type) are summed first. The most answers is cut to what
+  // fits kStoppingWork (multisets times those classes) and to steps_left; 0 when
+  // not even one fits, or for pulls and teachers drawn at random: then -inf.
+  double stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks) const;
+  // The best stopping plan over every query action (repeats: its most answers),
+  // among those worth more than spending the same number of steps (1 to
+  // max_asks) on answers that say nothing and then exploiting. Where every
+  // arm's mean value is negative, a question that costs nothing is worth more
+  // than a pull for the delay alone; such a plan would stall forever, each
+  // step's plan beating the search, and never pull to learn the arms (measured
+  // on the paper's instance, docs/ATS.md).
+  Plan best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks) const;
 
  private:
   // A query action's outcome types: the winner and loser and the chance c_t of the pair.
@@ -107,6 +138,7 @@ class RepeatedQueries {
   mutable HistoryPosteriors posteriors_;  // the sampled sequences' posteriors, slot i after i outcomes
   // The enumeration's scratch: per group, sum_h w_h (u_h . d_k) (rows) and P_h(t) (rows, one column per type).
   mutable Eigen::MatrixXd group_values_, group_probability_;
+  mutable Eigen::VectorXd group_mass_;  // per group, sum_h w_h
   mutable std::vector<int> group_of_key_;
 };
 

@@ -1,8 +1,9 @@
 // The value of repeated questions (policy/repeated_queries.h): exact, with the
 // pair chosen or drawn, against every answer sequence enumerated; sampled (for
 // pulls), against the exact two-pull expectation within four standard errors;
-// the best plan against its formula; ATS's repeats option taking the plan
-// exactly when it beats the search.
+// the best plan against its formula; stopping plans against every answer
+// sequence with the stopping choice made after each; ATS's repeats option
+// taking the plan exactly when it beats the search.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
@@ -55,6 +56,55 @@ double drawn_brute_force(const HubModel& m, const ProductBelief& b, int teacher,
   return mean;
 }
 
+// The best value of "ask action a, then after each answer stop (exploit for the rest of the steps) or ask
+// again, at most `most` answers", every answer sequence enumerated with the belief updated answer by answer.
+double stopping_brute_force(const HubModel& m, const ProductBelief& b, int action, int steps_left, double g, int most, int s = 0) {
+  const double stop = std::pow(g, s) * discounted_steps(g, steps_left - s) * b.arm_value_means().maxCoeff();
+  if (s == most) return stop;
+  const int teacher = m.teacher_of(action);
+  double ask = -std::pow(g, s) * m.query_cost(action);
+  const int profile = static_cast<int>(m.scenario().query_profile.size());
+  for (int q = 0; q < profile; ++q) {
+    if (m.chooses_pairs() && q != m.pair_of(action)) continue;
+    for (int label = 0; label < 2; ++label) {
+      const double p = (m.chooses_pairs() ? 1.0 : m.query_pair_probability(q)) * predictive(m, b, teacher, q, label);
+      if (p <= 0.0) continue;
+      ProductBelief next = b;
+      next.update_preference(teacher, q, label);
+      ask += p * stopping_brute_force(m, next, action, steps_left, g, most, s + 1);
+    }
+  }
+  return s == 0 ? ask : std::max(stop, ask);
+}
+
+// The best of "ask a, answers saying nothing, s = 1..most times, then exploit".
+double stall_value(const HubModel& m, const ProductBelief& b, int a, int steps_left, double g, int most) {
+  double stall = -INFINITY;
+  for (int s = 1; s <= std::min(most, steps_left); ++s)
+    stall = std::max(stall, -m.query_cost(a) * discounted_steps(g, s) + std::pow(g, s) * b.arm_value_means().maxCoeff() * discounted_steps(g, steps_left - s));
+  return stall;
+}
+
+// best_stopping_plan: the best stopping value among the actions worth more than stalling.
+void check_best_stopping_plan(const HubModel& m, const RepeatedQueries& rq, const ProductBelief& b, int steps_left, int most) {
+  const double g = m.discount();
+  const auto plan = rq.best_stopping_plan(b, steps_left, g, most);
+  double best = -INFINITY;
+  int best_action = -1;
+  for (int a = m.num_arms(); a < m.num_actions(); ++a) {
+    const double v = rq.stopping_value(b, a, steps_left, g, most), stall = stall_value(m, b, a, steps_left, g, most);
+    if (v > stall + 1e-9 * std::abs(stall) && v > best) {
+      best = v;
+      best_action = a;
+    }
+  }
+  CHECK(plan.action == best_action);
+  if (best_action >= 0) {
+    CHECK(plan.stopping);
+    CHECK(plan.value == best);
+  }
+}
+
 ProductBelief some_evidence(const HubModel& m) {
   ProductBelief b(m);
   b.update_arm(0, 0);
@@ -63,14 +113,25 @@ ProductBelief some_evidence(const HubModel& m) {
   return b;
 }
 
+// The hidden-beta HUB with the pair drawn or chosen, its repeated queries and some evidence.
+struct Setup {
+  explicit Setup(bool chosen)
+      : scenario(chosen ? testing::with_agent_choice(testing::hidden_beta_scenario()) : testing::hidden_beta_scenario()),
+        model(scenario, Selection::Specific), repeated(model), belief(some_evidence(model)) {}
+  Scenario scenario;
+  HubModel model;
+  RepeatedQueries repeated;
+  ProductBelief belief;
+};
+
 }  // namespace
 
 TEST_CASE("repeated answers are valued exactly, the pair chosen or drawn: only the multiset of answers matters") {
   for (const bool chosen : {true, false}) {
-    const Scenario sc = chosen ? testing::with_agent_choice(testing::hidden_beta_scenario()) : testing::hidden_beta_scenario();
-    const HubModel m(sc, Selection::Specific);
-    const RepeatedQueries rq(m);
-    const ProductBelief b = some_evidence(m);
+    const Setup setup(chosen);
+    const HubModel& m = setup.model;
+    const RepeatedQueries& rq = setup.repeated;
+    const ProductBelief& b = setup.belief;
     Rng unused(1);
     const std::vector<int> counts = chosen ? std::vector<int>{1, 2, 3, 5} : std::vector<int>{1, 2, 3};
     for (int a = m.num_arms(); a < m.num_actions(); ++a) {
@@ -148,6 +209,69 @@ TEST_CASE("the best repeated plan is the best of its formula over actions and co
   CHECK(rq.best_plan(b, 3, g, 8).repeats == 2);
 }
 
+TEST_CASE("stopping plans are valued exactly, the pair chosen or drawn, and beat every fixed count they contain") {
+  for (const bool chosen : {true, false}) {
+    const Setup setup(chosen);
+    const HubModel& m = setup.model;
+    const RepeatedQueries& rq = setup.repeated;
+    const ProductBelief& b = setup.belief;
+    const double g = m.discount();
+    Rng unused(1);  // the exact values draw nothing
+    for (const int steps_left : {3, 40}) {
+      const int most = chosen ? 5 : 3;
+      for (int a = m.num_arms(); a < m.num_actions(); ++a) {
+        INFO(m.action_name(a) << ", " << steps_left << " steps left");
+        const double v = rq.stopping_value(b, a, steps_left, g, most);
+        CHECK(v == Approx(stopping_brute_force(m, b, a, steps_left, g, std::min(most, steps_left))).epsilon(1e-12));
+        // A fixed count m <= most is one of the stopping plan's policies.
+        std::vector<int> counts;
+        for (int k = 1; k <= most && k < steps_left; ++k) counts.push_back(k);
+        const std::vector<double> after = rq.expected_best_after(b, a, counts, 1, unused);
+        for (std::size_t j = 0; j < counts.size(); ++j) {
+          const int k = counts[j];
+          CHECK(v >= -m.query_cost(a) * discounted_steps(g, k) + std::pow(g, k) * after[j] * discounted_steps(g, steps_left - k) - 1e-9);
+        }
+      }
+    }
+    // One answer at most: the fixed plan of one question.
+    const int a = m.num_arms();
+    const double one = rq.expected_best_after(b, a, {1}, 1, unused)[0];
+    CHECK(rq.stopping_value(b, a, 30, g, 1) == Approx(-m.query_cost(a) + g * one * discounted_steps(g, 29)).epsilon(1e-12));
+    CHECK(rq.stopping_value(b, 0, 30, g, 4) == -INFINITY);  // a pull is no question
+    check_best_stopping_plan(m, rq, b, 30, 4);
+    CHECK(rq.best_stopping_plan(b, 30, g, 4).action >= 0);
+  }
+}
+
+TEST_CASE("a stopping plan worth no more than stalling for its steps is left out") {
+  // Every utility below zero, so that a free question is worth more than a pull for the delay
+  // alone, and one teacher known to answer at random (beta 0): its plans are worth exactly a stall.
+  Scenario sc = testing::hidden_beta_scenario();
+  for (auto& t : sc.teachers) t.cost = 0.0;
+  sc.teachers[1].beta = 0.0;
+  for (auto& levels : sc.utility_levels)
+    for (double& u : levels) u -= 10.0;
+  sc.tasks.clear();
+  const HubModel m(sc, Selection::Specific);
+  const RepeatedQueries rq(m);
+  const ProductBelief b = some_evidence(m);
+  REQUIRE(b.arm_value_means().maxCoeff() < 0.0);
+  const double g = m.discount();
+  int stalls = 0;
+  for (int a = m.num_arms(); a < m.num_actions(); ++a) {
+    const double v = rq.stopping_value(b, a, 30, g, 4), stall = stall_value(m, b, a, 30, g, 4);
+    INFO(m.action_name(a) << ": " << v << " against stalling " << stall);
+    CHECK(v >= stall - 1e-9 * std::abs(stall));  // stalling is one of the plan's policies
+    if (m.teacher_of(a) == 1) {
+      CHECK(v == Approx(stall).epsilon(1e-12));
+      ++stalls;
+    }
+  }
+  CHECK(stalls > 0);
+  check_best_stopping_plan(m, rq, b, 30, 4);
+  CHECK(m.teacher_of(rq.best_stopping_plan(b, 30, g, 4).action) != 1);
+}
+
 TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root action") {
   // Free questions and a long horizon, where two answers can be worth more than one.
   Scenario sc = testing::with_agent_choice(testing::hidden_beta_scenario());
@@ -156,7 +280,9 @@ TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root 
   const HubModel m(sc, Selection::Specific);
   const int steps = 200;
   const PolicyFactory plain(parse_policy_spec("ats-posterior:queries=2"), sc);
-  const PolicyFactory repeats(parse_policy_spec("ats-posterior:queries=2,repeats=4"), sc);
+  const bool stopping = GENERATE(false, true);
+  INFO("stopping " << stopping);
+  const PolicyFactory repeats(parse_policy_spec(stopping ? "ats-posterior:queries=2,repeats=4,stopping=1" : "ats-posterior:queries=2,repeats=4"), sc);
   const RepeatedQueries rq(m);
   ProductBelief b(m);
   const HubState truth = m.grid().state_of(sc.tasks[0]);
@@ -170,7 +296,7 @@ TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root 
     const int a = r->act(b);
     double best_q = -INFINITY;
     for (const auto& x : p->inspect().actions) best_q = std::max(best_q, x.value);
-    const auto plan = rq.best_plan(b, steps - step, m.discount(), 4);
+    const auto plan = stopping ? rq.best_stopping_plan(b, steps - step, m.discount(), 4) : rq.best_plan(b, steps - step, m.discount(), 4);
     const bool take = plan.action >= 0 && plan.value > best_q;
     CHECK(a == (take ? plan.action : a_plain));
     (take ? took : kept)++;

@@ -15,6 +15,7 @@ const hub = await load();
 const clinic = JSON.parse(fs.readFileSync(fixture('clinic.json'), 'utf8'));
 const hidden = JSON.parse(fs.readFileSync(fixture('clinic-hidden-betas.json'), 'utf8'));
 const chosen = JSON.parse(fs.readFileSync(fixture('clinic-hidden-chosen.json'), 'utf8'));
+const paperHidden = JSON.parse(fs.readFileSync(fixture('paper-hidden-betas.json'), 'utf8'));
 
 const cases = [
   { name: 'paper-recommendation', scenario: 'paper-recommendation', cliScenario: 'paper-recommendation', task: '3191', seed: 11, run: 4, steps: 40 },
@@ -23,13 +24,17 @@ const cases = [
   // summaries=on: query outcomes from marginals (belief/query_marginals.h), which the grids used by default
   // only past 4,096 hypotheses, here on a small one.
   { name: 'clinic with hidden betas', scenario: hidden, cliScenario: fixture('clinic-hidden-betas.json'), task: 'severe', seed: 77, run: 1, steps: 30,
-    extra: ['ats-posterior:queries=300,summaries=on', 'ats:queries=300,summaries=on'] },
+    extra: ['ats-posterior:queries=300,summaries=on', 'ats:queries=300,summaries=on', 'ats-posterior:queries=300,repeats=8,stopping=1'] },
   { name: 'clinic, hidden betas, questions chosen', scenario: chosen, cliScenario: fixture('clinic-hidden-chosen.json'), task: 'mild', seed: 78, run: 0,
-    steps: 30, extra: ['ats-posterior:queries=300,repeats=4', 'ats-posterior:queries=300,summaries=on'] },
+    steps: 30, extra: ['ats-posterior:queries=300,repeats=4', 'ats-posterior:queries=300,repeats=8,stopping=1', 'ats-posterior:queries=300,summaries=on'] },
+  // Stopping plans where they are taken (on 9 of these 100 steps): free questions, every professor's beta hidden.
+  { name: 'paper-recommendation, every beta hidden', scenario: paperHidden, cliScenario: fixture('paper-hidden-betas.json'), task: '3191', seed: 1, run: 0,
+    steps: 100, extra: ['ats-posterior:queries=300,repeats=16,stopping=1'], only: true },
 ];
 
 // Every registered policy, at options small enough for CI; ATS at its defaults on one case.
-function specs(scenario, full, extra = []) {
+function specs(scenario, full, extra = [], only = false) {
+  if (only) return extra;
   return extra.concat(hub.policies(scenario).map((p) => {
     if (p.name === 'naive') return 'naive:T=12';
     if (p.name === 'estimate-then-plan') return 'estimate-then-plan:T=12';   // plans within the short episodes
@@ -41,7 +46,7 @@ function specs(scenario, full, extra = []) {
 const close = (a, b, what) => assert.ok(Math.abs(a - b) <= 1e-12 * Math.max(1, Math.abs(b)), `${what}: wasm ${a} vs native ${b}`);
 
 for (const c of cases) {
-  for (const policy of specs(c.scenario, c.name === 'paper-recommendation', c.extra)) {
+  for (const policy of specs(c.scenario, c.name === 'paper-recommendation', c.extra, c.only)) {
     test(`${c.name}, ${policy}: the native and wasm traces agree`, () => {
       const r = runCli(['run', c.cliScenario, '-p', policy, '-t', c.task, '-s', String(c.seed), '--run', String(c.run), '-n', String(c.steps), '-f', 'jsonl']);
       assert.equal(r.status, 0, r.stderr);
