@@ -24,6 +24,16 @@ else()
   target_link_libraries(hublab_core PUBLIC nlohmann_json::nlohmann_json)
 endif()
 target_compile_features(hublab_core PUBLIC cxx_std_20)
+# The page downloads the module: the code that runs once per episode or per
+# request (scenario parsing and validation, the session's JSON, experiment
+# bookkeeping) is compiled for size there, the planners and beliefs for speed.
+# -Os keeps IEEE semantics (and wasm has no fused multiply-add), so traces
+# stay identical (tests/wasm/native_equals_wasm.test.mjs).
+if(EMSCRIPTEN)
+  file(GLOB_RECURSE hublab_core_cold_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/api/*.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/experiment/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/registry/*.cpp)
+  set_source_files_properties(${hublab_core_cold_sources} PROPERTIES COMPILE_OPTIONS -Os)
+endif()
 # Same seed, same trace natively and in wasm needs the same floating-point
 # results, hence the same order of operations. Eigen's SSE2 kernels sum in a
 # different order than its scalar code, which is all Emscripten can compile

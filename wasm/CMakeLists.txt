@@ -2,6 +2,8 @@
 # (hublab-core.mjs + hublab-core.wasm) that a page, a module Worker and node
 # all load, plus the thin JS wrapper (hublab.mjs) copied beside it.
 add_executable(hublab_wasm bindings.cpp)
+# The bindings run once per call from JS: compiled for size, as core's cold code is (core/CMakeLists.txt).
+set_source_files_properties(bindings.cpp PROPERTIES COMPILE_OPTIONS -Os)
 target_link_libraries(hublab_wasm PRIVATE hublab_core)
 set_target_properties(hublab_wasm PROPERTIES OUTPUT_NAME "hublab-core" SUFFIX ".mjs")
 target_link_options(hublab_wasm PRIVATE
