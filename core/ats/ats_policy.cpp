@@ -158,6 +158,7 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
                                                 "pays (large grids), off the direct pass over every hypothesis, on wherever the grid "
                                                 "allows; equal up to rounding");
   o.query_summaries = summaries == "auto" ? QuerySummaries::Auto : summaries == "off" ? QuerySummaries::Never : QuerySummaries::Always;
+  if (o.repeat_stopping && o.repeats < 2) throw ScenarioError(opts.field("stopping"), "needs repeats >= 2: the most answers a stopping plan may ask");
   if (o.repeats >= 2 && !(o.leaf == LeafKind::Posterior && o.expected_backup))
     throw ScenarioError(opts.field("repeats"), "needs rollout=posterior and backup=expected: the values compared must both be of the whole remaining episode");
   return o;
@@ -186,7 +187,7 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double summary
   // The filter: each particle's state twice (resampling), its likelihood, and the guided table's running sum
   // and guide; one likelihood per utility hypothesis or distribution.
   if (o.filter_particles > 0) bytes += o.filter_particles * (2.0 * 4.0 * (1.0 + g.arms) + 8.0 + 12.0) + 8.0 * std::max(g.utility_vectors, g.distributions);
-  if (o.repeats >= 2) bytes += RepeatedQueries::memory_bytes(g, o.repeats);
+  if (o.repeats >= 2) bytes += RepeatedQueries::memory_bytes(g, o.repeats) + (o.repeat_stopping ? RepeatedQueries::kStoppingMemoBytes : 0.0);
   return bytes;
 }
 

@@ -227,7 +227,8 @@ RepeatedQueries::Plan RepeatedQueries::best_plan(const ProductBelief& belief, in
   return best;
 }
 
-double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks) const {
+double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks, int* answers) const {
+  if (answers) *answers = 0;
   const int teacher = model_.teacher_of(action);
   if (teacher < 0 || max_asks < 1 || steps_left < 1) return -std::numeric_limits<double>::infinity();
   const std::vector<OutcomeType> types = outcome_types(action);
@@ -258,6 +259,7 @@ double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, 
                       static_cast<double>(T) * std::log2(most + 1.0) >= 63.0))
     --most;
   if (most < 1) return -std::numeric_limits<double>::infinity();
+  if (answers) *answers = most;
   // Post-order over multisets in non-decreasing type order: a multiset's children that add a type below
   // its largest lie in earlier, finished branches, so every V(n + e_t) is known when V(n) is taken.
   const auto base = static_cast<std::uint64_t>(most) + 1;
@@ -289,14 +291,16 @@ double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, 
 
 RepeatedQueries::Plan RepeatedQueries::best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks) const {
   Plan best;
+  if (max_asks < 1 || steps_left < 1) return best;
   const double exploit = belief.arm_value_means().maxCoeff();
   for (int a = model_.num_arms(); a < model_.num_actions(); ++a) {
-    const double v = stopping_value(belief, a, steps_left, gamma, max_asks);
-    // The same steps spent on answers that say nothing, then exploiting: a plan must be worth more than that.
+    int answers = 0;
+    const double v = stopping_value(belief, a, steps_left, gamma, max_asks, &answers);
+    // Steps spent on answers that say nothing, then exploiting: a plan must be worth more than that.
     double stall = -std::numeric_limits<double>::infinity();
     for (int s = 1; s <= std::min(max_asks, steps_left); ++s)
       stall = std::max(stall, -model_.query_cost(a) * discounted_steps(gamma, s) + std::pow(gamma, s) * exploit * discounted_steps(gamma, steps_left - s));
-    if (v > stall + 1e-9 * std::abs(stall) && v > best.value) best = {a, max_asks, true, v};  // more than by rounding
+    if (v > stall + 1e-9 * std::max(1.0, std::abs(stall)) && v > best.value) best = {a, answers, true, v};  // more than by rounding
   }
   return best;
 }

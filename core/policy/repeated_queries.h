@@ -109,10 +109,14 @@ class RepeatedQueries {
   // of every outcome type) are summed first. The most answers is cut to what
   // fits kStoppingWork (multisets times those classes) and to steps_left; 0 when
   // not even one fits, or for pulls and teachers drawn at random: then -inf.
-  double stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks) const;
-  // The best stopping plan over every query action (repeats: its most answers),
-  // among those worth more than spending the same number of steps (1 to
-  // max_asks) on answers that say nothing and then exploiting. Where every
+  // `answers`, when given, receives that cut: the most answers valued.
+  double stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks, int* answers = nullptr) const;
+  // The bytes of one stopping plan's memo of multisets' values at most.
+  static constexpr double kStoppingMemoBytes = 48.0 * kStoppingWork;
+  // The best stopping plan over every query action (repeats: its most answers
+  // after the work cut), among those worth more than spending 1 to max_asks
+  // steps (the uncut count: the stricter test) on answers that say nothing and
+  // then exploiting. Where every
   // arm's mean value is negative, a question that costs nothing is worth more
   // than a pull for the delay alone; such a plan would stall forever, each
   // step's plan beating the search, and never pull to learn the arms (measured

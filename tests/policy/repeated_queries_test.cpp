@@ -270,6 +270,42 @@ TEST_CASE("a stopping plan worth no more than stalling for its steps is left out
   CHECK(stalls > 0);
   check_best_stopping_plan(m, rq, b, 30, 4);
   CHECK(m.teacher_of(rq.best_stopping_plan(b, 30, g, 4).action) != 1);
+
+  // Every teacher known to answer at random: every plan is worth a stall, and none is taken.
+  for (auto& t : sc.teachers) {
+    t.beta = 0.0;
+    t.beta_candidates.clear();
+    t.beta_prior.clear();
+  }
+  const HubModel random_teachers(sc, Selection::Specific);
+  const RepeatedQueries rq_random(random_teachers);
+  const ProductBelief b_random = some_evidence(random_teachers);
+  for (int a = random_teachers.num_arms(); a < random_teachers.num_actions(); ++a) {
+    const double v = rq_random.stopping_value(b_random, a, 30, g, 4);
+    REQUIRE(std::isfinite(v));
+    CHECK(v == Approx(stall_value(random_teachers, b_random, a, 30, g, 4)).epsilon(1e-12));
+  }
+  CHECK(rq_random.best_stopping_plan(b_random, 30, g, 4).action == -1);
+}
+
+TEST_CASE("a stopping plan's answers are cut to its work budget, and the cut is what it values") {
+  const Setup setup(false);  // drawn pairs: many outcome types, so a long plan exceeds the budget
+  const HubModel& m = setup.model;
+  const double g = m.discount();
+  const int a = m.num_arms();
+  int answers = -1;
+  const double v = setup.repeated.stopping_value(setup.belief, a, 900, g, 500, &answers);
+  INFO("answers " << answers);
+  REQUIRE(answers >= 1);
+  CHECK(answers < 500);
+  CHECK(v == setup.repeated.stopping_value(setup.belief, a, 900, g, answers));
+  int more = -1;
+  setup.repeated.stopping_value(setup.belief, a, 900, g, answers + 1, &more);
+  CHECK(more == answers);  // one more does not fit either
+  const auto plan = setup.repeated.best_stopping_plan(setup.belief, 900, g, 500);
+  if (plan.action == a) CHECK(plan.repeats == answers);
+  CHECK(setup.repeated.stopping_value(setup.belief, a, 3, g, 500, &answers) > -INFINITY);
+  CHECK(answers == 3);  // the steps left cut it too
 }
 
 TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root action") {
@@ -319,4 +355,10 @@ TEST_CASE("ats repeats needs posterior leaves and expected backups") {
     CHECK(e.field().find("repeats") != std::string::npos);
   }
   CHECK_NOTHROW(PolicyFactory(parse_policy_spec("ats-posterior:repeats=4"), sc));
+  try {
+    PolicyFactory(parse_policy_spec("ats-posterior:stopping=1"), sc);
+    FAIL("accepted");
+  } catch (const ScenarioError& e) {
+    CHECK(e.field().find("stopping") != std::string::npos);
+  }
 }
