@@ -25,6 +25,12 @@ double multisets_up_to(int m, std::size_t t) {
   return c;
 }
 
+// "Ask m times (cost c each), then exploit a per-step value of `after` for the rest of the H steps":
+// the value of a fixed plan, and of a stall when `after` is what exploiting is worth now.
+double fixed_plan_value(double cost, double gamma, int m, int steps_left, double after) {
+  return -cost * discounted_steps(gamma, m) + std::pow(gamma, m) * after * discounted_steps(gamma, steps_left - m);
+}
+
 }  // namespace
 
 // Each sampled sequence derives one outcome per parent: a summary of query outcomes would never pay.
@@ -220,7 +226,7 @@ RepeatedQueries::Plan RepeatedQueries::best_plan(const ProductBelief& belief, in
     const std::vector<double> after = exact_best_after(belief, a, counts);
     for (std::size_t j = 0; j < counts.size(); ++j) {
       const int m = counts[j];
-      const double v = -model_.query_cost(a) * discounted_steps(gamma, m) + std::pow(gamma, m) * after[j] * discounted_steps(gamma, steps_left - m);
+      const double v = fixed_plan_value(model_.query_cost(a), gamma, m, steps_left, after[j]);
       if (v > best.value) best = {a, m, false, v};
     }
   }
@@ -272,7 +278,9 @@ double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, 
   const auto visit = [&](const auto& self, int s, std::size_t from, std::uint64_t key) -> double {
     const Eigen::VectorXd& w = weight[static_cast<std::size_t>(s)];
     const double discount = std::pow(gamma, s);
-    const double stop = discount * discounted_steps(gamma, steps_left - s) * (values.transpose() * w).maxCoeff();
+    // Exploiting after these answers (not at s = 0: the plan asks at least once).
+    const double stop = s == 0 ? -std::numeric_limits<double>::infinity()
+                               : discount * discounted_steps(gamma, steps_left - s) * (values.transpose() * w).maxCoeff();
     if (s == most) return value_of[key] = stop;
     double ask = -discount * cost * mass.dot(w);
     for (std::size_t t = 0; t < T; ++t) {
@@ -284,7 +292,7 @@ double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, 
       weight[static_cast<std::size_t>(s) + 1] = w.cwiseProduct(chance.col(static_cast<Eigen::Index>(t)));
       ask += self(self, s + 1, t, child);
     }
-    return value_of[key] = s == 0 ? ask : std::max(stop, ask);
+    return value_of[key] = std::max(stop, ask);
   };
   return visit(visit, 0, 0, 0);
 }
@@ -299,7 +307,7 @@ RepeatedQueries::Plan RepeatedQueries::best_stopping_plan(const ProductBelief& b
     // Steps spent on answers that say nothing, then exploiting: a plan must be worth more than that.
     double stall = -std::numeric_limits<double>::infinity();
     for (int s = 1; s <= std::min(max_asks, steps_left); ++s)
-      stall = std::max(stall, -model_.query_cost(a) * discounted_steps(gamma, s) + std::pow(gamma, s) * exploit * discounted_steps(gamma, steps_left - s));
+      stall = std::max(stall, fixed_plan_value(model_.query_cost(a), gamma, s, steps_left, exploit));
     if (v > stall + 1e-9 * std::max(1.0, std::abs(stall)) && v > best.value) best = {a, answers, true, v};  // more than by rounding
   }
   return best;
