@@ -38,6 +38,21 @@ ParticleBelief::ParticleBelief(const HubModel& model, int particles, std::uint64
           static_cast<std::uint32_t>(draw_cumulative(c.data(), c.size(), rng_));
     }
   }
+  // Number the distinct states once: sort the particles by state (utility, then arms) and count the runs.
+  const std::size_t k = static_cast<std::size_t>(arms_per_state_);
+  const auto less = [&](std::size_t a, std::size_t b) {
+    if (utility_[a] != utility_[b]) return utility_[a] < utility_[b];
+    return std::lexicographical_compare(arms(a), arms(a) + k, arms(b), arms(b) + k);
+  };
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), less);
+  state_id_.resize(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (r > 0 && less(order[r - 1], order[r])) ++prior_states_;
+    state_id_[order[r]] = prior_states_;
+  }
+  ++prior_states_;
 }
 
 void ParticleBelief::likelihoods(int action, const Observation& obs) {
@@ -73,28 +88,27 @@ void ParticleBelief::update(int action, const Observation& obs) {
   }
   next_utility_.resize(n);
   next_arms_.resize(n * k);
+  next_state_id_.resize(n);
   for (std::size_t j = 0; j < n; ++j) {
     const std::size_t i = table_.draw(rng_);
     next_utility_[j] = utility_[i];
+    next_state_id_[j] = state_id_[i];
     // A few indices: a loop, not a call to memmove per particle.
     for (std::size_t c = 0; c < k; ++c) next_arms_[j * k + c] = arms_[i * k + c];
   }
   utility_.swap(next_utility_);
   arms_.swap(next_arms_);
+  state_id_.swap(next_state_id_);
 }
 
 std::size_t ParticleBelief::distinct_states() const {
-  // Sort particle indices by state (utility, then arms), then count the runs: no per-particle allocation.
-  const std::size_t k = static_cast<std::size_t>(arms_per_state_);
-  const auto less = [&](std::size_t a, std::size_t b) {
-    if (utility_[a] != utility_[b]) return utility_[a] < utility_[b];
-    return std::lexicographical_compare(arms(a), arms(a) + k, arms(b), arms(b) + k);
-  };
-  const auto same = [&](std::size_t a, std::size_t b) { return utility_[a] == utility_[b] && std::equal(arms(a), arms(a) + k, arms(b)); };
-  std::vector<std::size_t> order(utility_.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), less);
-  return static_cast<std::size_t>(std::unique(order.begin(), order.end(), same) - order.begin());
+  std::vector<char> seen(prior_states_, 0);
+  std::size_t count = 0;
+  for (const std::uint32_t id : state_id_) {
+    count += seen[id] == 0;
+    seen[id] = 1;
+  }
+  return count;
 }
 
 }  // namespace hublab

@@ -36,7 +36,8 @@ class ParticleBelief {
   const std::uint32_t* arms(std::size_t i) const { return arms_.data() + i * static_cast<std::size_t>(arms_per_state_); }
   // A particle drawn uniformly (they are equally weighted after resampling).
   std::size_t draw(Rng& rng) const { return static_cast<std::size_t>(rng.below(utility_.size())); }
-  // How many different joint states the particles hold.
+  // How many different joint states the particles hold: O(particles), from
+  // the state ids the particles carry (ATS reports it every step).
   std::size_t distinct_states() const;
   int collapses() const { return collapses_; }
 
@@ -49,6 +50,10 @@ class ParticleBelief {
   Rng rng_;
   std::vector<std::uint32_t> utility_, arms_;
   std::vector<std::uint32_t> next_utility_, next_arms_;  // resampling scratch
+  // Per particle, a dense id of its joint state among the prior's draws: equal
+  // ids exactly when the states are equal, since states only ever get copied.
+  std::vector<std::uint32_t> state_id_, next_state_id_;
+  std::uint32_t prior_states_ = 0;  // the distinct states drawn from the prior (ids below it)
   std::vector<double> likelihoods_;  // the step's, per particle
   std::vector<double> by_index_;     // the step's, per distribution of the pulled arm or per utility hypothesis
   GuidedCumulative table_;            // their running sum, for the resampling draws

@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <set>
+#include <vector>
 
 #include "belief/product_belief.h"
 #include "scenario/presets.h"
@@ -21,6 +23,36 @@ TEST_CASE("the filter's prior covers the share of states that sampling with repl
   const double states = 5832.0, expected = states * (1.0 - std::exp(-10000.0 / states));
   // The count of covered states has sd below sqrt(states / 4): 4 of them is a wide margin.
   CHECK(std::abs(static_cast<double>(filter.distinct_states()) - expected) < 4.0 * std::sqrt(states / 4.0));
+}
+
+TEST_CASE("the count of distinct states equals a count of the particles' states after resampling") {
+  // Brute force: the set of (utility, arms) tuples, at the prior and after each of eight observations
+  // (pulls and answers: resampling copies states, so the count can only fall).
+  const Scenario sc = testing::irregular_scenario();
+  const HubModel model(sc, Selection::Specific);
+  ParticleBelief filter(model, 3000, 6);
+  Rng world(7);
+  const HubState truth = model.grid().state_of(sc.tasks[0]);
+  const auto brute_force = [&] {
+    std::set<std::vector<std::uint32_t>> states;
+    for (std::size_t i = 0; i < filter.size(); ++i) {
+      std::vector<std::uint32_t> s{filter.utility(i)};
+      s.insert(s.end(), filter.arms(i), filter.arms(i) + model.num_arms());
+      states.insert(s);
+    }
+    return states.size();
+  };
+  std::size_t before = brute_force();
+  CHECK(filter.distinct_states() == before);
+  for (int t = 0; t < 8; ++t) {
+    const int action = t % model.num_actions();
+    filter.update(action, model.sample_observation(truth, action, world));
+    const std::size_t now = brute_force();
+    CHECK(filter.distinct_states() == now);
+    CHECK(now <= before);
+    before = now;
+  }
+  CHECK(before < 3000);  // the check above saw the count change
 }
 
 TEST_CASE("after an observation no particle remains that cannot produce it") {
