@@ -41,7 +41,7 @@ int AtsPolicy::act(const ProductBelief& belief) {
   took_plan_ = false;
   if (options_.repeats >= 2) {
     const double gamma = options_.planning_discount < 0 ? model_.discount() : options_.planning_discount;
-    last_plan_ = options_.repeat_stopping ? repeated_->best_stopping_plan(belief, steps_ - step_, gamma, options_.repeats)
+    last_plan_ = options_.repeat_stopping ? repeated_->best_stopping_plan(belief, steps_ - step_, gamma, options_.repeats, options_.repeat_pulls)
                                           : repeated_->best_plan(belief, steps_ - step_, gamma, options_.repeats);
     double best_q = -std::numeric_limits<double>::infinity();
     for (const auto& r : last_search_.root) best_q = std::max(best_q, r.q);
@@ -71,7 +71,9 @@ PolicyInsight AtsPolicy::inspect() const {
   in.tree_queries = last_search_.queries;
   in.observation_nodes = last_search_.observation_nodes;
   in.action_nodes = last_search_.action_nodes;
-  const std::string plan = last_plan_.stopping ? "asking until stopping pays (at most " + std::to_string(last_plan_.repeats) + " times)"
+  const bool pulls = last_plan_.action >= 0 && model_.is_arm(last_plan_.action);
+  const std::string plan = last_plan_.stopping ? std::string(pulls ? "pulling" : "asking") + " until stopping pays (at most " +
+                                                     std::to_string(last_plan_.repeats) + " times)"
                                                : std::to_string(last_plan_.repeats) + " repeated questions";
   if (took_plan_)
     in.summary = "chose " + model_.action_name(last_action_) + ", the first of " + plan + " then exploiting, worth " +
@@ -150,6 +152,9 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
   o.repeat_stopping = opts.get_bool("stopping", false,
                                     "repeats: ask one question until stopping is worth more (optimal stopping on its answers, at most "
                                     "repeats of them) instead of a fixed 2, 4, ... times");
+  o.repeat_pulls = opts.get_bool("pulls", false,
+                                 "stopping: also value pulling one arm until stopping is worth more (at most repeats pulls), and "
+                                 "take its first pull when worth more");
   o.posterior_budget_bytes = 1024.0 * 1024.0 * opts.get_double("posterior_mb", o.posterior_budget_bytes / (1024.0 * 1024.0), 0.0, 1e7,
                                                                "memory budget: MiB of the tree's stored exact posteriors (past it they "
                                                                "are computed again when needed: the same results, slower)");
@@ -158,6 +163,7 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
                                                 "pays (large grids), off the direct pass over every hypothesis, on wherever the grid "
                                                 "allows; equal up to rounding");
   o.query_summaries = summaries == "auto" ? QuerySummaries::Auto : summaries == "off" ? QuerySummaries::Never : QuerySummaries::Always;
+  if (o.repeat_pulls && !o.repeat_stopping) throw ScenarioError(opts.field("pulls"), "needs stopping=1: pulls compete as stopping plans");
   if (o.repeat_stopping && o.repeats < 2) throw ScenarioError(opts.field("stopping"), "needs repeats >= 2: the most answers a stopping plan may ask");
   if (o.repeats >= 2 && !(o.leaf == LeafKind::Posterior && o.expected_backup))
     throw ScenarioError(opts.field("repeats"), "needs rollout=posterior and backup=expected: the values compared must both be of the whole remaining episode");

@@ -43,6 +43,9 @@ struct AtsOptions {
   // (RepeatedQueries::best_stopping_plan: optimal stopping on the answers'
   // counts, at most `repeats` answers) instead of a fixed count.
   bool repeat_stopping = false;
+  // With repeat_stopping: the arms' stopping plans compete too (pull one arm until
+  // stopping pays: RepeatedQueries::pull_stopping_value).
+  bool repeat_pulls = false;
   // The most bytes of stored posterior factors in the tree (belief/history_posteriors.h): past it a node's
   // factor is computed again when needed; every result is the same, only slower. The memory estimate counts it.
   double posterior_budget_bytes = 64.0 * 1024 * 1024;

@@ -233,6 +233,56 @@ RepeatedQueries::Plan RepeatedQueries::best_plan(const ProductBelief& belief, in
   return best;
 }
 
+namespace {
+
+// The optimal stopping recursion shared by questions and pulls. Classes c of
+// hypotheses answer alike: values(c, k) = sum over the class of w_h (u_h . d_k),
+// chance(c, t) the chance of outcome type t, step_cost(c) the class's summed
+// weight times what one more step of the action costs it (a question's price;
+// minus the pull's expected reward). The most steps that fit kStoppingWork, the
+// steps left and 64-bit keys; 0 when none fits (then -inf).
+double optimal_stopping(const Eigen::MatrixXd& values, const Eigen::MatrixXd& chance, const Eigen::VectorXd& step_cost, int steps_left,
+                        double gamma, int max_asks, double work_budget, int* answers) {
+  const Eigen::Index classes = values.rows();
+  const auto T = static_cast<std::size_t>(chance.cols());
+  int most = std::min(max_asks, steps_left);
+  while (most > 0 && (multisets_up_to(most, T) * static_cast<double>(classes) > work_budget ||
+                      static_cast<double>(T) * std::log2(most + 1.0) >= 63.0))
+    --most;
+  if (most < 1) return -std::numeric_limits<double>::infinity();
+  if (answers) *answers = most;
+  // Post-order over multisets in non-decreasing type order: a multiset's children that add a type below
+  // its largest lie in earlier, finished branches, so every V(n + e_t) is known when V(n) is taken.
+  const auto base = static_cast<std::uint64_t>(most) + 1;
+  std::vector<std::uint64_t> step_of_type(T, 1);
+  for (std::size_t t = 1; t < T; ++t) step_of_type[t] = step_of_type[t - 1] * base;
+  std::unordered_map<std::uint64_t, double> value_of;
+  std::vector<Eigen::VectorXd> weight(static_cast<std::size_t>(most) + 1);
+  weight[0] = Eigen::VectorXd::Ones(classes);
+  const auto visit = [&](const auto& self, int s, std::size_t from, std::uint64_t key) -> double {
+    const Eigen::VectorXd& w = weight[static_cast<std::size_t>(s)];
+    const double discount = std::pow(gamma, s);
+    // Exploiting after these outcomes (not at s = 0: the plan acts at least once).
+    const double stop = s == 0 ? -std::numeric_limits<double>::infinity()
+                               : discount * discounted_steps(gamma, steps_left - s) * (values.transpose() * w).maxCoeff();
+    if (s == most) return value_of[key] = stop;
+    double ask = -discount * step_cost.dot(w);
+    for (std::size_t t = 0; t < T; ++t) {
+      const std::uint64_t child = key + step_of_type[t];
+      if (t < from) {
+        ask += value_of.at(child);
+        continue;
+      }
+      weight[static_cast<std::size_t>(s) + 1] = w.cwiseProduct(chance.col(static_cast<Eigen::Index>(t)));
+      ask += self(self, s + 1, t, child);
+    }
+    return value_of[key] = std::max(stop, ask);
+  };
+  return visit(visit, 0, 0, 0);
+}
+
+}  // namespace
+
 double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks, int* answers) const {
   if (answers) *answers = 0;
   const int teacher = model_.teacher_of(action);
@@ -259,50 +309,47 @@ double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, 
   }
   for (const auto& [row, c] : class_of)
     for (std::size_t t = 0; t < T; ++t) chance(c, static_cast<Eigen::Index>(t)) = row[t];
-  // The most answers that fits: the work budget, the steps left, and counts that key into 64 bits.
-  int most = std::min(max_asks, steps_left);
-  while (most > 0 && (multisets_up_to(most, T) * static_cast<double>(classes) > kStoppingWork ||
-                      static_cast<double>(T) * std::log2(most + 1.0) >= 63.0))
-    --most;
-  if (most < 1) return -std::numeric_limits<double>::infinity();
-  if (answers) *answers = most;
-  // Post-order over multisets in non-decreasing type order: a multiset's children that add a type below
-  // its largest lie in earlier, finished branches, so every V(n + e_t) is known when V(n) is taken.
-  const auto base = static_cast<std::uint64_t>(most) + 1;
-  std::vector<std::uint64_t> step_of_type(T, 1);
-  for (std::size_t t = 1; t < T; ++t) step_of_type[t] = step_of_type[t - 1] * base;
-  std::unordered_map<std::uint64_t, double> value_of;
-  std::vector<Eigen::VectorXd> weight(static_cast<std::size_t>(most) + 1);
-  weight[0] = Eigen::VectorXd::Ones(classes);
-  const double cost = model_.query_cost(action);
-  const auto visit = [&](const auto& self, int s, std::size_t from, std::uint64_t key) -> double {
-    const Eigen::VectorXd& w = weight[static_cast<std::size_t>(s)];
-    const double discount = std::pow(gamma, s);
-    // Exploiting after these answers (not at s = 0: the plan asks at least once).
-    const double stop = s == 0 ? -std::numeric_limits<double>::infinity()
-                               : discount * discounted_steps(gamma, steps_left - s) * (values.transpose() * w).maxCoeff();
-    if (s == most) return value_of[key] = stop;
-    double ask = -discount * cost * mass.dot(w);
-    for (std::size_t t = 0; t < T; ++t) {
-      const std::uint64_t child = key + step_of_type[t];
-      if (t < from) {
-        ask += value_of.at(child);
-        continue;
-      }
-      weight[static_cast<std::size_t>(s) + 1] = w.cwiseProduct(chance.col(static_cast<Eigen::Index>(t)));
-      ask += self(self, s + 1, t, child);
-    }
-    return value_of[key] = std::max(stop, ask);
-  };
-  return visit(visit, 0, 0, 0);
+  return optimal_stopping(values, chance, model_.query_cost(action) * mass, steps_left, gamma, max_asks, kStoppingWork, answers);
 }
 
-RepeatedQueries::Plan RepeatedQueries::best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks) const {
+double RepeatedQueries::pull_stopping_value(const ProductBelief& belief, int arm, int steps_left, double gamma, int max_pulls, int* pulls) const {
+  if (pulls) *pulls = 0;
+  if (!model_.is_arm(arm) || max_pulls < 1 || steps_left < 1) return -std::numeric_limits<double>::infinity();
+  // Classes: the arm's possible distributions. The utilities are independent of the arms under the
+  // posterior and pulls say nothing about them, so every value is taken at the mean utility u.
+  const auto& grid = model_.grid();
+  const Eigen::VectorXd u = belief.mean_utility(), item_values = grid.distributions() * u;  // [d]: u . d
+  const Eigen::VectorXd& w = belief.arm_weights(arm);
+  std::vector<Eigen::Index> live;
+  for (Eigen::Index d = 0; d < w.size(); ++d)
+    if (w[d] > 0.0) live.push_back(d);
+  const auto classes = static_cast<Eigen::Index>(live.size());
+  const int arms = model_.num_arms();
+  Eigen::MatrixXd values(classes, arms), chance(classes, grid.num_items());
+  Eigen::VectorXd step_cost(classes);
+  const Eigen::VectorXd means = belief.arm_value_means();
+  for (Eigen::Index c = 0; c < classes; ++c) {
+    const Eigen::Index d = live[static_cast<std::size_t>(c)];
+    for (int k = 0; k < arms; ++k) values(c, k) = w[d] * (k == arm ? item_values[d] : means[k]);
+    chance.row(c) = grid.distributions().row(d);
+    step_cost[c] = -w[d] * item_values[d];  // a pull earns its item's value
+  }
+  return optimal_stopping(values, chance, step_cost, steps_left, gamma, max_pulls, kStoppingWork, pulls);
+}
+
+RepeatedQueries::Plan RepeatedQueries::best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks,
+                                                           bool pulls) const {
   Plan best;
   if (max_asks < 1 || steps_left < 1) return best;
   const double exploit = belief.arm_value_means().maxCoeff();
-  for (int a = model_.num_arms(); a < model_.num_actions(); ++a) {
+  for (int a = pulls ? 0 : model_.num_arms(); a < model_.num_actions(); ++a) {
     int answers = 0;
+    if (model_.is_arm(a)) {
+      // A pull earns while it teaches: no stall to guard against.
+      const double v = pull_stopping_value(belief, a, steps_left, gamma, max_asks, &answers);
+      if (v > best.value) best = {a, answers, true, v};
+      continue;
+    }
     const double v = stopping_value(belief, a, steps_left, gamma, max_asks, &answers);
     // Steps spent on answers that say nothing, then exploiting: a plan must be worth more than that.
     double stall = -std::numeric_limits<double>::infinity();

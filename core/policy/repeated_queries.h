@@ -86,9 +86,9 @@ class RepeatedQueries {
   // agent can follow. Sampled values are left out: their noise, maximised over
   // actions and counts, overstates the best plan (docs/ATS.md measures it).
   struct Plan {
-    int action = -1;  // the plan's query action; -1: none (max_repeats < 2, too few steps left, or nothing exact)
+    int action = -1;  // the plan's query action (or arm: stopping plans with pulls); -1: none (max_repeats < 2, too few steps left, or nothing exact)
     int repeats = 0;  // a fixed plan's count; a stopping plan's most answers
-    bool stopping = false;  // asks until stopping is worth more (best_stopping_plan), not a fixed count
+    bool stopping = false;  // asks (or pulls) until stopping is worth more (best_stopping_plan), not a fixed count
     double value = -std::numeric_limits<double>::infinity();
   };
   Plan best_plan(const ProductBelief& belief, int steps_left, double gamma, int max_repeats) const;
@@ -121,7 +121,24 @@ class RepeatedQueries {
   // than a pull for the delay alone; such a plan would stall forever, each
   // step's plan beating the search, and never pull to learn the arms (measured
   // on the paper's instance, docs/ATS.md).
-  Plan best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks) const;
+  //
+  // With `pulls`, the arms' stopping plans (pull_stopping_value) compete too,
+  // unguarded: a pull earns while it teaches, so it cannot stall.
+  Plan best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks, bool pulls = false) const;
+
+  // Optimal stopping on one arm's pulls: "pull `arm`; after each item seen,
+  // either exploit the posterior for the rest of the episode or pull it again,
+  // whichever is worth more; at most max_pulls pulls". The value of trying an
+  // arm that is probably worse for long enough to tell, which a tree whose
+  // leaves exploit after a few steps does not see (one item of an arm moves
+  // little; several settle its distribution). Exact, the same induction as
+  // stopping_value's over the multisets of items seen, with the classes the
+  // arm's possible distributions d (weight w_d), a pull's reward u . d and
+  // exploiting worth max(u . d_n, max_{k != arm} u . d_k) per step, u the
+  // posterior mean utility (the items say nothing about the utilities, which
+  // the posterior keeps independent of the arms). Cut like stopping_value;
+  // -inf for a query action. `pulls`, when given, receives the cut.
+  double pull_stopping_value(const ProductBelief& belief, int arm, int steps_left, double gamma, int max_pulls, int* pulls = nullptr) const;
 
  private:
   // A query action's outcome types: the winner and loser and the chance c_t of the pair.

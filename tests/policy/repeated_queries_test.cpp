@@ -77,6 +77,22 @@ double stopping_brute_force(const HubModel& m, const ProductBelief& b, int actio
   return s == 0 ? ask : std::max(stop, ask);
 }
 
+// The best value of "pull `arm`; after each item seen stop (exploit for the rest of the steps) or pull
+// again, at most `most` pulls", every item sequence enumerated with the belief updated item by item.
+double pull_stopping_brute_force(const ProductBelief& b, int arm, int steps_left, double g, int most, int s = 0) {
+  const double stop = std::pow(g, s) * discounted_steps(g, steps_left - s) * b.arm_value_means().maxCoeff();
+  if (s == most) return stop;
+  double pull = std::pow(g, s) * b.arm_value_mean(arm);
+  const Eigen::VectorXd p = b.mean_distribution(arm);
+  for (int item = 0; item < static_cast<int>(p.size()); ++item) {
+    if (p[item] <= 0.0) continue;
+    ProductBelief next = b;
+    next.update_arm(arm, item);
+    pull += p[item] * pull_stopping_brute_force(next, arm, steps_left, g, most, s + 1);
+  }
+  return s == 0 ? pull : std::max(stop, pull);
+}
+
 // The best of "ask a, answers saying nothing, s = 1..most times, then exploit".
 double stall_value(const HubModel& m, const ProductBelief& b, int a, int steps_left, double g, int most) {
   double stall = -INFINITY;
@@ -243,6 +259,40 @@ TEST_CASE("stopping plans are valued exactly, the pair chosen or drawn, and beat
   }
 }
 
+TEST_CASE("pulling one arm until stopping pays is valued exactly, and competes unguarded when asked") {
+  const Setup setup(false);
+  const HubModel& m = setup.model;
+  const RepeatedQueries& rq = setup.repeated;
+  const ProductBelief& b = setup.belief;
+  const double g = m.discount();
+  for (const int steps_left : {3, 40})
+    for (int arm = 0; arm < m.num_arms(); ++arm)
+      for (const int most : {1, 2, 4}) {
+        INFO("arm " << arm << ", " << steps_left << " steps left, at most " << most);
+        int pulls = -1;
+        const double v = rq.pull_stopping_value(b, arm, steps_left, g, most, &pulls);
+        CHECK(pulls == std::min(most, steps_left));
+        CHECK(v == Approx(pull_stopping_brute_force(b, arm, steps_left, g, std::min(most, steps_left))).epsilon(1e-12));
+        // Pulling the arm for every step left is one of its policies.
+        CHECK(v >= b.arm_value_mean(arm) * discounted_steps(g, steps_left) - 1e-9);
+      }
+  CHECK(rq.pull_stopping_value(b, m.num_arms(), 40, g, 4) == -INFINITY);  // a question is no pull
+  // With pulls the best plan is the best of the arms' values and the guarded questions'; without, never an arm.
+  const auto with = rq.best_stopping_plan(b, 40, g, 4, true), without = rq.best_stopping_plan(b, 40, g, 4);
+  double best_pull = -INFINITY;
+  int best_arm = -1;
+  for (int arm = 0; arm < m.num_arms(); ++arm) {
+    const double v = rq.pull_stopping_value(b, arm, 40, g, 4);
+    if (v > best_pull) {
+      best_pull = v;
+      best_arm = arm;
+    }
+  }
+  CHECK(with.value == std::max(best_pull, without.value));
+  CHECK(with.action == (best_pull > without.value ? best_arm : without.action));
+  CHECK((without.action < 0 || !m.is_arm(without.action)));
+}
+
 TEST_CASE("a stopping plan worth no more than stalling for its steps is left out") {
   // Every utility below zero, so that a free question is worth more than a pull for the delay
   // alone, and one teacher known to answer at random (beta 0): its plans are worth exactly a stall.
@@ -315,10 +365,14 @@ TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root 
   for (auto& t : sc.teachers) t.cost = 0.0;
   const HubModel m(sc, Selection::Specific);
   const int steps = 200;
-  const PolicyFactory plain(parse_policy_spec("ats-posterior:queries=2"), sc);
-  const bool stopping = GENERATE(false, true);
-  INFO("stopping " << stopping);
-  const PolicyFactory repeats(parse_policy_spec(stopping ? "ats-posterior:queries=2,repeats=4,stopping=1" : "ats-posterior:queries=2,repeats=4"), sc);
+  const int mode = GENERATE(0, 1, 2);  // fixed counts, stopping plans, stopping plans with pulls
+  const bool stopping = mode > 0, pulls = mode == 2;
+  INFO("mode " << mode);
+  // Pull plans beat a search of 2 queries at every step here: this search has 50.
+  const std::string queries = pulls ? "queries=50" : "queries=2";
+  const PolicyFactory plain(parse_policy_spec("ats-posterior:" + queries), sc);
+  const char* spec[] = {",repeats=4", ",repeats=4,stopping=1", ",repeats=4,stopping=1,pulls=1"};
+  const PolicyFactory repeats(parse_policy_spec("ats-posterior:" + queries + spec[mode]), sc);
   const RepeatedQueries rq(m);
   ProductBelief b(m);
   const HubState truth = m.grid().state_of(sc.tasks[0]);
@@ -332,7 +386,7 @@ TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root 
     const int a = r->act(b);
     double best_q = -INFINITY;
     for (const auto& x : p->inspect().actions) best_q = std::max(best_q, x.value);
-    const auto plan = stopping ? rq.best_stopping_plan(b, steps - step, m.discount(), 4) : rq.best_plan(b, steps - step, m.discount(), 4);
+    const auto plan = stopping ? rq.best_stopping_plan(b, steps - step, m.discount(), 4, pulls) : rq.best_plan(b, steps - step, m.discount(), 4);
     const bool take = plan.action >= 0 && plan.value > best_q;
     CHECK(a == (take ? plan.action : a_plain));
     (take ? took : kept)++;
@@ -360,5 +414,11 @@ TEST_CASE("ats repeats needs posterior leaves and expected backups") {
     FAIL("accepted");
   } catch (const ScenarioError& e) {
     CHECK(e.field().find("stopping") != std::string::npos);
+  }
+  try {
+    PolicyFactory(parse_policy_spec("ats-posterior:repeats=4,pulls=1"), sc);
+    FAIL("accepted");
+  } catch (const ScenarioError& e) {
+    CHECK(e.field().find("pulls") != std::string::npos);
   }
 }

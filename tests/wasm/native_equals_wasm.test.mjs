@@ -26,10 +26,12 @@ const cases = [
   { name: 'clinic with hidden betas', scenario: hidden, cliScenario: fixture('clinic-hidden-betas.json'), task: 'severe', seed: 77, run: 1, steps: 30,
     extra: ['ats-posterior:queries=300,summaries=on', 'ats:queries=300,summaries=on', 'ats-posterior:queries=300,repeats=8,stopping=1'] },
   { name: 'clinic, hidden betas, questions chosen', scenario: chosen, cliScenario: fixture('clinic-hidden-chosen.json'), task: 'mild', seed: 78, run: 0,
-    steps: 30, extra: ['ats-posterior:queries=300,repeats=4', 'ats-posterior:queries=300,repeats=8,stopping=1', 'ats-posterior:queries=300,summaries=on'] },
-  // Stopping plans where they are taken (on 9 of these 100 steps): free questions, every professor's beta hidden.
+    steps: 30, extra: ['ats-posterior:queries=300,repeats=4', 'ats-posterior:queries=300,repeats=8,stopping=1', 'ats-posterior:queries=300,summaries=on',
+      'ats-posterior:queries=300,repeats=8,stopping=1,pulls=1'] },  // pull plans taken on 3 of the 30 steps
+  // Stopping plans where they are taken (questions on 9 of these 100 steps; with pulls, pulls on 16 and questions on 9): free questions,
+  // every professor's beta hidden.
   { name: 'paper-recommendation, every beta hidden', scenario: paperHidden, cliScenario: fixture('paper-hidden-betas.json'), task: '3191', seed: 1, run: 0,
-    steps: 100, extra: ['ats-posterior:queries=300,repeats=16,stopping=1'], only: true },
+    steps: 100, extra: ['ats-posterior:queries=300,repeats=16,stopping=1', 'ats-posterior:queries=300,repeats=16,stopping=1,pulls=1'], only: true },
 ];
 
 // Every registered policy, at options small enough for CI; ATS at its defaults on one case.
