@@ -41,7 +41,7 @@ int AtsPolicy::act(const ProductBelief& belief) {
   took_plan_ = false;
   if (options_.repeats >= 2) {
     const double gamma = options_.planning_discount < 0 ? model_.discount() : options_.planning_discount;
-    last_plan_ = options_.repeat_stopping ? repeated_->best_stopping_plan(belief, steps_ - step_, gamma, options_.repeats, options_.repeat_pulls)
+    last_plan_ = options_.repeat_stopping ? repeated_->best_stopping_plan(belief, steps_ - step_, gamma, options_.repeats, {options_.repeat_pulls, options_.repeat_cross_checks})
                                           : repeated_->best_plan(belief, steps_ - step_, gamma, options_.repeats);
     double best_q = -std::numeric_limits<double>::infinity();
     for (const auto& r : last_search_.root) best_q = std::max(best_q, r.q);
@@ -72,7 +72,10 @@ PolicyInsight AtsPolicy::inspect() const {
   in.observation_nodes = last_search_.observation_nodes;
   in.action_nodes = last_search_.action_nodes;
   const bool pulls = last_plan_.action >= 0 && model_.is_arm(last_plan_.action);
-  const std::string plan = last_plan_.stopping ? std::string(pulls ? "pulling" : "asking") + " until stopping pays (at most " +
+  const std::string verb = pulls                      ? "pulling"
+                           : last_plan_.partner >= 0 ? "asking it or " + model_.action_name(last_plan_.partner)
+                                                     : "asking";
+  const std::string plan = last_plan_.stopping ? verb + " until stopping pays (at most " +
                                                      std::to_string(last_plan_.repeats) + " times)"
                                                : std::to_string(last_plan_.repeats) + " repeated questions";
   if (took_plan_)
@@ -163,6 +166,10 @@ AtsOptions ats_options(PolicyOptions& opts, const FamilyDefaults& d) {
                                                 "pays (large grids), off the direct pass over every hypothesis, on wherever the grid "
                                                 "allows; equal up to rounding");
   o.query_summaries = summaries == "auto" ? QuerySummaries::Auto : summaries == "off" ? QuerySummaries::Never : QuerySummaries::Always;
+  o.repeat_cross_checks = opts.get_bool("cross", false,
+                                        "stopping: also value asking the best plan's question of a second teacher in turn (optimal "
+                                        "stopping on both teachers' answers), and take its first question when worth more");
+  if (o.repeat_cross_checks && !o.repeat_stopping) throw ScenarioError(opts.field("cross"), "needs stopping=1: cross-checks compete as stopping plans");
   if (o.repeat_pulls && !o.repeat_stopping) throw ScenarioError(opts.field("pulls"), "needs stopping=1: pulls compete as stopping plans");
   if (o.repeat_stopping && o.repeats < 2) throw ScenarioError(opts.field("stopping"), "needs repeats >= 2: the most answers a stopping plan may ask");
   if (o.repeats >= 2 && !(o.leaf == LeafKind::Posterior && o.expected_backup))

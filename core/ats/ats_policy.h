@@ -46,6 +46,9 @@ struct AtsOptions {
   // With repeat_stopping: the arms' stopping plans compete too (pull one arm until
   // stopping pays: RepeatedQueries::pull_stopping_value).
   bool repeat_pulls = false;
+  // With repeat_stopping: cross-checks compete too (the best question's plan asked in
+  // turn of a second teacher: RepeatedQueries::cross_check_value).
+  bool repeat_cross_checks = false;
   // The most bytes of stored posterior factors in the tree (belief/history_posteriors.h): past it a node's
   // factor is computed again when needed; every result is the same, only slower. The memory estimate counts it.
   double posterior_budget_bytes = 64.0 * 1024 * 1024;

@@ -139,11 +139,17 @@ std::vector<double> RepeatedQueries::expected_best_after(const ProductBelief& be
 }
 
 void RepeatedQueries::group(const ProductBelief& belief, int teacher, const std::vector<OutcomeType>& types) const {
+  group(belief, std::vector<int>{teacher}, types, std::vector<int>(types.size(), 0));
+}
+
+void RepeatedQueries::group(const ProductBelief& belief, const std::vector<int>& teachers, const std::vector<OutcomeType>& types,
+                            const std::vector<int>& asked_of) const {
   const auto& grid = model_.grid();
   const AnswerTable& answers = model_.answers();
   const Eigen::VectorXd& w = belief.utility_weights();
   const Eigen::MatrixXd values = arm_values_by_hypothesis(belief);
-  const std::size_t candidates = grid.beta_values(teacher).size();
+  std::size_t candidates = 1;  // the teachers' beta levels in mixed radix
+  for (const int m : teachers) candidates *= grid.beta_values(m).size();
   group_of_key_.assign(plain_vectors_ * candidates, -1);
   std::vector<std::size_t> first;  // a hypothesis of each group, for its answer probabilities
   std::vector<double> sums;        // [group][arm]
@@ -151,7 +157,8 @@ void RepeatedQueries::group(const ProductBelief& belief, int teacher, const std:
   for (Eigen::Index h = 0; h < w.size(); ++h) {
     if (w[h] == 0.0) continue;
     const auto v = static_cast<std::size_t>(h);
-    const std::size_t key = plain_key_[v] * candidates + static_cast<std::size_t>(grid.beta_level_of(v, teacher));
+    std::size_t key = plain_key_[v];
+    for (const int m : teachers) key = key * grid.beta_values(m).size() + static_cast<std::size_t>(grid.beta_level_of(v, m));
     if (group_of_key_[key] < 0) {
       group_of_key_[key] = static_cast<int>(first.size());
       first.push_back(v);
@@ -168,7 +175,8 @@ void RepeatedQueries::group(const ProductBelief& belief, int teacher, const std:
   group_probability_.resize(groups, static_cast<Eigen::Index>(types.size()));
   for (Eigen::Index g = 0; g < groups; ++g)
     for (std::size_t t = 0; t < types.size(); ++t)
-      group_probability_(g, static_cast<Eigen::Index>(t)) = answers.probability(first[static_cast<std::size_t>(g)], teacher, types[t].winner, types[t].loser, 0);
+      group_probability_(g, static_cast<Eigen::Index>(t)) =
+          answers.probability(first[static_cast<std::size_t>(g)], teachers[static_cast<std::size_t>(asked_of[t])], types[t].winner, types[t].loser, 0);
 }
 
 std::vector<double> RepeatedQueries::exact_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts) const {
@@ -235,14 +243,23 @@ RepeatedQueries::Plan RepeatedQueries::best_plan(const ProductBelief& belief, in
 
 namespace {
 
-// The optimal stopping recursion shared by questions and pulls. Classes c of
-// hypotheses answer alike: values(c, k) = sum over the class of w_h (u_h . d_k),
-// chance(c, t) the chance of outcome type t, step_cost(c) the class's summed
-// weight times what one more step of the action costs it (a question's price;
-// minus the pull's expected reward). The most steps that fit kStoppingWork, the
-// steps left and 64-bit keys; 0 when none fits (then -inf).
-double optimal_stopping(const Eigen::MatrixXd& values, const Eigen::MatrixXd& chance, const Eigen::VectorXd& step_cost, int steps_left,
-                        double gamma, int max_asks, double work_budget, int* answers) {
+// One action of an optimal stopping plan: its outcome types are the columns
+// [begin, end) of the chance matrix; step_cost(c) is class c's summed weight
+// times what one step of the action costs it (a question's price; minus a
+// pull's expected reward).
+struct StoppingAction {
+  Eigen::Index begin, end;
+  Eigen::VectorXd step_cost;
+};
+
+// The optimal stopping recursion shared by questions, pulls and cross-checks.
+// Classes c of hypotheses act alike: values(c, k) = sum over the class of
+// w_h (u_h . d_k), chance(c, t) the chance of outcome type t. After each
+// outcome the plan exploits or takes whichever action is worth most. The most
+// steps fit kStoppingWork, the steps left and 64-bit keys; 0 when none fits
+// (then -inf). `first`, when given, receives the index of the best first action.
+double optimal_stopping(const Eigen::MatrixXd& values, const Eigen::MatrixXd& chance, const std::vector<StoppingAction>& actions, int steps_left,
+                        double gamma, int max_asks, double work_budget, int* answers, int* first = nullptr) {
   const Eigen::Index classes = values.rows();
   const auto T = static_cast<std::size_t>(chance.cols());
   int most = std::min(max_asks, steps_left);
@@ -258,6 +275,7 @@ double optimal_stopping(const Eigen::MatrixXd& values, const Eigen::MatrixXd& ch
   for (std::size_t t = 1; t < T; ++t) step_of_type[t] = step_of_type[t - 1] * base;
   std::unordered_map<std::uint64_t, double> value_of;
   std::vector<Eigen::VectorXd> weight(static_cast<std::size_t>(most) + 1);
+  std::vector<std::vector<double>> child(static_cast<std::size_t>(most) + 1, std::vector<double>(T));
   weight[0] = Eigen::VectorXd::Ones(classes);
   const auto visit = [&](const auto& self, int s, std::size_t from, std::uint64_t key) -> double {
     const Eigen::VectorXd& w = weight[static_cast<std::size_t>(s)];
@@ -266,32 +284,36 @@ double optimal_stopping(const Eigen::MatrixXd& values, const Eigen::MatrixXd& ch
     const double stop = s == 0 ? -std::numeric_limits<double>::infinity()
                                : discount * discounted_steps(gamma, steps_left - s) * (values.transpose() * w).maxCoeff();
     if (s == most) return value_of[key] = stop;
-    double ask = -discount * step_cost.dot(w);
+    std::vector<double>& v = child[static_cast<std::size_t>(s)];
     for (std::size_t t = 0; t < T; ++t) {
-      const std::uint64_t child = key + step_of_type[t];
+      const std::uint64_t next = key + step_of_type[t];
       if (t < from) {
-        ask += value_of.at(child);
+        v[t] = value_of.at(next);
         continue;
       }
       weight[static_cast<std::size_t>(s) + 1] = w.cwiseProduct(chance.col(static_cast<Eigen::Index>(t)));
-      ask += self(self, s + 1, t, child);
+      v[t] = self(self, s + 1, t, next);
     }
-    return value_of[key] = std::max(stop, ask);
+    double best = stop;
+    for (std::size_t a = 0; a < actions.size(); ++a) {
+      double act = -discount * actions[a].step_cost.dot(w);
+      for (Eigen::Index t = actions[a].begin; t < actions[a].end; ++t) act += v[static_cast<std::size_t>(t)];
+      if (act > best) {
+        best = act;
+        if (s == 0 && first) *first = static_cast<int>(a);
+      }
+    }
+    return value_of[key] = best;
   };
   return visit(visit, 0, 0, 0);
 }
 
 }  // namespace
 
-double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks, int* answers) const {
-  if (answers) *answers = 0;
-  const int teacher = model_.teacher_of(action);
-  if (teacher < 0 || max_asks < 1 || steps_left < 1) return -std::numeric_limits<double>::infinity();
-  const std::vector<OutcomeType> types = outcome_types(action);
+RepeatedQueries::Classes RepeatedQueries::answer_classes(const std::vector<OutcomeType>& types) const {
+  // Groups with the same chance of every outcome type (c_t P_g(t)) answer alike, so only their summed
+  // arm values and mass matter to the recursion.
   const std::size_t T = types.size();
-  group(belief, teacher, types);
-  // Classes: groups with the same chance of every outcome type (c_t P_g(t)) answer alike, so only their
-  // summed arm values and mass matter to the recursion.
   std::map<std::vector<double>, int> class_of;
   std::vector<double> chances(T);
   std::vector<int> class_of_group(static_cast<std::size_t>(group_values_.rows()));
@@ -300,16 +322,49 @@ double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, 
     class_of_group[static_cast<std::size_t>(g)] = class_of.emplace(chances, static_cast<int>(class_of.size())).first->second;
   }
   const auto classes = static_cast<Eigen::Index>(class_of.size());
-  Eigen::MatrixXd values = Eigen::MatrixXd::Zero(classes, group_values_.cols()), chance(classes, static_cast<Eigen::Index>(T));
-  Eigen::VectorXd mass = Eigen::VectorXd::Zero(classes);
+  Classes out{Eigen::MatrixXd::Zero(classes, group_values_.cols()), Eigen::MatrixXd(classes, static_cast<Eigen::Index>(T)),
+              Eigen::VectorXd::Zero(classes)};
   for (Eigen::Index g = 0; g < group_values_.rows(); ++g) {
     const int c = class_of_group[static_cast<std::size_t>(g)];
-    values.row(c) += group_values_.row(g);
-    mass[c] += group_mass_[g];
+    out.values.row(c) += group_values_.row(g);
+    out.mass[c] += group_mass_[g];
   }
   for (const auto& [row, c] : class_of)
-    for (std::size_t t = 0; t < T; ++t) chance(c, static_cast<Eigen::Index>(t)) = row[t];
-  return optimal_stopping(values, chance, model_.query_cost(action) * mass, steps_left, gamma, max_asks, kStoppingWork, answers);
+    for (std::size_t t = 0; t < T; ++t) out.chance(c, static_cast<Eigen::Index>(t)) = row[t];
+  return out;
+}
+
+double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks, int* answers) const {
+  if (answers) *answers = 0;
+  const int teacher = model_.teacher_of(action);
+  if (teacher < 0 || max_asks < 1 || steps_left < 1) return -std::numeric_limits<double>::infinity();
+  const std::vector<OutcomeType> types = outcome_types(action);
+  group(belief, teacher, types);
+  const Classes c = answer_classes(types);
+  return optimal_stopping(c.values, c.chance, {{0, c.chance.cols(), model_.query_cost(action) * c.mass}}, steps_left, gamma, max_asks,
+                          kStoppingWork, answers);
+}
+
+double RepeatedQueries::cross_check_value(const ProductBelief& belief, int a, int b, int steps_left, double gamma, int max_asks, int* answers,
+                                          int* first) const {
+  if (answers) *answers = 0;
+  if (first) *first = -1;
+  const int ta = model_.teacher_of(a), tb = model_.teacher_of(b);
+  if (ta < 0 || tb < 0 || ta == tb || max_asks < 1 || steps_left < 1) return -std::numeric_limits<double>::infinity();
+  std::vector<OutcomeType> types = outcome_types(a);
+  const auto of_a = static_cast<Eigen::Index>(types.size());
+  const std::vector<OutcomeType> types_b = outcome_types(b);
+  types.insert(types.end(), types_b.begin(), types_b.end());
+  std::vector<int> asked_of(types.size(), 1);
+  std::fill(asked_of.begin(), asked_of.begin() + of_a, 0);
+  group(belief, {ta, tb}, types, asked_of);
+  const Classes c = answer_classes(types);
+  int which = -1;
+  const double v = optimal_stopping(c.values, c.chance,
+                                    {{0, of_a, model_.query_cost(a) * c.mass}, {of_a, c.chance.cols(), model_.query_cost(b) * c.mass}},
+                                    steps_left, gamma, max_asks, kStoppingWork, answers, &which);
+  if (first && which >= 0) *first = which == 0 ? a : b;
+  return v;
 }
 
 double RepeatedQueries::pull_stopping_value(const ProductBelief& belief, int arm, int steps_left, double gamma, int max_pulls, int* pulls) const {
@@ -334,15 +389,24 @@ double RepeatedQueries::pull_stopping_value(const ProductBelief& belief, int arm
     chance.row(c) = grid.distributions().row(d);
     step_cost[c] = -w[d] * item_values[d];  // a pull earns its item's value
   }
-  return optimal_stopping(values, chance, step_cost, steps_left, gamma, max_pulls, kStoppingWork, pulls);
+  return optimal_stopping(values, chance, {{0, chance.cols(), step_cost}}, steps_left, gamma, max_pulls, kStoppingWork, pulls);
 }
 
 RepeatedQueries::Plan RepeatedQueries::best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks,
-                                                           bool pulls) const {
+                                                           StoppingKinds kinds) const {
   Plan best;
   if (max_asks < 1 || steps_left < 1) return best;
   const double exploit = belief.arm_value_means().maxCoeff();
-  for (int a = pulls ? 0 : model_.num_arms(); a < model_.num_actions(); ++a) {
+  // Steps spent on answers that say nothing, then exploiting: a question plan must be worth more than that.
+  const auto beats_stalling = [&](double v, int a) {
+    double stall = -std::numeric_limits<double>::infinity();
+    for (int s = 1; s <= std::min(max_asks, steps_left); ++s)
+      stall = std::max(stall, fixed_plan_value(model_.query_cost(a), gamma, s, steps_left, exploit));
+    return v > stall + 1e-9 * std::max(1.0, std::abs(stall));  // more than by rounding
+  };
+  int best_question = -1;  // the question with the best plan, guarded or not: where a cross-check starts
+  double best_question_value = -std::numeric_limits<double>::infinity();
+  for (int a = kinds.pulls ? 0 : model_.num_arms(); a < model_.num_actions(); ++a) {
     int answers = 0;
     if (model_.is_arm(a)) {
       // A pull earns while it teaches: no stall to guard against.
@@ -351,11 +415,23 @@ RepeatedQueries::Plan RepeatedQueries::best_stopping_plan(const ProductBelief& b
       continue;
     }
     const double v = stopping_value(belief, a, steps_left, gamma, max_asks, &answers);
-    // Steps spent on answers that say nothing, then exploiting: a plan must be worth more than that.
-    double stall = -std::numeric_limits<double>::infinity();
-    for (int s = 1; s <= std::min(max_asks, steps_left); ++s)
-      stall = std::max(stall, fixed_plan_value(model_.query_cost(a), gamma, s, steps_left, exploit));
-    if (v > stall + 1e-9 * std::max(1.0, std::abs(stall)) && v > best.value) best = {a, answers, true, v};  // more than by rounding
+    if (v > best_question_value) {
+      best_question_value = v;
+      best_question = a;
+    }
+    if (beats_stalling(v, a) && v > best.value) best = {a, answers, true, v};
+  }
+  if (!kinds.cross_checks || best_question < 0) return best;
+  // The best question's plan checked against each other teacher asked the same (the same pair when
+  // the agent chooses it): worth at least either plan alone, which are among its policies.
+  for (int b = model_.num_arms(); b < model_.num_actions(); ++b) {
+    if (model_.teacher_of(b) == model_.teacher_of(best_question) || model_.pair_of(b) != model_.pair_of(best_question)) continue;
+    int answers = 0, first = -1;
+    const double v = cross_check_value(belief, best_question, b, steps_left, gamma, max_asks, &answers, &first);
+    if (first >= 0 && beats_stalling(v, best_question) && beats_stalling(v, b) && v > best.value) {
+      best = {first, answers, true, v};
+      best.partner = first == b ? best_question : b;
+    }
   }
   return best;
 }

@@ -43,6 +43,13 @@
 
 namespace hublab {
 
+// Which shapes of stopping plan compete besides one question's
+// (RepeatedQueries::best_stopping_plan).
+struct StoppingKinds {
+  bool pulls = false;         // pulling one arm until stopping pays
+  bool cross_checks = false;  // the best question asked in turn of a second teacher
+};
+
 class RepeatedQueries {
  public:
   explicit RepeatedQueries(const HubModel& model);
@@ -90,6 +97,7 @@ class RepeatedQueries {
     int repeats = 0;  // a fixed plan's count; a stopping plan's most answers
     bool stopping = false;  // asks (or pulls) until stopping is worth more (best_stopping_plan), not a fixed count
     double value = -std::numeric_limits<double>::infinity();
+    int partner = -1;  // a cross-check's other question (cross_check_value); -1: one action
   };
   Plan best_plan(const ProductBelief& belief, int steps_left, double gamma, int max_repeats) const;
 
@@ -122,9 +130,28 @@ class RepeatedQueries {
   // step's plan beating the search, and never pull to learn the arms (measured
   // on the paper's instance, docs/ATS.md).
   //
-  // With `pulls`, the arms' stopping plans (pull_stopping_value) compete too,
-  // unguarded: a pull earns while it teaches, so it cannot stall.
-  Plan best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks, bool pulls = false) const;
+  // `kinds` adds plans of two more shapes: with pulls, the arms' stopping
+  // plans (pull_stopping_value) compete, unguarded (a pull earns while it
+  // teaches, so it cannot stall); with cross_checks, the best question's plan
+  // asked in turn with the same question of each other teacher
+  // (cross_check_value), guarded against both questions' stalls.
+  Plan best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks, StoppingKinds kinds = {}) const;
+
+  // Optimal stopping on two teachers' answers to the same question (query
+  // actions a and b, of different teachers): "ask a or b; after each answer,
+  // exploit, or ask a or b again, whichever is worth most; at most max_asks
+  // answers in all". A teacher who agrees with another is probably not
+  // answering at random, which one teacher's answers alone can only show
+  // slowly (a random teacher is consistent with itself by chance 1 in 2^k
+  // times, and the single plans then trust it: task 304 of the paper's
+  // instance). Exact: the induction of stopping_value over the multisets of
+  // both teachers' outcome types, the classes alike in both teachers' answers,
+  // and at each multiset the better of the two questions. Cut like
+  // stopping_value (both teachers' types count); -inf for pulls, a teacher
+  // drawn at random, or one teacher twice. `answers` receives the cut, `first`
+  // the plan's first question (a or b).
+  double cross_check_value(const ProductBelief& belief, int a, int b, int steps_left, double gamma, int max_asks, int* answers = nullptr,
+                           int* first = nullptr) const;
 
   // Optimal stopping on one arm's pulls: "pull `arm`; after each item seen,
   // either exploit the posterior for the rest of the episode or pull it again,
@@ -149,6 +176,16 @@ class RepeatedQueries {
   std::vector<OutcomeType> outcome_types(int action) const;
   // Sums w_h (u_h . d_k) into the teacher's groups (group_values_) and their types' probabilities (group_probability_).
   void group(const ProductBelief& belief, int teacher, const std::vector<OutcomeType>& types) const;
+  // The same over several teachers: groups alike in all their betas, type t asked of teachers[asked_of[t]].
+  void group(const ProductBelief& belief, const std::vector<int>& teachers, const std::vector<OutcomeType>& types,
+             const std::vector<int>& asked_of) const;
+  // The grouped hypotheses merged into classes that answer alike (the same chance of every type):
+  // their summed arm values (rows), the types' chances, and their mass.
+  struct Classes {
+    Eigen::MatrixXd values, chance;
+    Eigen::VectorXd mass;
+  };
+  Classes answer_classes(const std::vector<OutcomeType>& types) const;
   std::vector<double> exact_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts) const;
   std::vector<double> sampled_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts, int samples,
                                          Rng& rng) const;

@@ -56,25 +56,35 @@ double drawn_brute_force(const HubModel& m, const ProductBelief& b, int teacher,
   return mean;
 }
 
-// The best value of "ask action a, then after each answer stop (exploit for the rest of the steps) or ask
-// again, at most `most` answers", every answer sequence enumerated with the belief updated answer by answer.
-double stopping_brute_force(const HubModel& m, const ProductBelief& b, int action, int steps_left, double g, int most, int s = 0) {
+// The best value of "ask one of `actions`; after each answer stop (exploit for the rest of the steps) or ask
+// one of them again, at most `most` answers", every answer sequence enumerated with the belief updated answer
+// by answer.
+double stopping_brute_force(const HubModel& m, const ProductBelief& b, const std::vector<int>& actions, int steps_left, double g, int most,
+                            int s = 0) {
   const double stop = std::pow(g, s) * discounted_steps(g, steps_left - s) * b.arm_value_means().maxCoeff();
   if (s == most) return stop;
-  const int teacher = m.teacher_of(action);
-  double ask = -std::pow(g, s) * m.query_cost(action);
-  const int profile = static_cast<int>(m.scenario().query_profile.size());
-  for (int q = 0; q < profile; ++q) {
-    if (m.chooses_pairs() && q != m.pair_of(action)) continue;
-    for (int label = 0; label < 2; ++label) {
-      const double p = (m.chooses_pairs() ? 1.0 : m.query_pair_probability(q)) * predictive(m, b, teacher, q, label);
-      if (p <= 0.0) continue;
-      ProductBelief next = b;
-      next.update_preference(teacher, q, label);
-      ask += p * stopping_brute_force(m, next, action, steps_left, g, most, s + 1);
+  double best = s == 0 ? -INFINITY : stop;
+  for (const int action : actions) {
+    const int teacher = m.teacher_of(action);
+    double ask = -std::pow(g, s) * m.query_cost(action);
+    const int profile = static_cast<int>(m.scenario().query_profile.size());
+    for (int q = 0; q < profile; ++q) {
+      if (m.chooses_pairs() && q != m.pair_of(action)) continue;
+      for (int label = 0; label < 2; ++label) {
+        const double p = (m.chooses_pairs() ? 1.0 : m.query_pair_probability(q)) * predictive(m, b, teacher, q, label);
+        if (p <= 0.0) continue;
+        ProductBelief next = b;
+        next.update_preference(teacher, q, label);
+        ask += p * stopping_brute_force(m, next, actions, steps_left, g, most, s + 1);
+      }
     }
+    best = std::max(best, ask);
   }
-  return s == 0 ? ask : std::max(stop, ask);
+  return best;
+}
+
+double stopping_brute_force(const HubModel& m, const ProductBelief& b, int action, int steps_left, double g, int most) {
+  return stopping_brute_force(m, b, std::vector<int>{action}, steps_left, g, most);
 }
 
 // The best value of "pull `arm`; after each item seen stop (exploit for the rest of the steps) or pull
@@ -139,6 +149,15 @@ struct Setup {
   RepeatedQueries repeated;
   ProductBelief belief;
 };
+
+// `body` on both Setups, the pair chosen and drawn.
+void with_each_pair_mode(const std::function<void(bool chosen, const HubModel&, const RepeatedQueries&, const ProductBelief&)>& body) {
+  for (const bool chosen : {true, false}) {
+    INFO((chosen ? "pair chosen" : "pair drawn"));
+    const Setup setup(chosen);
+    body(chosen, setup.model, setup.repeated, setup.belief);
+  }
+}
 
 }  // namespace
 
@@ -226,11 +245,7 @@ TEST_CASE("the best repeated plan is the best of its formula over actions and co
 }
 
 TEST_CASE("stopping plans are valued exactly, the pair chosen or drawn, and beat every fixed count they contain") {
-  for (const bool chosen : {true, false}) {
-    const Setup setup(chosen);
-    const HubModel& m = setup.model;
-    const RepeatedQueries& rq = setup.repeated;
-    const ProductBelief& b = setup.belief;
+  with_each_pair_mode([](bool chosen, const HubModel& m, const RepeatedQueries& rq, const ProductBelief& b) {
     const double g = m.discount();
     Rng unused(1);  // the exact values draw nothing
     for (const int steps_left : {3, 40}) {
@@ -256,7 +271,7 @@ TEST_CASE("stopping plans are valued exactly, the pair chosen or drawn, and beat
     CHECK(rq.stopping_value(b, 0, 30, g, 4) == -INFINITY);  // a pull is no question
     check_best_stopping_plan(m, rq, b, 30, 4);
     CHECK(rq.best_stopping_plan(b, 30, g, 4).action >= 0);
-  }
+  });
 }
 
 TEST_CASE("pulling one arm until stopping pays is valued exactly, and competes unguarded when asked") {
@@ -278,7 +293,7 @@ TEST_CASE("pulling one arm until stopping pays is valued exactly, and competes u
       }
   CHECK(rq.pull_stopping_value(b, m.num_arms(), 40, g, 4) == -INFINITY);  // a question is no pull
   // With pulls the best plan is the best of the arms' values and the guarded questions'; without, never an arm.
-  const auto with = rq.best_stopping_plan(b, 40, g, 4, true), without = rq.best_stopping_plan(b, 40, g, 4);
+  const auto with = rq.best_stopping_plan(b, 40, g, 4, {true, false}), without = rq.best_stopping_plan(b, 40, g, 4);
   double best_pull = -INFINITY;
   int best_arm = -1;
   for (int arm = 0; arm < m.num_arms(); ++arm) {
@@ -291,6 +306,36 @@ TEST_CASE("pulling one arm until stopping pays is valued exactly, and competes u
   CHECK(with.value == std::max(best_pull, without.value));
   CHECK(with.action == (best_pull > without.value ? best_arm : without.action));
   CHECK((without.action < 0 || !m.is_arm(without.action)));
+}
+
+TEST_CASE("cross-checks of two teachers are valued exactly, the pair chosen or drawn, and beat either teacher's plan") {
+  with_each_pair_mode([](bool chosen, const HubModel& m, const RepeatedQueries& rq, const ProductBelief& b) {
+    const double g = m.discount();
+    const int a = m.num_arms();  // teacher 0's first question
+    int partner = -1;            // teacher 1's same question
+    for (int x = m.num_arms(); x < m.num_actions(); ++x)
+      if (m.teacher_of(x) == 1 && m.pair_of(x) == m.pair_of(a)) partner = x;
+    REQUIRE(partner >= 0);
+    for (const int steps_left : {3, 40}) {
+      const int most = chosen ? 4 : 2;
+      INFO(steps_left << " steps left");
+      int answers = -1, first = -2;
+      const double v = rq.cross_check_value(b, a, partner, steps_left, g, most, &answers, &first);
+      CHECK(answers == std::min(most, steps_left));
+      CHECK(v == Approx(stopping_brute_force(m, b, {a, partner}, steps_left, g, std::min(most, steps_left))).epsilon(1e-12));
+      CHECK((first == a || first == partner));
+      // The plan's first question is the better start: asking it first is worth v.
+      const double single_a = rq.stopping_value(b, a, steps_left, g, most), single_b = rq.stopping_value(b, partner, steps_left, g, most);
+      CHECK(v >= std::max(single_a, single_b) - 1e-9 * std::abs(v));
+      CHECK(rq.cross_check_value(b, partner, a, steps_left, g, most) == Approx(v).epsilon(1e-12));
+    }
+    CHECK(rq.cross_check_value(b, a, a, 30, g, 3) == -INFINITY);  // one teacher twice
+    CHECK(rq.cross_check_value(b, 0, partner, 30, g, 3) == -INFINITY);  // a pull
+    // With cross-checks the best plan is worth at least the best single one; a cross-check it takes is valued as one.
+    const auto with = rq.best_stopping_plan(b, 40, g, 4, {false, true}), without = rq.best_stopping_plan(b, 40, g, 4);
+    CHECK(with.value >= without.value);
+    if (with.partner >= 0) CHECK(with.value == Approx(rq.cross_check_value(b, with.action, with.partner, 40, g, 4)).epsilon(1e-12));
+  });
 }
 
 TEST_CASE("a stopping plan worth no more than stalling for its steps is left out") {
@@ -365,13 +410,13 @@ TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root 
   for (auto& t : sc.teachers) t.cost = 0.0;
   const HubModel m(sc, Selection::Specific);
   const int steps = 200;
-  const int mode = GENERATE(0, 1, 2);  // fixed counts, stopping plans, stopping plans with pulls
-  const bool stopping = mode > 0, pulls = mode == 2;
+  const int mode = GENERATE(0, 1, 2, 3);  // fixed counts, stopping plans, with pulls, with cross-checks
+  const bool stopping = mode > 0, pulls = mode == 2, cross = mode == 3;
   INFO("mode " << mode);
   // Pull plans beat a search of 2 queries at every step here: this search has 50.
   const std::string queries = pulls ? "queries=50" : "queries=2";
   const PolicyFactory plain(parse_policy_spec("ats-posterior:" + queries), sc);
-  const char* spec[] = {",repeats=4", ",repeats=4,stopping=1", ",repeats=4,stopping=1,pulls=1"};
+  const char* spec[] = {",repeats=4", ",repeats=4,stopping=1", ",repeats=4,stopping=1,pulls=1", ",repeats=4,stopping=1,cross=1"};
   const PolicyFactory repeats(parse_policy_spec("ats-posterior:" + queries + spec[mode]), sc);
   const RepeatedQueries rq(m);
   ProductBelief b(m);
@@ -386,7 +431,7 @@ TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root 
     const int a = r->act(b);
     double best_q = -INFINITY;
     for (const auto& x : p->inspect().actions) best_q = std::max(best_q, x.value);
-    const auto plan = stopping ? rq.best_stopping_plan(b, steps - step, m.discount(), 4, pulls) : rq.best_plan(b, steps - step, m.discount(), 4);
+    const auto plan = stopping ? rq.best_stopping_plan(b, steps - step, m.discount(), 4, {pulls, cross}) : rq.best_plan(b, steps - step, m.discount(), 4);
     const bool take = plan.action >= 0 && plan.value > best_q;
     CHECK(a == (take ? plan.action : a_plain));
     (take ? took : kept)++;
@@ -414,6 +459,12 @@ TEST_CASE("ats repeats needs posterior leaves and expected backups") {
     FAIL("accepted");
   } catch (const ScenarioError& e) {
     CHECK(e.field().find("stopping") != std::string::npos);
+  }
+  try {
+    PolicyFactory(parse_policy_spec("ats-posterior:repeats=4,cross=1"), sc);
+    FAIL("accepted");
+  } catch (const ScenarioError& e) {
+    CHECK(e.field().find("cross") != std::string::npos);
   }
   try {
     PolicyFactory(parse_policy_spec("ats-posterior:repeats=4,pulls=1"), sc);

@@ -16,6 +16,7 @@ const clinic = JSON.parse(fs.readFileSync(fixture('clinic.json'), 'utf8'));
 const hidden = JSON.parse(fs.readFileSync(fixture('clinic-hidden-betas.json'), 'utf8'));
 const chosen = JSON.parse(fs.readFileSync(fixture('clinic-hidden-chosen.json'), 'utf8'));
 const paperHidden = JSON.parse(fs.readFileSync(fixture('paper-hidden-betas.json'), 'utf8'));
+const paperChosen = JSON.parse(fs.readFileSync(fixture('paper-hidden-chosen.json'), 'utf8'));
 
 const cases = [
   { name: 'paper-recommendation', scenario: 'paper-recommendation', cliScenario: 'paper-recommendation', task: '3191', seed: 11, run: 4, steps: 40 },
@@ -28,10 +29,14 @@ const cases = [
   { name: 'clinic, hidden betas, questions chosen', scenario: chosen, cliScenario: fixture('clinic-hidden-chosen.json'), task: 'mild', seed: 78, run: 0,
     steps: 30, extra: ['ats-posterior:queries=300,repeats=4', 'ats-posterior:queries=300,repeats=8,stopping=1', 'ats-posterior:queries=300,summaries=on',
       'ats-posterior:queries=300,repeats=8,stopping=1,pulls=1'] },  // pull plans taken on 3 of the 30 steps
-  // Stopping plans where they are taken (questions on 9 of these 100 steps; with pulls, pulls on 16 and questions on 9): free questions,
-  // every professor's beta hidden.
+  // Stopping plans where they are taken (questions on 9 of these 100 steps; with pulls, pulls on 16 and questions on 9;
+  // with cross-checks, 3 of them and questions on 6): free questions, every professor's beta hidden.
   { name: 'paper-recommendation, every beta hidden', scenario: paperHidden, cliScenario: fixture('paper-hidden-betas.json'), task: '3191', seed: 1, run: 0,
-    steps: 100, extra: ['ats-posterior:queries=300,repeats=16,stopping=1', 'ats-posterior:queries=300,repeats=16,stopping=1,pulls=1'], only: true },
+    steps: 100, extra: ['ats-posterior:queries=300,repeats=16,stopping=1', 'ats-posterior:queries=300,repeats=16,stopping=1,pulls=1',
+      'ats-posterior:queries=300,repeats=16,stopping=1,cross=1'], only: true },
+  // The same with the questions chosen: cross-checks of two professors on one pair taken on 2 of these 60 steps.
+  { name: 'paper-recommendation, every beta hidden, questions chosen', scenario: paperChosen, cliScenario: fixture('paper-hidden-chosen.json'), task: '3191',
+    seed: 1, run: 0, steps: 60, extra: ['ats-posterior:queries=300,repeats=16,stopping=1,cross=1'], only: true },
 ];
 
 // Every registered policy, at options small enough for CI; ATS at its defaults on one case.
