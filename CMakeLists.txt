@@ -51,7 +51,14 @@ if(EMSCRIPTEN)
   if(HUBLAB_WASM_SIMD)
     add_compile_options(-msimd128)
   endif()
-  add_link_options(-fwasm-exceptions -sALLOW_MEMORY_GROWTH=1 -sASSERTIONS=0)
+  # Two post-MVP features every browser with wasm exceptions has: saturating
+  # float-to-int conversions (clang otherwise guards each cast with range
+  # checks and branches) and bulk memory (memcpy and memset as one
+  # memory.copy / memory.fill instead of a loop in the module). Neither
+  # changes a result that is defined; together 2-5% off the planners' time
+  # (docs/PERFORMANCE.md, "WebAssembly against native").
+  add_compile_options(-mnontrapping-fptoint -mbulk-memory)
+  add_link_options(-fwasm-exceptions -sALLOW_MEMORY_GROWTH=1 -sASSERTIONS=0 -mnontrapping-fptoint -mbulk-memory)
 else()
   add_compile_options(-Wall -Wextra -Wpedantic)
 endif()
