@@ -2,8 +2,10 @@
 // pair chosen or drawn, against every answer sequence enumerated; sampled (for
 // pulls), against the exact two-pull expectation within four standard errors;
 // the best plan against its formula; stopping plans against every answer
-// sequence with the stopping choice made after each; ATS's repeats option
-// taking the plan exactly when it beats the search.
+// sequence with the stopping choice made after each (one question, one arm's
+// pulls, and cross-checks of two teachers with the teacher chosen after each
+// answer too); ATS's repeats option taking the plan exactly when it beats the
+// search.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <functional>
