@@ -197,9 +197,9 @@ double ats_memory_bytes(const AtsOptions& o, const GridCounts& g, double summary
   if (needs_posteriors(o.leaf) || o.exact_rewards)  // the posteriors (the tree counts each node's handle and probability)
     bytes += HistoryPosteriors::memory_bytes(g, t.observation_nodes, std::min(t.observation_nodes, t.action_nodes), o.posterior_budget_bytes,
                                              planner::planning_depth(o.search, gamma)) + summary_bytes + 16.0 * steps;
-  // The filter: each particle's state twice (resampling), its likelihood, and the guided table's running sum
-  // and guide; one likelihood per utility hypothesis or distribution.
-  if (o.filter_particles > 0) bytes += o.filter_particles * (2.0 * 4.0 * (1.0 + g.arms) + 8.0 + 12.0) + 8.0 * std::max(g.utility_vectors, g.distributions);
+  // The filter: each particle's state and state id twice (resampling), its likelihood, and the guided
+  // table's running sum and guide; one likelihood per utility hypothesis or distribution.
+  if (o.filter_particles > 0) bytes += o.filter_particles * (2.0 * 4.0 * (2.0 + g.arms) + 8.0 + 12.0) + 8.0 * std::max(g.utility_vectors, g.distributions);
   if (o.repeats >= 2) bytes += RepeatedQueries::memory_bytes(g, o.repeats) + (o.repeat_stopping ? RepeatedQueries::kStoppingMemoBytes : 0.0);
   return bytes;
 }

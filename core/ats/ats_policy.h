@@ -35,8 +35,9 @@ struct AtsOptions {
   // after each search, the best plan "ask one query action m times, m in {2,
   // 4, ..., <= repeats}, then exploit" (policy/repeated_queries.h, valued
   // exactly: counts beyond its work budget are left out) is compared with the
-  // search, and its first query taken when it is worth more than every root
-  // action's Q. Both are values of policies the agent can follow (with
+  // search, and its first action (a query; with repeat_pulls possibly a pull)
+  // taken when it is worth more than every root action's Q. Both are values of
+  // policies the agent can follow (with
   // expected backups and posterior leaves), so the better is taken. 0 or 1: off.
   int repeats = 0;
   // With repeats: the plan asks its question until stopping is worth more

@@ -253,8 +253,10 @@ struct StoppingAction {
 };
 
 // The optimal stopping recursion shared by questions, pulls and cross-checks.
-// Classes c of hypotheses act alike: values(c, k) = sum over the class of
-// w_h (u_h . d_k), chance(c, t) the chance of outcome type t. After each
+// Classes c of hypotheses act alike: values(c, k) is the class's weight times
+// what arm k is worth to it per step (for answers, sum over the class of
+// w_h (u_h . d_k); for one arm's distributions d, w_d (u . d) for that arm and
+// w_d (u . d_k) for the others), chance(c, t) the chance of outcome type t. After each
 // outcome the plan exploits or takes whichever action is worth most. The most
 // steps fit kStoppingWork, the steps left and 64-bit keys; 0 when none fits
 // (then -inf). `first`, when given, receives the index of the best first action.

@@ -93,8 +93,10 @@ class RepeatedQueries {
   // agent can follow. Sampled values are left out: their noise, maximised over
   // actions and counts, overstates the best plan (docs/ATS.md measures it).
   struct Plan {
-    int action = -1;  // the plan's query action (or arm: stopping plans with pulls); -1: none (max_repeats < 2, too few steps left, or nothing exact)
-    int repeats = 0;  // a fixed plan's count; a stopping plan's most answers
+    // The plan's first action: its query action, an arm (a pull plan), or a cross-check's first question
+    // (either teacher's); -1: none (max_repeats < 2, too few steps left, nothing exact, or none beats stalling).
+    int action = -1;
+    int repeats = 0;  // a fixed plan's count; a stopping plan's most steps after the cut (answers, pulls, or both teachers' answers together)
     bool stopping = false;  // asks (or pulls) until stopping is worth more (best_stopping_plan), not a fixed count
     double value = -std::numeric_limits<double>::infinity();
     int partner = -1;  // a cross-check's other question (cross_check_value); -1: one action
@@ -115,8 +117,9 @@ class RepeatedQueries {
   // sum_{i < x} g^i; the plan's value is the second term at n = 0 (it asks at
   // least once). Hypotheses whose answers to a are alike (the same probability
   // of every outcome type) are summed first. The most answers is cut to what
-  // fits kStoppingWork (multisets times those classes) and to steps_left; 0 when
-  // not even one fits, or for pulls and teachers drawn at random: then -inf.
+  // fits kStoppingWork (multisets times those classes), to steps_left and to
+  // counts whose multisets key into 64 bits; 0 when not even one fits, or for
+  // pulls and teachers drawn at random: then -inf.
   // `answers`, when given, receives that cut: the most answers valued.
   double stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks, int* answers = nullptr) const;
   // The bytes of one stopping plan's memo of multisets' values at most.
@@ -137,8 +140,9 @@ class RepeatedQueries {
   // (cross_check_value), guarded against both questions' stalls.
   Plan best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks, StoppingKinds kinds = {}) const;
 
-  // Optimal stopping on two teachers' answers to the same question (query
-  // actions a and b, of different teachers): "ask a or b; after each answer,
+  // Optimal stopping on two teachers' answers (query actions a and b, of
+  // different teachers; best_stopping_plan passes the same question of both,
+  // any two questions are valued alike): "ask a or b; after each answer,
   // exploit, or ask a or b again, whichever is worth most; at most max_asks
   // answers in all". A teacher who agrees with another is probably not
   // answering at random, which one teacher's answers alone can only show

@@ -42,7 +42,8 @@ TEST_CASE("the count of distinct states equals a count of the particles' states 
     }
     return states.size();
   };
-  std::size_t before = brute_force();
+  const std::size_t prior = brute_force();
+  std::size_t before = prior;
   CHECK(filter.distinct_states() == before);
   for (int t = 0; t < 8; ++t) {
     const int action = t % model.num_actions();
@@ -52,7 +53,7 @@ TEST_CASE("the count of distinct states equals a count of the particles' states 
     CHECK(now <= before);
     before = now;
   }
-  CHECK(before < 3000);  // the check above saw the count change
+  CHECK(before < prior);  // the checks above saw the count change
 }
 
 TEST_CASE("after an observation no particle remains that cannot produce it") {
@@ -110,4 +111,5 @@ TEST_CASE("an observation no particle explains leaves the particles as they were
   filter.update(0, impossible);
   CHECK(filter.collapses() == 1);
   CHECK(filter.arms(0)[0] == before);
+  CHECK(filter.distinct_states() == 1);
 }

@@ -61,12 +61,14 @@ double drawn_brute_force(const HubModel& m, const ProductBelief& b, int teacher,
 // The best value of "ask one of `actions`; after each answer stop (exploit for the rest of the steps) or ask
 // one of them again, at most `most` answers", every answer sequence enumerated with the belief updated answer
 // by answer.
+// `root` >= 0: the first question is that one.
 double stopping_brute_force(const HubModel& m, const ProductBelief& b, const std::vector<int>& actions, int steps_left, double g, int most,
-                            int s = 0) {
+                            int s = 0, int root = -1) {
   const double stop = std::pow(g, s) * discounted_steps(g, steps_left - s) * b.arm_value_means().maxCoeff();
   if (s == most) return stop;
   double best = s == 0 ? -INFINITY : stop;
   for (const int action : actions) {
+    if (s == 0 && root >= 0 && action != root) continue;
     const int teacher = m.teacher_of(action);
     double ask = -std::pow(g, s) * m.query_cost(action);
     const int profile = static_cast<int>(m.scenario().query_profile.size());
@@ -313,31 +315,86 @@ TEST_CASE("pulling one arm until stopping pays is valued exactly, and competes u
 TEST_CASE("cross-checks of two teachers are valued exactly, the pair chosen or drawn, and beat either teacher's plan") {
   with_each_pair_mode([](bool chosen, const HubModel& m, const RepeatedQueries& rq, const ProductBelief& b) {
     const double g = m.discount();
-    const int a = m.num_arms();  // teacher 0's first question
-    int partner = -1;            // teacher 1's same question
-    for (int x = m.num_arms(); x < m.num_actions(); ++x)
-      if (m.teacher_of(x) == 1 && m.pair_of(x) == m.pair_of(a)) partner = x;
-    REQUIRE(partner >= 0);
-    for (const int steps_left : {3, 40}) {
-      const int most = chosen ? 4 : 2;
-      INFO(steps_left << " steps left");
-      int answers = -1, first = -2;
-      const double v = rq.cross_check_value(b, a, partner, steps_left, g, most, &answers, &first);
-      CHECK(answers == std::min(most, steps_left));
-      CHECK(v == Approx(stopping_brute_force(m, b, {a, partner}, steps_left, g, std::min(most, steps_left))).epsilon(1e-12));
-      CHECK((first == a || first == partner));
-      // The plan's first question is the better start: asking it first is worth v.
-      const double single_a = rq.stopping_value(b, a, steps_left, g, most), single_b = rq.stopping_value(b, partner, steps_left, g, most);
-      CHECK(v >= std::max(single_a, single_b) - 1e-9 * std::abs(v));
-      CHECK(rq.cross_check_value(b, partner, a, steps_left, g, most) == Approx(v).epsilon(1e-12));
+    const int a = m.num_arms();  // teacher 0's first question (its beta hidden among 3)
+    // The same question of teacher 1 (beta known) and of teacher 2 (hidden among 2): both teachers' betas in the groups.
+    for (const int other : {1, 2}) {
+      int partner = -1;
+      for (int x = m.num_arms(); x < m.num_actions(); ++x)
+        if (m.teacher_of(x) == other && m.pair_of(x) == m.pair_of(a)) partner = x;
+      REQUIRE(partner >= 0);
+      for (const int steps_left : {3, 40}) {
+        const int most = chosen ? 4 : 2;
+        INFO("teachers 0 and " << other << ", " << steps_left << " steps left");
+        int answers = -1, first = -2;
+        const double v = rq.cross_check_value(b, a, partner, steps_left, g, most, &answers, &first);
+        const int cut = std::min(most, steps_left);
+        CHECK(answers == cut);
+        CHECK(v == Approx(stopping_brute_force(m, b, {a, partner}, steps_left, g, cut)).epsilon(1e-12));
+        // `first` is the better start: starting with it is worth v, with the other at most v.
+        REQUIRE((first == a || first == partner));
+        const int second = first == a ? partner : a;
+        CHECK(stopping_brute_force(m, b, {a, partner}, steps_left, g, cut, 0, first) == Approx(v).epsilon(1e-12));
+        CHECK(stopping_brute_force(m, b, {a, partner}, steps_left, g, cut, 0, second) <= v + 1e-12 * std::abs(v));
+        const double single_a = rq.stopping_value(b, a, steps_left, g, most), single_b = rq.stopping_value(b, partner, steps_left, g, most);
+        CHECK(v >= std::max(single_a, single_b) - 1e-9 * std::abs(v));
+        CHECK(rq.cross_check_value(b, partner, a, steps_left, g, most) == Approx(v).epsilon(1e-12));
+      }
+      CHECK(rq.cross_check_value(b, 0, partner, 30, g, 3) == -INFINITY);  // a pull
     }
     CHECK(rq.cross_check_value(b, a, a, 30, g, 3) == -INFINITY);  // one teacher twice
-    CHECK(rq.cross_check_value(b, 0, partner, 30, g, 3) == -INFINITY);  // a pull
-    // With cross-checks the best plan is worth at least the best single one; a cross-check it takes is valued as one.
-    const auto with = rq.best_stopping_plan(b, 40, g, 4, {false, true}), without = rq.best_stopping_plan(b, 40, g, 4);
-    CHECK(with.value >= without.value);
-    if (with.partner >= 0) CHECK(with.value == Approx(rq.cross_check_value(b, with.action, with.partner, 40, g, 4)).epsilon(1e-12));
   });
+}
+
+TEST_CASE("with cross-checks the best plan is the best question's cross-check when it beats every guarded plan") {
+  // Free questions and a long horizon: cross-checks are worth most here.
+  Scenario sc = testing::with_agent_choice(testing::hidden_beta_scenario());
+  for (auto& t : sc.teachers) t.cost = 0.0;
+  sc.discount = 0.999;
+  const HubModel m(sc, Selection::Specific);
+  const RepeatedQueries rq(m);
+  ProductBelief b = some_evidence(m);
+  const double g = m.discount();
+  int crossed = 0;
+  Rng world(3);
+  const HubState truth = m.grid().state_of(sc.tasks[0]);
+  for (int step = 0; step < 6; ++step) {
+    const int steps_left = 200 - step, most = 6;
+    const auto without = rq.best_stopping_plan(b, steps_left, g, most);
+    // The expected plan, recomputed: the best question's (unguarded) cross-checks with each other teacher's
+    // same question, each guarded against both questions' stalls, against the single plans.
+    int best_question = -1;
+    double best_single = -INFINITY;
+    for (int x = m.num_arms(); x < m.num_actions(); ++x) {
+      const double v = rq.stopping_value(b, x, steps_left, g, most);
+      if (v > best_single) {
+        best_single = v;
+        best_question = x;
+      }
+    }
+    double expected = without.value;
+    int expected_partner = -1;
+    for (int x = m.num_arms(); x < m.num_actions(); ++x) {
+      if (m.teacher_of(x) == m.teacher_of(best_question) || m.pair_of(x) != m.pair_of(best_question)) continue;
+      const double v = rq.cross_check_value(b, best_question, x, steps_left, g, most);
+      const double stall = std::max(stall_value(m, b, best_question, steps_left, g, most), stall_value(m, b, x, steps_left, g, most));
+      if (v > stall + 1e-9 * std::max(1.0, std::abs(stall)) && v > expected) {
+        expected = v;
+        expected_partner = x;
+      }
+    }
+    const auto with = rq.best_stopping_plan(b, steps_left, g, most, {false, true});
+    INFO("step " << step);
+    CHECK(with.value == expected);
+    CHECK((with.partner >= 0) == (expected_partner >= 0));
+    if (with.partner >= 0) {
+      ++crossed;
+      CHECK(((with.action == best_question && with.partner == expected_partner) || (with.action == expected_partner && with.partner == best_question)));
+    }
+    const int action = with.action >= 0 ? with.action : m.num_arms();
+    const Observation o = m.sample_observation(truth, action, world);
+    b.update(action, o);
+  }
+  CHECK(crossed > 0);  // the cross-check branch is exercised
 }
 
 TEST_CASE("a stopping plan worth no more than stalling for its steps is left out") {
@@ -426,7 +483,7 @@ TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root 
   Rng world(5);
   auto p = plain.make(PolicyContext{m, 9, 0, steps, nullptr, {}});
   auto r = repeats.make(PolicyContext{m, 9, 0, steps, nullptr, {}});
-  int took = 0, kept = 0;
+  int took = 0, kept = 0, took_new_kind = 0;  // the last: a pull plan (mode 2) or a cross-check (mode 3)
   // Two planner searches of 2 queries each: few enough that the repeated plan sometimes wins.
   for (int step = 0; step < 12; ++step) {
     const int a_plain = p->act(b);
@@ -437,6 +494,7 @@ TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root 
     const bool take = plan.action >= 0 && plan.value > best_q;
     CHECK(a == (take ? plan.action : a_plain));
     (take ? took : kept)++;
+    if (take && (pulls ? m.is_arm(plan.action) : cross && plan.partner >= 0)) ++took_new_kind;
     // Both follow the same history (the plain policy's tree is rebuilt from it when its action differs).
     const Observation o = m.sample_observation(truth, a, world);
     b.update(a, o);
@@ -445,6 +503,7 @@ TEST_CASE("ats repeats takes the repeated plan exactly when it beats every root 
   }
   CHECK(took > 0);  // both branches are exercised here
   CHECK(kept > 0);
+  if (pulls || cross) CHECK(took_new_kind > 0);
 }
 
 TEST_CASE("ats repeats needs posterior leaves and expected backups") {

@@ -28,15 +28,19 @@ const cases = [
     extra: ['ats-posterior:queries=300,summaries=on', 'ats:queries=300,summaries=on', 'ats-posterior:queries=300,repeats=8,stopping=1'] },
   { name: 'clinic, hidden betas, questions chosen', scenario: chosen, cliScenario: fixture('clinic-hidden-chosen.json'), task: 'mild', seed: 78, run: 0,
     steps: 30, extra: ['ats-posterior:queries=300,repeats=4', 'ats-posterior:queries=300,repeats=8,stopping=1', 'ats-posterior:queries=300,summaries=on',
-      'ats-posterior:queries=300,repeats=8,stopping=1,pulls=1'] },  // pull plans taken on 3 of the 30 steps
+      'ats-posterior:queries=300,repeats=8,stopping=1,pulls=1'],  // pull plans taken on 3 of the 30 steps
+    takes: { 'ats-posterior:queries=300,repeats=8,stopping=1,pulls=1': 'pulling' } },
   // Stopping plans where they are taken (questions on 9 of these 100 steps; with pulls, pulls on 16 and questions on 9;
   // with cross-checks, 3 of them and questions on 6): free questions, every professor's beta hidden.
   { name: 'paper-recommendation, every beta hidden', scenario: paperHidden, cliScenario: fixture('paper-hidden-betas.json'), task: '3191', seed: 1, run: 0,
     steps: 100, extra: ['ats-posterior:queries=300,repeats=16,stopping=1', 'ats-posterior:queries=300,repeats=16,stopping=1,pulls=1',
-      'ats-posterior:queries=300,repeats=16,stopping=1,cross=1'], only: true },
+      'ats-posterior:queries=300,repeats=16,stopping=1,cross=1'], only: true,
+    takes: { 'ats-posterior:queries=300,repeats=16,stopping=1': 'asking', 'ats-posterior:queries=300,repeats=16,stopping=1,pulls=1': 'pulling',
+      'ats-posterior:queries=300,repeats=16,stopping=1,cross=1': 'asking it or' } },
   // The same with the questions chosen: cross-checks of two professors on one pair taken on 2 of these 60 steps.
   { name: 'paper-recommendation, every beta hidden, questions chosen', scenario: paperChosen, cliScenario: fixture('paper-hidden-chosen.json'), task: '3191',
-    seed: 1, run: 0, steps: 60, extra: ['ats-posterior:queries=300,repeats=16,stopping=1,cross=1'], only: true },
+    seed: 1, run: 0, steps: 60, extra: ['ats-posterior:queries=300,repeats=16,stopping=1,cross=1'], only: true,
+    takes: { 'ats-posterior:queries=300,repeats=16,stopping=1,cross=1': 'asking it or' } },
 ];
 
 // Every registered policy, at options small enough for CI; ATS at its defaults on one case.
@@ -88,6 +92,13 @@ for (const c of cases) {
         // The final records agree too (estimates and sampled returns).
         const record = ep.record();
         assert.equal(record.codes.length, c.steps);
+        // Where a case says which plans its episode takes, they are taken (the insight names them).
+        const plan = c.takes?.[policy];
+        if (plan) {
+          let taken = 0;
+          for (let t = 1; t <= c.steps; t++) if (ep.insight(t).summary.includes(`the first of ${plan}`)) taken++;
+          assert.ok(taken > 0, `no step took a plan of ${plan}`);
+        }
       });
     });
   }
