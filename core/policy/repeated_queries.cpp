@@ -261,11 +261,11 @@ struct StoppingAction {
 // steps fit kStoppingWork, the steps left and 64-bit keys; 0 when none fits
 // (then -inf). `first`, when given, receives the index of the best first action.
 double optimal_stopping(const Eigen::MatrixXd& values, const Eigen::MatrixXd& chance, const std::vector<StoppingAction>& actions, int steps_left,
-                        double gamma, int max_asks, double work_budget, int* answers, int* first = nullptr) {
+                        double gamma, int max_asks, int* answers, int* first = nullptr) {
   const Eigen::Index classes = values.rows();
   const auto T = static_cast<std::size_t>(chance.cols());
   int most = std::min(max_asks, steps_left);
-  while (most > 0 && (multisets_up_to(most, T) * static_cast<double>(classes) > work_budget ||
+  while (most > 0 && (multisets_up_to(most, T) * static_cast<double>(classes) > RepeatedQueries::kStoppingWork ||
                       static_cast<double>(T) * std::log2(most + 1.0) >= 63.0))
     --most;
   if (most < 1) return -std::numeric_limits<double>::infinity();
@@ -336,15 +336,34 @@ RepeatedQueries::Classes RepeatedQueries::answer_classes(const std::vector<Outco
   return out;
 }
 
+double RepeatedQueries::questions_value(const ProductBelief& belief, const std::vector<int>& actions, int steps_left, double gamma, int max_asks,
+                                        int* answers, int* first) const {
+  // The actions' outcome types side by side, grouped by the utility vector and every asked teacher's beta.
+  std::vector<int> teachers;
+  std::vector<OutcomeType> types;
+  std::vector<int> asked_of;
+  std::vector<StoppingAction> ranges;
+  for (const int a : actions) {
+    const std::vector<OutcomeType> of_a = outcome_types(a);
+    const auto begin = static_cast<Eigen::Index>(types.size());
+    types.insert(types.end(), of_a.begin(), of_a.end());
+    asked_of.insert(asked_of.end(), of_a.size(), static_cast<int>(teachers.size()));
+    teachers.push_back(model_.teacher_of(a));
+    ranges.push_back({begin, static_cast<Eigen::Index>(types.size()), {}});
+  }
+  group(belief, teachers, types, asked_of);
+  const Classes c = answer_classes(types);
+  for (std::size_t i = 0; i < actions.size(); ++i) ranges[i].step_cost = model_.query_cost(actions[i]) * c.mass;
+  int which = -1;
+  const double v = optimal_stopping(c.values, c.chance, ranges, steps_left, gamma, max_asks, answers, &which);
+  if (first && which >= 0) *first = actions[static_cast<std::size_t>(which)];
+  return v;
+}
+
 double RepeatedQueries::stopping_value(const ProductBelief& belief, int action, int steps_left, double gamma, int max_asks, int* answers) const {
   if (answers) *answers = 0;
-  const int teacher = model_.teacher_of(action);
-  if (teacher < 0 || max_asks < 1 || steps_left < 1) return -std::numeric_limits<double>::infinity();
-  const std::vector<OutcomeType> types = outcome_types(action);
-  group(belief, teacher, types);
-  const Classes c = answer_classes(types);
-  return optimal_stopping(c.values, c.chance, {{0, c.chance.cols(), model_.query_cost(action) * c.mass}}, steps_left, gamma, max_asks,
-                          kStoppingWork, answers);
+  if (model_.teacher_of(action) < 0 || max_asks < 1 || steps_left < 1) return -std::numeric_limits<double>::infinity();
+  return questions_value(belief, {action}, steps_left, gamma, max_asks, answers, nullptr);
 }
 
 double RepeatedQueries::cross_check_value(const ProductBelief& belief, int a, int b, int steps_left, double gamma, int max_asks, int* answers,
@@ -353,20 +372,7 @@ double RepeatedQueries::cross_check_value(const ProductBelief& belief, int a, in
   if (first) *first = -1;
   const int ta = model_.teacher_of(a), tb = model_.teacher_of(b);
   if (ta < 0 || tb < 0 || ta == tb || max_asks < 1 || steps_left < 1) return -std::numeric_limits<double>::infinity();
-  std::vector<OutcomeType> types = outcome_types(a);
-  const auto of_a = static_cast<Eigen::Index>(types.size());
-  const std::vector<OutcomeType> types_b = outcome_types(b);
-  types.insert(types.end(), types_b.begin(), types_b.end());
-  std::vector<int> asked_of(types.size(), 1);
-  std::fill(asked_of.begin(), asked_of.begin() + of_a, 0);
-  group(belief, {ta, tb}, types, asked_of);
-  const Classes c = answer_classes(types);
-  int which = -1;
-  const double v = optimal_stopping(c.values, c.chance,
-                                    {{0, of_a, model_.query_cost(a) * c.mass}, {of_a, c.chance.cols(), model_.query_cost(b) * c.mass}},
-                                    steps_left, gamma, max_asks, kStoppingWork, answers, &which);
-  if (first && which >= 0) *first = which == 0 ? a : b;
-  return v;
+  return questions_value(belief, {a, b}, steps_left, gamma, max_asks, answers, first);
 }
 
 double RepeatedQueries::pull_stopping_value(const ProductBelief& belief, int arm, int steps_left, double gamma, int max_pulls, int* pulls) const {
@@ -391,7 +397,7 @@ double RepeatedQueries::pull_stopping_value(const ProductBelief& belief, int arm
     chance.row(c) = grid.distributions().row(d);
     step_cost[c] = -w[d] * item_values[d];  // a pull earns its item's value
   }
-  return optimal_stopping(values, chance, {{0, chance.cols(), step_cost}}, steps_left, gamma, max_pulls, kStoppingWork, pulls);
+  return optimal_stopping(values, chance, {{0, chance.cols(), step_cost}}, steps_left, gamma, max_pulls, pulls);
 }
 
 RepeatedQueries::Plan RepeatedQueries::best_stopping_plan(const ProductBelief& belief, int steps_left, double gamma, int max_asks,

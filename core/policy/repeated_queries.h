@@ -190,6 +190,10 @@ class RepeatedQueries {
     Eigen::VectorXd mass;
   };
   Classes answer_classes(const std::vector<OutcomeType>& types) const;
+  // Optimal stopping over the answers of `actions` (questions of distinct teachers): stopping_value for
+  // one, cross_check_value for two. `first` receives the plan's first question.
+  double questions_value(const ProductBelief& belief, const std::vector<int>& actions, int steps_left, double gamma, int max_asks, int* answers,
+                         int* first) const;
   std::vector<double> exact_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts) const;
   std::vector<double> sampled_best_after(const ProductBelief& belief, int action, const std::vector<int>& counts, int samples,
                                          Rng& rng) const;
