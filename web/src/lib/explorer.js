@@ -92,8 +92,10 @@ export class Explorer {
     const about = this.part('about');
     const seen = () => { try { return localStorage.getItem(ABOUT_SEEN) === '1'; } catch { return true; } };
     if (firstVisit && !seen()) about.open = true;
-    about.addEventListener('toggle', () => { if (!about.open) try { localStorage.setItem(ABOUT_SEEN, '1'); } catch { /* private mode: shown again next time */ } });
-    this.part('about-done').addEventListener('click', () => { about.open = false; });
+    const remember = () => { try { localStorage.setItem(ABOUT_SEEN, '1'); } catch { /* private mode: shown again next time */ } };
+    about.addEventListener('toggle', () => { if (!about.open) remember(); });
+    // At once, not on the toggle event, which comes a task later: a reload right after "Got it" would lose it.
+    this.part('about-done').addEventListener('click', () => { about.open = false; remember(); });
   }
 
   // Off screen or in a hidden tab nobody sees a run play: it pauses (the
