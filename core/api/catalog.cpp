@@ -49,7 +49,10 @@ std::string scenario_facts_text(const Scenario& sc) {
   const auto f = scenario_facts(sc);
   return f["items"].dump() + " items, " + f["arms"].dump() + " arms, " + f["teachers"].dump() + " teachers, " +
          f["utility_vectors"].dump() + " utility vectors" +
-         (f["beta_profiles"] != 1 ? " x " + f["beta_profiles"].dump() + " combinations of the unknown betas" : std::string()) + " x " +
+         (f["beta_profiles"] != 1 ? " x " + f["beta_profiles"].dump() + " combinations of the unknown betas" +
+                                         (sc.prior.betas == BetaProfiles::Distinct ? " (those with two alike at prior 0)" : "")
+                                   : std::string()) +
+         " x " +
          f["distributions_per_arm"].dump() + " distributions per arm, " + f["tasks"].dump() + " tasks";
 }
 

@@ -96,7 +96,7 @@ void EstimateThenPlanPolicy::estimate_and_plan() {
     const PaperTeacherEstimate& te = e.teachers[static_cast<std::size_t>(m)];
     if (!t.beta_unknown()) betas_.push_back(t.beta);
     else if (te.defined && gap > 0.0) betas_.push_back(std::max(0.0, te.beta_hat) / gap);
-    else betas_.push_back(prior_mean_beta(t));
+    else betas_.push_back(prior_mean_beta(sc, m));
   }
   estimated_model_ = std::make_shared<const HubModel>(estimated_hub(model_, betas_), Selection::Specific);
   belief_ = std::make_unique<ProductBelief>(*estimated_model_);

@@ -60,6 +60,17 @@ ProductBelief::ProductBelief(const HubModel& model) : model_(&model) {
     const Eigen::VectorXd w = prior_factor(beta_prior, static_cast<Eigen::Index>(beta_prior.size()));
     for (Eigen::Index v = 0; v < nu; ++v) utility_[v] *= w[grid.beta_level_of(static_cast<std::size_t>(v), m)];
   }
+  // Beta profiles the prior rules out (scenario.h, BetaProfiles): profile b is
+  // the hypotheses b * V .. b * V + V - 1, V the plain utility vectors.
+  if (model.scenario().prior.betas != BetaProfiles::Independent) {
+    const std::size_t plain = grid.num_plain_utility_vectors();
+    std::vector<double> betas(static_cast<std::size_t>(model.num_teachers()));
+    for (std::size_t b = 0; b < grid.num_beta_profiles(); ++b) {
+      for (int m = 0; m < model.num_teachers(); ++m) betas[static_cast<std::size_t>(m)] = grid.teacher_beta(b * plain, m);
+      if (!beta_profile_allowed(model.scenario().prior.betas, betas))
+        utility_.segment(static_cast<Eigen::Index>(b * plain), static_cast<Eigen::Index>(plain)).setZero();
+    }
+  }
   utility_ /= utility_.sum();
   const auto nd = static_cast<Eigen::Index>(grid.num_distributions());
   for (int k = 0; k < grid.num_arms(); ++k)

@@ -87,7 +87,7 @@ NaivePolicy::NaivePolicy(const PolicyContext& ctx, const NaiveOptions& options)
       data_(ctx.model.num_arms(), ctx.model.grid().num_items()), run_(ctx.run), truth_(ctx.truth) {
   if (options.teacher < 0 || options.teacher >= ctx.model.num_teachers())
     throw std::invalid_argument("naive: teacher index out of range");
-  if (!(prior_mean_beta(ctx.model.scenario().teachers[static_cast<std::size_t>(options.teacher)]) > 0.0))
+  if (!(prior_mean_beta(ctx.model.scenario(), options.teacher) > 0.0))
     throw std::invalid_argument("naive: the chosen teacher has beta 0, and Algorithm 1 divides by beta");
   if (options.pool && truth_ == nullptr) throw std::invalid_argument("naive: pool=1 needs the true state");
   if (ctx.model.selection() != Selection::Specific) throw std::invalid_argument("naive: needs specific teacher selection");
@@ -121,7 +121,7 @@ void NaivePolicy::estimate() {
       data_.add(model_, action, obs, options_.teacher);
     }
   }
-  const double beta = prior_mean_beta(model_.scenario().teachers[static_cast<std::size_t>(options_.teacher)]);
+  const double beta = prior_mean_beta(model_.scenario(), options_.teacher);
   estimates_ = naive_estimate(data_, model_, beta, options_);
   exploit_arm_ = 0;
   for (int c = 1; c < model_.num_arms(); ++c)
@@ -131,7 +131,7 @@ void NaivePolicy::estimate() {
 
 Estimates NaivePolicy::estimates(const ProductBelief&) const {
   if (estimated_) return estimates_;
-  const double beta = prior_mean_beta(model_.scenario().teachers[static_cast<std::size_t>(options_.teacher)]);
+  const double beta = prior_mean_beta(model_.scenario(), options_.teacher);
   return naive_estimate(data_, model_, beta, options_);
 }
 
@@ -163,10 +163,13 @@ namespace {
 // prior mean, as Algorithm 1 then uses (the agent never reads the truth).
 int median_beta_teacher(const Scenario& sc) {
   std::vector<int> order(static_cast<std::size_t>(sc.num_teachers()));
-  for (int m = 0; m < sc.num_teachers(); ++m) order[static_cast<std::size_t>(m)] = m;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return prior_mean_beta(sc.teachers[static_cast<std::size_t>(a)]) < prior_mean_beta(sc.teachers[static_cast<std::size_t>(b)]);
-  });
+  std::vector<double> mean(order.size());
+  for (int m = 0; m < sc.num_teachers(); ++m) {
+    order[static_cast<std::size_t>(m)] = m;
+    mean[static_cast<std::size_t>(m)] = prior_mean_beta(sc, m);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return mean[static_cast<std::size_t>(a)] < mean[static_cast<std::size_t>(b)]; });
   return order[(order.size() - 1) / 2];
 }
 
@@ -179,7 +182,7 @@ PolicyEntry naive_policy_entry() {
             o.exploration_steps = opts.get_int("T", 50, 0, 100'000'000, "exploration steps");
             o.teacher = opts.get_teacher("teacher", sc, median_beta_teacher(sc),
                                          "the teacher asked, by name or 1-based index (default: the one of median beta)");
-            if (!(prior_mean_beta(sc.teachers[static_cast<std::size_t>(o.teacher)]) > 0.0))
+            if (!(prior_mean_beta(sc, o.teacher) > 0.0))
               throw ScenarioError(opts.field("teacher"), "teacher \"" + sc.teachers[static_cast<std::size_t>(o.teacher)].name +
                                                              "\" has beta 0: Algorithm 1 divides by beta");
             o.estimator = opts.get_choice("estimator", "paper", {"paper", "original"},

@@ -76,15 +76,56 @@ std::optional<std::size_t> beta_candidate_index(const Teacher& t) {
   return std::nullopt;
 }
 
-double prior_mean_beta(const Teacher& t) {
-  if (!t.beta_unknown()) return t.beta;
-  double total = 0.0, weighted = 0.0;
-  for (std::size_t c = 0; c < t.beta_candidates.size(); ++c) {
-    const double w = t.beta_prior.empty() ? 1.0 : t.beta_prior[c];
-    total += w;
-    weighted += w * t.beta_candidates[c];
+bool beta_profile_allowed(BetaProfiles rule, const std::vector<double>& betas) {
+  if (rule == BetaProfiles::Independent) return true;
+  for (std::size_t a = 0; a < betas.size(); ++a)
+    for (std::size_t b = a + 1; b < betas.size(); ++b)
+      if (std::abs(betas[a] - betas[b]) <= 1e-9) return false;
+  return true;
+}
+
+std::vector<double> prior_beta_marginal(const Scenario& sc, int teacher) {
+  const auto& teachers = sc.teachers;
+  const Teacher& t = teachers[static_cast<std::size_t>(teacher)];
+  if (!t.beta_unknown()) return {1.0};
+  auto weight = [](const Teacher& x, std::size_t c) { return x.beta_prior.empty() ? 1.0 : x.beta_prior[c]; };
+  std::vector<double> marginal(t.beta_candidates.size(), 0.0);
+  if (sc.prior.betas == BetaProfiles::Independent) {
+    for (std::size_t c = 0; c < marginal.size(); ++c) marginal[c] = weight(t, c);
+  } else {
+    // Every profile in mixed radix over the teachers' candidate indices (a known beta has one).
+    std::vector<std::size_t> index(teachers.size(), 0);
+    std::vector<double> betas(teachers.size());
+    for (;;) {
+      double w = 1.0;
+      for (std::size_t m = 0; m < teachers.size(); ++m) {
+        const Teacher& x = teachers[m];
+        betas[m] = x.beta_unknown() ? x.beta_candidates[index[m]] : x.beta;
+        if (x.beta_unknown()) w *= weight(x, index[m]);
+      }
+      if (beta_profile_allowed(sc.prior.betas, betas)) marginal[index[static_cast<std::size_t>(teacher)]] += w;
+      std::size_t m = 0;
+      for (; m < teachers.size(); ++m) {
+        const std::size_t n = teachers[m].beta_unknown() ? teachers[m].beta_candidates.size() : 1;
+        if (++index[m] < n) break;
+        index[m] = 0;
+      }
+      if (m == teachers.size()) break;
+    }
   }
-  return weighted / total;
+  double total = 0.0;
+  for (double w : marginal) total += w;
+  for (double& w : marginal) w /= total;
+  return marginal;
+}
+
+double prior_mean_beta(const Scenario& sc, int teacher) {
+  const Teacher& t = sc.teachers[static_cast<std::size_t>(teacher)];
+  if (!t.beta_unknown()) return t.beta;
+  const std::vector<double> marginal = prior_beta_marginal(sc, teacher);
+  double mean = 0.0;
+  for (std::size_t c = 0; c < marginal.size(); ++c) mean += marginal[c] * t.beta_candidates[c];
+  return mean;
 }
 
 Scenario with_hidden_betas(Scenario sc, const std::vector<double>& candidates) {
@@ -102,6 +143,7 @@ Scenario with_known_betas(Scenario sc, const std::vector<double>& betas) {
     sc.teachers[m].beta_candidates.clear();
     sc.teachers[m].beta_prior.clear();
   }
+  sc.prior.betas = BetaProfiles::Independent;  // nothing hidden to relate
   return sc;
 }
 

@@ -43,12 +43,23 @@ struct Task {
   std::vector<std::vector<double>> arms;  // one distribution over items per arm
 };
 
+// How the unknown betas are related a priori. Independent: each teacher's
+// candidates with its own beta_prior (the default). Distinct: the same weights
+// restricted to the profiles in which no two teachers share a beta (known
+// betas included), renormalised; with four teachers hidden among four values
+// that is "one of each, nobody says who", the world of the paper's instance.
+// Under it one teacher's answers say something about the others: a random
+// professor's lucky run cannot make a second expert.
+enum class BetaProfiles { Independent, Distinct };
+
 // Prior weights. The prior is a product: over utility vectors (itself a product
 // of per-item weights over that item's levels) and over each arm's distribution.
-// An empty vector means uniform.
+// An empty vector means uniform. The unknown betas are part of the utility
+// factor (scenario/grid.h), weighted by each teacher's beta_prior and `betas`.
 struct Prior {
   std::vector<std::vector<double>> utility;  // [item][level]
   std::vector<std::vector<double>> arms;     // [arm][grid distribution]
+  BetaProfiles betas = BetaProfiles::Independent;
 };
 
 // Who chooses the pair a query compares: drawn from the query profile (the
@@ -116,9 +127,20 @@ std::vector<double> distinct_utility_values(const std::vector<std::vector<double
 // as grid values are compared); nullopt when it is none of them or known.
 std::optional<std::size_t> beta_candidate_index(const Teacher& teacher);
 
-// What an agent takes the teacher's beta to be before any answer: its beta
-// when known, else the prior mean of its candidates (never the hidden truth).
-double prior_mean_beta(const Teacher& teacher);
+// Whether the prior allows this profile of every teacher's beta (one entry per
+// teacher): always under Independent; under Distinct when no two entries are
+// within 1e-9 of each other.
+bool beta_profile_allowed(BetaProfiles rule, const std::vector<double>& betas);
+
+// The prior probability of each of teacher m's candidate betas (one entry, 1,
+// when its beta is known): its beta_prior under Independent; under Distinct the
+// marginal of the restricted joint prior, by enumerating the beta profiles.
+std::vector<double> prior_beta_marginal(const Scenario& scenario, int teacher);
+
+// What an agent takes teacher m's beta to be before any answer: its beta when
+// known, else the prior mean of its candidates under prior_beta_marginal
+// (never the hidden truth).
+double prior_mean_beta(const Scenario& scenario, int teacher);
 
 // `scenario` with every teacher's rationality hidden among `candidates`
 // (uniform prior) and "-hidden-betas" added to its name. The true betas stay

@@ -118,7 +118,7 @@ void read_grid(const json& g, Scenario& sc, const ValidationLimits& limits) {
 }
 
 void read_prior(const json& p, Scenario& sc) {
-  require_keys(p, "prior", {"utility", "arms"});
+  require_keys(p, "prior", {"utility", "arms", "betas"});
   // "uniform" or a list of weight lists.
   auto weights = [&](const char* key) -> std::vector<std::vector<double>> {
     const std::string f = std::string("prior.") + key;
@@ -131,6 +131,12 @@ void read_prior(const json& p, Scenario& sc) {
   };
   sc.prior.utility = weights("utility");
   sc.prior.arms = weights("arms");
+  if (p.contains("betas")) {
+    const json& b = p["betas"];
+    if (b == "independent") sc.prior.betas = BetaProfiles::Independent;
+    else if (b == "distinct") sc.prior.betas = BetaProfiles::Distinct;
+    else throw ScenarioError("prior.betas", "must be \"independent\" or \"distinct\" (no two teachers share a beta)");
+  }
 }
 
 void read_query_profile(const json& q, Scenario& sc, const ValidationLimits& limits) {
@@ -252,6 +258,7 @@ json scenario_to_json(const Scenario& sc) {
   json prior;
   prior["utility"] = sc.prior.utility.empty() ? json("uniform") : json(sc.prior.utility);
   prior["arms"] = sc.prior.arms.empty() ? json("uniform") : json(sc.prior.arms);
+  if (sc.prior.betas == BetaProfiles::Distinct) prior["betas"] = "distinct";  // only when not the default, as query_choice
   doc["prior"] = prior;
   doc["tasks"] = json::array();
   for (const auto& t : sc.tasks) doc["tasks"].push_back({{"name", t.name}, {"utility", t.utility}, {"arms", t.arms}});

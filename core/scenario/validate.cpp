@@ -119,6 +119,22 @@ void validate_beta_candidates(const Teacher& t, const std::string& f) {
 
 void validate_prior(const Scenario& sc) {
   const auto& p = sc.prior;
+  if (p.betas == BetaProfiles::Distinct) {
+    const auto& ts = sc.teachers;
+    if (std::none_of(ts.begin(), ts.end(), [](const Teacher& t) { return t.beta_unknown(); }))
+      throw ScenarioError("prior.betas", "\"distinct\" needs a teacher with beta_candidates (every beta is known)");
+    // The true profile must be one the prior allows, or it could never be learned.
+    for (std::size_t a = 0; a < ts.size(); ++a)
+      for (std::size_t b = a + 1; b < ts.size(); ++b)
+        if (std::abs(ts[a].beta - ts[b].beta) <= 1e-9) {
+          std::ostringstream s;
+          s << "\"distinct\" gives the true betas zero prior probability: teachers \"" << ts[a].name << "\" and \"" << ts[b].name
+            << "\" share beta " << ts[a].beta;
+          throw ScenarioError("prior.betas", s.str());
+        }
+    // Each true beta is a candidate of positive weight (validate_beta_candidates), so the
+    // true profile, now allowed, keeps the restricted prior from being empty.
+  }
   if (!p.utility.empty()) {
     if (p.utility.size() != sc.utility_levels.size())
       throw ScenarioError("prior.utility", "expected one weight list per item");

@@ -62,6 +62,11 @@ struct BruteForce {
               beta.push_back(teacher.beta_unknown() ? teacher.beta_candidates[c] : teacher.beta);
               if (teacher.beta_unknown() && !teacher.beta_prior.empty()) w *= teacher.beta_prior[c];
             }
+            // prior.betas "distinct": no two teachers share a beta (known ones included).
+            if (prior.betas == BetaProfiles::Distinct)
+              for (std::size_t a = 0; a < beta.size(); ++a)
+                for (std::size_t c = 0; c < a; ++c)
+                  if (beta[a] == beta[c]) w = 0.0;
             states.push_back({static_cast<std::uint32_t>(u + plain * b), {d0, d1}});
             weights.push_back(w);
             betas.push_back(beta);
@@ -154,7 +159,8 @@ void check_against(const ProductBelief& b, const BruteForce& bf) {
 }  // namespace
 
 TEST_CASE("the product belief equals the brute-force joint posterior (specific and general)") {
-  for (const Scenario& sc : {testing::irregular_scenario(), testing::uniform_scenario(), testing::hidden_beta_scenario()}) {
+  for (const Scenario& sc : {testing::irregular_scenario(), testing::uniform_scenario(), testing::hidden_beta_scenario(),
+                             testing::distinct_beta_scenario()}) {
     for (Selection sel : {Selection::Specific, Selection::General}) {
       const HubModel m(sc, sel);
       for (std::uint64_t seed : {1ULL, 2ULL, 3ULL}) {
@@ -175,6 +181,28 @@ TEST_CASE("the product belief equals the brute-force joint posterior (specific a
       }
     }
   }
+}
+
+TEST_CASE("distinct betas: the prior rules out shared betas, by hand") {
+  const Scenario sc = testing::distinct_beta_scenario();
+  const HubModel m(sc, Selection::Specific);
+  const ProductBelief b(m);
+  // Profiles of (t1, t0) with weights 1, 2, 2, 1, 1 (small_scenarios.h): total 7.
+  const Eigen::VectorXd t1 = b.beta_marginal(0), t0 = b.beta_marginal(2);
+  CHECK(t1[0] == Approx(1.0 / 7));
+  CHECK(t1[1] == Approx(4.0 / 7));
+  CHECK(t1[2] == Approx(2.0 / 7));
+  CHECK(t0[0] == Approx(3.0 / 7));
+  CHECK(t0[1] == 0.0);  // t2's known beta, exactly ruled out
+  CHECK(t0[2] == Approx(4.0 / 7));
+  // The scenario's own prior marginal (what naive and estimate-then-plan read) is the same.
+  for (int t : {0, 2}) {
+    const std::vector<double> prior = prior_beta_marginal(sc, t);
+    for (std::size_t c = 0; c < prior.size(); ++c) CHECK(prior[c] == Approx(b.beta_marginal(t)[static_cast<Eigen::Index>(c)]).margin(1e-15));
+  }
+  CHECK(prior_mean_beta(sc, 0) == Approx((4.0 * 0.7 + 2.0 * 3.0) / 7));
+  CHECK(prior_mean_beta(sc, 2) == Approx(20.0 / 7));
+  CHECK(prior_mean_beta(sc, 1) == 2.0);
 }
 
 TEST_CASE("an impossible observation throws and leaves the belief unchanged") {

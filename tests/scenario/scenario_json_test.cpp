@@ -154,11 +154,41 @@ TEST_CASE("unknown betas: candidates, their prior and the true beta are checked 
   CHECK(field_of_error([](json& d) { d["teachers"][1]["beta_prior"] = {1, 1}; }) == "teachers[1].beta_prior");
   const Scenario sc = scenario_from_json([&] { json d = base(); hidden(d); d["teachers"][1]["beta_candidates"] = {3.0, 30.0}; return d; }());
   CHECK(grid_counts(sc).utility_vectors == 27.0 * 3 * 2);
-  CHECK(prior_mean_beta(sc.teachers[0]) == Approx(5.0 / 3.0));
-  CHECK(prior_mean_beta(sc.teachers[1]) == Approx(16.5));
+  CHECK(prior_mean_beta(sc, 0) == Approx(5.0 / 3.0));
+  CHECK(prior_mean_beta(sc, 1) == Approx(16.5));
   json out = scenario_to_json(sc);
   CHECK(out["teachers"][0]["beta_prior"] == "uniform");
   CHECK(scenario_to_json(scenario_from_json(out)) == out);
+}
+
+TEST_CASE("prior.betas: distinct is checked by name and written only when asked") {
+  const auto hidden = [](json& d) {
+    d["teachers"][0]["beta_candidates"] = {0.0, 1.0, 3.0};
+    d["prior"]["betas"] = "distinct";
+  };
+  CHECK(field_of_error(hidden) == "(accepted)");
+  CHECK(field_of_error([](json& d) { d["prior"]["betas"] = "distinct"; }) == "prior.betas");  // nothing hidden
+  CHECK(field_of_error([](json& d) { d["prior"]["betas"] = "joint"; }) == "prior.betas");
+  CHECK(field_of_error([](json& d) { d["prior"]["betas"] = 1; }) == "prior.betas");
+  // Both true betas 3: the truth would have prior probability zero.
+  CHECK(field_of_error([&](json& d) { hidden(d); d["teachers"][0]["beta"] = 3.0; }) == "prior.betas");
+  json same = base();
+  hidden(same);
+  same["teachers"][0]["beta"] = 3.0;
+  CHECK_THROWS_WITH(scenario_from_json(same), Catch::Contains("\"a\" and \"b\" share beta 3"));
+  json d = base();
+  hidden(d);
+  const Scenario sc = scenario_from_json(d);
+  CHECK(sc.prior.betas == BetaProfiles::Distinct);
+  const json out = scenario_to_json(sc);
+  CHECK(out["prior"]["betas"] == "distinct");
+  CHECK(scenario_to_json(scenario_from_json(out)) == out);
+  CHECK(!scenario_to_json(scenario_from_json(base()))["prior"].contains("betas"));  // the default is not written
+  // Knowing every beta drops the rule (nothing is hidden to relate).
+  CHECK(with_known_betas(sc).prior.betas == BetaProfiles::Independent);
+  // Teacher a's marginal: b (known, 3) rules out a = 3; a's candidates 0 and 1 stay equal.
+  CHECK(prior_beta_marginal(sc, 0) == std::vector<double>{0.5, 0.5, 0.0});
+  CHECK(prior_mean_beta(sc, 0) == Approx(0.5));
 }
 
 TEST_CASE("scenario_to_json round-trips every field") {

@@ -30,6 +30,14 @@ Scenario hidden_beta_scenario() {
   return parse_scenario(scenario_to_json(sc).dump());  // through the file format, validated
 }
 
+Scenario distinct_beta_scenario() {
+  Scenario sc = hidden_beta_scenario();
+  sc.name = "distinct-betas";
+  sc.teachers[2].beta_candidates = {0.0, 2.0, 5.0};
+  sc.prior.betas = BetaProfiles::Distinct;
+  return parse_scenario(scenario_to_json(sc).dump());  // through the file format, validated
+}
+
 Scenario uniform_scenario() {
   return parse_scenario(R"({
     "name": "uniform",

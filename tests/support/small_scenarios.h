@@ -24,4 +24,9 @@ Scenario with_agent_choice(Scenario scenario);
 // joint states.
 Scenario hidden_beta_scenario();
 
+// hidden_beta_scenario with t0's candidates {0, 2, 5} (2 is t2's known beta)
+// and prior.betas "distinct": of the 9 profiles of (t1, t0) five are allowed,
+// (0, 5), (0.7, 0), (0.7, 5), (3, 0), (3, 5), with weights 1, 2, 2, 1, 1.
+Scenario distinct_beta_scenario();
+
 }  // namespace hublab::testing
