@@ -36,12 +36,16 @@ int teacher_study(const ExperimentArgs& a) {
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     if (candidates.size() < 2) throw ScenarioError("--hide-betas", "every teacher has the same beta: give the candidates to hide it among");
   }
-  const fs::path dir = a.out.empty() ? fs::path("results") / (folder_name(known.name) + "-unknown-teachers") : fs::path(a.out);
+  // Distinct betas when asked or when the scenario's own prior says so (its known variants drop the rule).
+  const bool distinct = a.distinct_betas || base.prior.betas == BetaProfiles::Distinct;
+  const fs::path dir = a.out.empty() ? fs::path("results") / (folder_name(known.name) + "-unknown-teachers" + (distinct ? "-distinct" : ""))
+                                     : fs::path(a.out);
   TeacherStudy study{&known, candidates, {}, a.runs, teacher_study_variants()};
   std::vector<ExperimentConfig> configs;
   for (const auto& v : study.variants) {  // every variant is checked before the first runs
     ExperimentArgs e = a;
     e.hidden_betas = v.hidden ? candidates : std::vector<double>{};
+    e.distinct_betas = v.hidden && distinct;  // the known variants have nothing hidden to relate
     e.choose_questions = v.chosen;
     try {  // said with the variant's name
       configs.push_back(experiment_config(e, known));
@@ -112,6 +116,9 @@ void add_experiment_commands(CLI::App& app, Action& action) {
                   "learn who is an expert. Results go to results/<scenario>-hidden-betas")
       ->expected(2, 64)
       ->check(number_in(0.0, kLargestDouble));
+  cmd->add_flag("--distinct-betas", a.distinct_betas,
+                "With hidden betas: no two teachers share one (prior.betas \"distinct\"; four teachers among four candidates: "
+                "one of each, nobody says who). Results go to results/<scenario>-distinct");
   cmd->add_flag("--choose-questions", a.choose_questions,
                 "The agent chooses each query's pair among the query profile's (query_choice \"agent\")");
   cmd->add_option("--shard", a.shard, "Run only part i of n (1-based) of the episodes")->capture_default_str();

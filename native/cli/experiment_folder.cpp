@@ -106,6 +106,15 @@ ExperimentConfig experiment_config(const ExperimentArgs& a, Scenario scenario) {
       throw ScenarioError("--hide-betas", e.field() + ": " + e.reason());
     }
   }
+  if (a.distinct_betas) {
+    cfg.scenario.prior.betas = BetaProfiles::Distinct;
+    cfg.scenario.name += "-distinct";
+    try {
+      validate_scenario(cfg.scenario, limits_from(a.memory_limit));
+    } catch (const ScenarioError& e) {
+      throw ScenarioError("--distinct-betas", e.field() + ": " + e.reason());
+    }
+  }
   if (a.choose_questions) {
     cfg.scenario.query_choice = QueryChoice::Agent;
     try {  // the larger action space must fit the memory limit too

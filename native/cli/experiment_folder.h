@@ -41,6 +41,8 @@ struct ExperimentArgs {
   double cost_scale = 1.0;
   // Section 2 of issue 10: every teacher's beta hidden among these candidates (empty: known).
   std::vector<double> hidden_betas;
+  // No two teachers share a beta (scenario option prior.betas "distinct"); needs hidden betas.
+  bool distinct_betas = false;
   // The agent chooses each query's pair (scenario option query_choice "agent").
   bool choose_questions = false;
 };

@@ -48,6 +48,19 @@ expect_error 2 "^hublab: error: policy ats.repeats: needs rollout=posterior" -- 
 "$hublab" experiment fruit --suite unknown-teachers -p myopic oracle -r 1 -n 20 -o study -q --resume >/dev/null && ok || fail "a finished study resumes"
 "$hublab" experiment fruit --hide-betas 0.2 5 -p myopic -r 1 -n 20 -o exp_hidden -q >/dev/null &&
   grep -q '"true_beta_probability":\[\[' exp_hidden/episodes.jsonl && ok || fail "--hide-betas records the true betas' probabilities"
+# --distinct-betas: no two teachers alike, said in the flag's terms, and written into the results' scenario.
+expect_error 2 "^hublab: error: --distinct-betas: prior.betas: \"distinct\" needs a teacher with beta_candidates" -- \
+  "$hublab" experiment fruit --distinct-betas -o exp_distinct_bad
+cat >two_alike.json <<'JSON'
+{"items": ["a", "b"], "arms": ["x", "y"], "teachers": [{"name": "p", "beta": 1.0}, {"name": "q", "beta": 1.0}],
+ "grid": {"utility_levels": [0, 1], "arm_resolution": 1}, "truth": {"utility": [1, 0], "arms": [[1, 0], [0, 1]]}}
+JSON
+expect_error 2 "^hublab: error: --distinct-betas: prior.betas: \"distinct\" gives the true betas zero prior probability: teachers \"p\" and \"q\" share beta 1" -- \
+  "$hublab" experiment two_alike.json --hide-betas 1 5 --distinct-betas -o exp_distinct_bad
+[ ! -e exp_distinct_bad ] && ok || fail "a refused --distinct-betas wrote its folder"
+"$hublab" experiment fruit --hide-betas 0.2 5 --distinct-betas -p myopic -r 1 -n 20 -o exp_distinct -q >/dev/null &&
+  grep -q '"betas":"distinct"' exp_distinct/episodes.jsonl && grep -q 'fruit-hidden-betas-distinct' exp_distinct/episodes.jsonl &&
+  ok || fail "--distinct-betas writes prior.betas into the results' scenario"
 [ ! -e exp_bad ] && ok || fail "a rejected experiment created its folder"
 expect_error 2 "run: 0 not in range\|--runs" -- "$hublab" experiment fruit -r 0 -o exp_bad
 expect_error 2 "grid: the exact belief needs" -- "$hublab" validate --memory-limit 0.001 paper-recommendation
