@@ -14,6 +14,7 @@ import { load, runCli, fixture } from './support.mjs';
 const hub = await load();
 const clinic = JSON.parse(fs.readFileSync(fixture('clinic.json'), 'utf8'));
 const hidden = JSON.parse(fs.readFileSync(fixture('clinic-hidden-betas.json'), 'utf8'));
+const distinct = JSON.parse(fs.readFileSync(fixture('clinic-distinct-betas.json'), 'utf8'));
 const chosen = JSON.parse(fs.readFileSync(fixture('clinic-hidden-chosen.json'), 'utf8'));
 const paperHidden = JSON.parse(fs.readFileSync(fixture('paper-hidden-betas.json'), 'utf8'));
 const paperChosen = JSON.parse(fs.readFileSync(fixture('paper-hidden-chosen.json'), 'utf8'));
@@ -26,6 +27,9 @@ const cases = [
   // only past 4,096 hypotheses, here on a small one.
   { name: 'clinic with hidden betas', scenario: hidden, cliScenario: fixture('clinic-hidden-betas.json'), task: 'severe', seed: 77, run: 1, steps: 30,
     extra: ['ats-posterior:queries=300,summaries=on', 'ats:queries=300,summaries=on', 'ats-posterior:queries=300,repeats=8,stopping=1'] },
+  // prior.betas "distinct": the belief starts with 7 of the 9 beta profiles at weight zero.
+  { name: 'clinic with distinct hidden betas', scenario: distinct, cliScenario: fixture('clinic-distinct-betas.json'), task: 'severe', seed: 79, run: 0,
+    steps: 30, extra: ['ats-posterior:queries=300,repeats=8,stopping=1'] },
   { name: 'clinic, hidden betas, questions chosen', scenario: chosen, cliScenario: fixture('clinic-hidden-chosen.json'), task: 'mild', seed: 78, run: 0,
     steps: 30, extra: ['ats-posterior:queries=300,repeats=4', 'ats-posterior:queries=300,repeats=8,stopping=1', 'ats-posterior:queries=300,summaries=on',
       'ats-posterior:queries=300,repeats=8,stopping=1,pulls=1'],  // pull plans taken on 3 of the 30 steps

@@ -323,6 +323,27 @@ test('with teachers of hidden rationality, a plot follows each one\'s posterior 
   await close();
 });
 
+test('the scenario form relates hidden betas: with no two teachers alike the prior the panel shows is the restricted one', async () => {
+  const fixture = fs.readFileSync(new URL('../wasm/fixtures/clinic-hidden-betas.json', import.meta.url), 'utf8');
+  const { page, errors, close } = await openExplorer(`?scenario-json=${encodeURIComponent(fixture)}&policies=random&seed=3&steps=10`);
+  await page.locator('[data-part=editor] summary').click();
+  const rule = page.locator('[data-path="prior.betas"]');
+  await rule.waitFor();
+  assert.equal(await rule.inputValue(), 'independent');
+  await rule.selectOption('distinct');
+  await waitForStatus(page, /Press Play/);
+  assert.equal(JSON.parse(new URL(page.url()).searchParams.get('scenario-json')).prior.betas, 'distinct');
+  // The antigen test's known 2 rules out 2 for both; survey and PCR differ: (0.3, 8) weight 2 (PCR's prior 1 : 1 : 2), (8, 0.3) weight 1.
+  const panel = async () => page.$$eval('[data-role=teachers] tbody tr', (rows) => rows.map((r) => [r.dataset.teacher,
+    r.querySelector('[data-testid=true-beta]').textContent, r.querySelector('[data-testid=beta-mean]').textContent]));
+  await page.waitForFunction(() => document.querySelector('[data-role=teachers] tbody tr [data-testid=true-beta]')?.textContent === '0.667');
+  assert.deepEqual(await panel(), [['survey', '0.667', '2.867'], ['antigen', 'known', 'known'], ['pcr', '0.667', '5.433']],
+    'survey: 2/3 at 0.3, mean (2 * 0.3 + 8) / 3; PCR: 2/3 at 8, mean (2 * 8 + 0.3) / 3');
+  await page.locator('[data-part=editor]').screenshot({ path: shot('editor-distinct-betas.png') });
+  assert.deepEqual(errors, []);
+  await close();
+});
+
 test('the scenario form lets the agent choose its questions; the log shows the pair asked and the run matches the CLI', async () => {
   const { page, errors, close } = await openExplorer('?scenario=fruit&policies=myopic&seed=4&steps=40');
   await page.locator('[data-part=editor] summary').click();

@@ -22,7 +22,7 @@ export function namedField(field, scenario) {
 function formPath(field, scenario, taskName) {
   const m = field.match(/^tasks\[(\d+)\]\.(utility|arms)\[(\d+)\]/);
   if (m) return scenario?.tasks?.[Number(m[1])]?.name === taskName ? `task.${m[2]}.${m[3]}` : null;
-  const t = field.match(/^(teachers)\[(\d+)\]\.(beta|cost)$/) ?? field.match(/^(steps|discount|query_choice)$/);
+  const t = field.match(/^(teachers)\[(\d+)\]\.(beta|cost)$/) ?? field.match(/^(steps|discount|query_choice|prior\.betas)$/);
   return t ? (t[2] !== undefined ? `${t[1]}.${t[2]}.${t[3]}` : t[1]) : null;
 }
 
@@ -135,6 +135,11 @@ export class ScenarioEditor {
       // agent. A row of its own: beside two number fields its option texts were cut off.
       `<div class="hx-form-row"><label>Questions <select data-path="query_choice" data-type="string" aria-label="Who chooses the questions">${[['profile', 'drawn from the query profile'], ['agent', 'chosen by the agent']]
         .map(([v, text]) => `<option value="${v}" ${(s.query_choice ?? 'profile') === v ? 'selected' : ''}>${text}</option>`).join('')}</select></label></div>`;
+    // With a hidden beta: may two teachers share one (prior.betas)? "distinct" is "one of each, nobody says who".
+    if (s.teachers.some((t) => Array.isArray(t.beta_candidates))) {
+      html += `<div class="hx-form-row"><label>Hidden betas <select data-path="prior.betas" data-type="string" aria-label="How the hidden betas are related">${[['independent', 'independent'], ['distinct', 'no two teachers alike']]
+        .map(([v, text]) => `<option value="${v}" ${(s.prior?.betas ?? 'independent') === v ? 'selected' : ''}>${text}</option>`).join('')}</select></label></div>`;
+    }
     html += '<table class="hx-form-table"><caption>Teachers</caption><thead><tr><th scope="col">teacher</th><th scope="col">beta</th><th scope="col">cost</th></tr></thead><tbody>';
     s.teachers.forEach((t, i) => {
       // A hidden beta (beta_candidates): the value here is the world's truth, which the agents must learn.
@@ -167,6 +172,7 @@ export class ScenarioEditor {
     }
     // An edit of a world other than the one running (the state index's, now a task) runs that task.
     const task = path[0] === 'task' && current && current.name !== this.task ? current.name : undefined;
+    if (path[0] === 'prior') s.prior ??= {};
     let target = path[0] === 'task' ? (s.tasks ?? []).find((t) => t.name === current?.name) : s;
     if (path[0] === 'task') path.shift();
     const key = path.pop();
