@@ -9,10 +9,13 @@ the planner or from the one world measured. This script runs, for every profile 
 the candidates (each teacher's true beta one of them), the experiment with the betas
 known and with them hidden among the candidates, on the same tasks and seeds
 (`-t prior:N`, master seed SEED + profile index), and prints the paired differences
-grouped by how many teachers are informative (beta >= --informative).
+grouped by how many teachers are informative (beta >= --informative). With
+--distinct the agent's prior is prior.betas "distinct" (no two teachers alike), so
+only the profiles of distinct betas are run; each keeps its index (folder and seed)
+from the full enumeration, so its known experiment is the independent run's.
 
 Usage: scripts/beta-profiles.py SCENARIO --candidates 0 0.01 1 50 [--tasks 3] [--steps N]
-         [--policy ats-posterior ...] [--seed 100] [--out DIR] [--hublab PATH]
+         [--policy ats-posterior ...] [--seed 100] [--distinct] [--out DIR] [--hublab PATH]
 Every profile's two experiments go to DIR/profile-NN-{known,hidden}; a folder that
 holds a summary.json is kept, so an interrupted run resumes where it stopped (each
 experiment itself also resumes its episodes). Prints a Markdown table; writes it
@@ -55,6 +58,8 @@ def main():
     ap.add_argument("--steps", type=int, default=0, help="steps per episode (default: the scenario's)")
     ap.add_argument("--seed", type=int, default=100, help="master seed of profile 0 (profile n: SEED + n)")
     ap.add_argument("--informative", type=float, default=1.0, help="a teacher is informative when its beta is at least this")
+    ap.add_argument("--distinct", action="store_true",
+                    help='the hidden betas\' prior is prior.betas "distinct": only profiles with no two teachers alike')
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--out", default="results/beta-profiles")
     ap.add_argument("--hublab", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "native", "native", "hublab"))
@@ -66,11 +71,14 @@ def main():
 
     base = json.loads(run([a.hublab, "show", a.scenario]))
     teachers = base["teachers"]
-    profiles = list(itertools.product(a.candidates, repeat=len(teachers)))
+    profiles = [(n, p) for n, p in enumerate(itertools.product(a.candidates, repeat=len(teachers)))
+                if not a.distinct or len(set(p)) == len(p)]
+    if not profiles:
+        ap.error("--distinct: %d teachers cannot have distinct betas among %d candidates" % (len(teachers), len(a.candidates)))
     os.makedirs(a.out, exist_ok=True)
     reference = a.policy[0]
     rows = []
-    for n, profile in enumerate(profiles):
+    for done, (n, profile) in enumerate(profiles):
         results = {}
         for condition in ("known", "hidden"):
             scenario = json.loads(json.dumps(base))
@@ -81,7 +89,13 @@ def main():
                 teacher.pop("beta_prior", None)
                 if condition == "hidden":
                     teacher["beta_candidates"] = a.candidates
-            folder = os.path.join(a.out, "profile-%02d-%s" % (n, condition))
+            scenario.setdefault("prior", {}).pop("betas", None)
+            label = condition
+            if condition == "hidden" and a.distinct:
+                scenario["prior"]["betas"] = "distinct"
+                label = "hidden-distinct"  # beside the independent run's folders, sharing the known one
+                scenario["name"] += "-distinct"
+            folder = os.path.join(a.out, "profile-%02d-%s" % (n, label))
             summary = os.path.join(folder, "summary.json")
             if not os.path.exists(summary):
                 path = os.path.join(a.out, scenario["name"] + ".json")
@@ -97,15 +111,15 @@ def main():
                 run(cmd)
             with open(summary) as f:
                 results[condition] = json.load(f)["policies"]
-        print("profile %d/%d done: betas %s" % (n + 1, len(profiles), list(profile)), file=sys.stderr)
+        print("profile %d/%d done: betas %s" % (done + 1, len(profiles), list(profile)), file=sys.stderr)
         known = results["known"][reference]["task_discounted_return"]
         for task, value in known.items():
             rows.append({"profile": list(profile), "task": task, "known": value,
                          "hidden": {p: results["hidden"][p]["task_discounted_return"][task] for p in a.policy},
                          "informative": sum(1 for b in profile if b >= a.informative)})
 
-    lines = ["Discounted return with the betas known (%s) and hidden among %s, %d tasks per profile; "
-             "hidden - known paired by task, +- its SE." % (reference, a.candidates, a.tasks), "",
+    lines = ["Discounted return with the betas known (%s) and hidden among %s%s, %d tasks per profile; "
+             "hidden - known paired by task, +- its SE." % (reference, a.candidates, " (no two teachers alike)" if a.distinct else "", a.tasks), "",
              "| true betas | tasks | known | " + " | ".join("%s hidden (share), paired" % p for p in a.policy) + " |",
              "|---|---|---|" + "---|" * len(a.policy)]
     groups = [("every profile (the agent's prior)", rows)]

@@ -26,6 +26,18 @@ rm bp/profile-02-hidden/summary.json
 python3 "$script" fruit --candidates 0.5 5 --tasks 2 --steps 20 --policy random-arms --jobs 1 --informative 1 \
   --hublab "$hublab" --out bp >again.txt 2>/dev/null && cmp -s table.txt again.txt && [ -f bp/profile-02-hidden/summary.json ] && ok ||
   fail "a resumed run gives the same table"
+# --distinct: only the 2 profiles of distinct betas (indices 1 and 2), their known folders reused, the hidden
+# prior written as prior.betas "distinct" into folders of their own.
+python3 "$script" fruit --candidates 0.5 5 --tasks 2 --steps 20 --policy random-arms --jobs 1 --informative 1 --distinct \
+  --hublab "$hublab" --out bp >distinct.txt 2>progress.txt && ok || fail "the script runs with --distinct"
+grep -q "^| every profile (the agent's prior) | 4 | .* (1.000), +0.0 +- 0.0 |$" distinct.txt && grep -q "^| 1 informative teacher | 4 |" distinct.txt &&
+  ! grep -q "informative teachers |" distinct.txt && ok || fail "4 tasks of one informative teacher: $(cat distinct.txt)"
+[ "$(grep -c 'done: betas' progress.txt)" -eq 2 ] && [ -d bp/profile-01-hidden-distinct ] && [ -d bp/profile-02-hidden-distinct ] &&
+  [ ! -e bp/profile-00-hidden-distinct ] && [ ! -e bp/profile-03-hidden-distinct ] && ok || fail "only the distinct profiles run"
+grep -q '"betas":"distinct"' bp/profile-01-hidden-distinct/episodes.jsonl && ! grep -q '"betas"' bp/profile-01-known/episodes.jsonl &&
+  ok || fail "the hidden runs' prior is distinct, the known runs' is not"
+python3 "$script" fruit --candidates 5 --distinct --hublab "$hublab" --out bp3 2>err.txt; [ $? -eq 2 ] && grep -q -- "--distinct: 2 teachers cannot" err.txt && ok ||
+  fail "--distinct with too few candidates is refused"
 # A policy that asks sees the betas: ats-posterior's hidden and known episodes differ somewhere.
 python3 "$script" fruit --candidates 0.5 5 --tasks 2 --steps 20 --policy myopic --jobs 1 --hublab "$hublab" --out bp2 >t2.txt 2>/dev/null &&
   python3 -c 'import json,sys; r=json.load(open("bp2/tasks.json")); sys.exit(0 if any(x["hidden"]["myopic"]!=x["known"] for x in r) else 1)' && ok ||
