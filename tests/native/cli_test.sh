@@ -61,6 +61,10 @@ expect_error 2 "^hublab: error: --distinct-betas: prior.betas: \"distinct\" give
 "$hublab" experiment fruit --hide-betas 0.2 5 --distinct-betas -p myopic -r 1 -n 20 -o exp_distinct -q >/dev/null &&
   grep -q '"betas":"distinct"' exp_distinct/episodes.jsonl && grep -q 'fruit-hidden-betas-distinct' exp_distinct/episodes.jsonl &&
   ok || fail "--distinct-betas writes prior.betas into the results' scenario"
+"$hublab" experiment fruit --suite unknown-teachers --hide-betas 0.2 5 --distinct-betas -p myopic -r 1 -n 20 -o study_distinct -q >/dev/null &&
+  grep -q '"betas":"distinct"' study_distinct/hidden-profile/episodes.jsonl && grep -q '"betas":"distinct"' study_distinct/hidden-agent/episodes.jsonl &&
+  ! grep -q '"betas"' study_distinct/known-profile/episodes.jsonl && ! grep -q '"betas"' study_distinct/known-agent/episodes.jsonl &&
+  ok || fail "the study relates the hidden variants' betas only"
 [ ! -e exp_bad ] && ok || fail "a rejected experiment created its folder"
 expect_error 2 "run: 0 not in range\|--runs" -- "$hublab" experiment fruit -r 0 -o exp_bad
 expect_error 2 "grid: the exact belief needs" -- "$hublab" validate --memory-limit 0.001 paper-recommendation
