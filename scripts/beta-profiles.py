@@ -37,15 +37,15 @@ def run(cmd):
     return result.stdout
 
 
-def paired(rows, policy):
-    """Mean known, mean hidden, mean and standard error of hidden - known over tasks."""
-    d = [r["hidden"][policy] - r["known"] for r in rows]
+def paired(rows, policy, base="known"):
+    """Mean of the base, mean hidden, mean and standard error of hidden - base over tasks. The base
+    is the known-beta reference, or ("independent") the same policy under the independent prior."""
+    of = (lambda r: r["known"]) if base == "known" else (lambda r: r["independent"][policy])
+    d = [r["hidden"][policy] - of(r) for r in rows]
     n = len(d)
     mean = sum(d) / n
     se = math.sqrt(sum((x - mean) ** 2 for x in d) / (n - 1) / n) if n > 1 else float("nan")
-    known = sum(r["known"] for r in rows) / n
-    hidden = sum(r["hidden"][policy] for r in rows) / n
-    return known, hidden, mean, se
+    return sum(of(r) for r in rows) / n, sum(r["hidden"][policy] for r in rows) / n, mean, se
 
 
 def main():
@@ -112,11 +112,19 @@ def main():
             with open(summary) as f:
                 results[condition] = json.load(f)["policies"]
         print("profile %d/%d done: betas %s" % (done + 1, len(profiles), list(profile)), file=sys.stderr)
+        # Under --distinct, the independent prior's run of this profile when one was made (same tasks, seeds).
+        independent = os.path.join(a.out, "profile-%02d-hidden" % n, "summary.json")
+        if a.distinct and os.path.exists(independent):
+            with open(independent) as f:
+                results["independent"] = json.load(f)["policies"]
         known = results["known"][reference]["task_discounted_return"]
         for task, value in known.items():
-            rows.append({"profile": list(profile), "task": task, "known": value,
-                         "hidden": {p: results["hidden"][p]["task_discounted_return"][task] for p in a.policy},
-                         "informative": sum(1 for b in profile if b >= a.informative)})
+            row = {"profile": list(profile), "task": task, "known": value,
+                   "hidden": {p: results["hidden"][p]["task_discounted_return"][task] for p in a.policy},
+                   "informative": sum(1 for b in profile if b >= a.informative)}
+            if "independent" in results and all(p in results["independent"] for p in a.policy):
+                row["independent"] = {p: results["independent"][p]["task_discounted_return"][task] for p in a.policy}
+            rows.append(row)
 
     lines = ["Discounted return with the betas known (%s) and hidden among %s%s, %d tasks per profile; "
              "hidden - known paired by task, +- its SE." % (reference, a.candidates, " (no two teachers alike)" if a.distinct else "", a.tasks), "",
@@ -133,6 +141,16 @@ def main():
             known, hidden, mean, se = paired(sel, p)
             cells.append("%.1f (%.3f), %+.1f +- %.1f" % (hidden, hidden / known if known else float("nan"), mean, se))
         lines.append("| %s | %d | %.1f | %s |" % (label, len(sel), paired(sel, reference)[0], " | ".join(cells)))
+    if a.distinct and all("independent" in r for r in rows):
+        lines += ["", "The same policies under the independent prior (each profile's profile-NN-hidden run) against the "
+                  "distinct one; distinct - independent paired by task, +- its SE.", "",
+                  "| true betas | tasks | " + " | ".join("%s independent, distinct, paired" % p for p in a.policy) + " |",
+                  "|---|---|" + "---|" * len(a.policy)]
+        for label, sel in groups:
+            if len(sel) < 2:
+                continue
+            cells = ["%.1f, %.1f, %+.1f +- %.1f" % paired(sel, p, "independent") for p in a.policy]
+            lines.append("| %s | %d | %s |" % (label, len(sel), " | ".join(cells)))
     table = "\n".join(lines) + "\n"
     with open(os.path.join(a.out, "table.md"), "w") as f:
         f.write(table)

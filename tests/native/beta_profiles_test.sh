@@ -32,6 +32,9 @@ python3 "$script" fruit --candidates 0.5 5 --tasks 2 --steps 20 --policy random-
   --hublab "$hublab" --out bp >distinct.txt 2>progress.txt && ok || fail "the script runs with --distinct"
 grep -q "^| every profile (the agent's prior) | 4 | .* (1.000), +0.0 +- 0.0 |$" distinct.txt && grep -q "^| 1 informative teacher | 4 |" distinct.txt &&
   ! grep -q "informative teachers |" distinct.txt && ok || fail "4 tasks of one informative teacher: $(cat distinct.txt)"
+# The independent runs of those profiles exist (above): paired against them (random-arms never asks: 0).
+grep -q "^| every profile (the agent's prior) | 4 | \([0-9.-]*\), \1, +0.0 +- 0.0 |$" distinct.txt && ok ||
+  fail "distinct paired against the independent prior's runs: $(cat distinct.txt)"
 [ "$(grep -c 'done: betas' progress.txt)" -eq 2 ] && [ -d bp/profile-01-hidden-distinct ] && [ -d bp/profile-02-hidden-distinct ] &&
   [ ! -e bp/profile-00-hidden-distinct ] && [ ! -e bp/profile-03-hidden-distinct ] && ok || fail "only the distinct profiles run"
 grep -q '"betas":"distinct"' bp/profile-01-hidden-distinct/episodes.jsonl && ! grep -q '"betas"' bp/profile-01-known/episodes.jsonl &&
